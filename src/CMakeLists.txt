@@ -1,0 +1,40 @@
+# The model, linear analysis and jobs: everything but Ceres and the I/O.
+add_library(antenna_core STATIC
+  model/parameters.cc
+  model/cantilever.cc
+  model/kinetic_energy_coefficients.cc
+  model/antenna_model.cc
+  linear/linearization.cc
+  linear/eigen_analysis.cc
+  jobs/modes_job.cc
+)
+target_include_directories(antenna_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(antenna_core PUBLIC Eigen3::Eigen Boost::headers)
+target_compile_options(antenna_core PRIVATE -Wall -Wextra -Wpedantic)
+
+# Ceres lives in its own small translation units: its headers alone cost about
+# a minute of compile time per file.
+add_library(antenna_identification STATIC
+  model/mast_identification.cc
+  jobs/identify_job.cc
+)
+target_link_libraries(antenna_identification PUBLIC antenna_core PRIVATE Ceres::ceres)
+target_compile_options(antenna_identification PRIVATE -Wall -Wextra)
+
+# Problem files in, summaries out: the only code that touches files.
+add_library(antenna_io STATIC
+  io/yaml_reader.cc
+  io/problem.cc
+  io/summary_json.cc
+  io/output_files.cc
+  jobs/run_job.cc
+  jobs/reproduce.cc
+)
+target_link_libraries(antenna_io PUBLIC antenna_core antenna_identification
+  yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_options(antenna_io PRIVATE -Wall -Wextra -Wpedantic)
+
+add_executable(antenna cli/main.cc cli/commands.cc)
+target_link_libraries(antenna PRIVATE antenna_io CLI11::CLI11)
+target_compile_options(antenna PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(antenna PRIVATE ANTENNA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

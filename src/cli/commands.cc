@@ -1,0 +1,107 @@
+#include "cli/commands.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "io/output_files.h"
+#include "io/problem.h"
+#include "io/yaml_reader.h"
+#include "jobs/reproduce.h"
+#include "jobs/run_job.h"
+
+namespace antenna::cli {
+namespace {
+
+std::string Format(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+std::string Pad(const std::string& s, size_t width) {
+  return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
+}
+
+}  // namespace
+
+int Run(const std::string& file, const std::string& out_dir) {
+  try {
+    const Problem problem = LoadProblem(file);
+    const JobOutput out = RunProblem(problem);
+    const std::string dir =
+        out_dir.empty() ? (std::filesystem::path("results") / problem.name).string() : out_dir;
+    WriteOutputFiles(dir, out.files);
+    std::cout << problem.name << ": " << ToString(problem.kind) << " job done in "
+              << Format("%.3g", out.summary.value("wall_time_s", 0.0)) << " s, wrote " << dir
+              << "/summary.json\n";
+    return kExitOk;
+  } catch (const ProblemError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << file << ": job failed: " << e.what() << "\n";
+    return kExitFailed;
+  }
+}
+
+int ReproduceReport(const std::string& problems_dir, const std::string& out_dir) {
+  ReproductionReport report;
+  try {
+    report = Reproduce(problems_dir);
+    if (!out_dir.empty()) {
+      for (const JobOutput& out : report.outputs) {
+        const std::string name = out.summary.value("problem", "problem");
+        WriteOutputFiles((std::filesystem::path(out_dir) / name).string(), out.files);
+      }
+    }
+  } catch (const ProblemError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "reproduce failed: " << e.what() << "\n";
+    return kExitFailed;
+  }
+
+  std::ostringstream os;
+  os << Pad("quantity", 68) << Pad("report", 12) << Pad("computed", 14) << Pad("rel.diff", 10)
+     << Pad("tolerance", 11) << "status\n";
+  std::string problem;
+  int checked = 0, info = 0;
+  double worst_rel = 0.0;
+  std::string worst_quantity;
+  for (const ReproductionRow& row : report.rows) {
+    if (row.problem != problem) {
+      problem = row.problem;
+      os << "-- " << problem << "\n";
+    }
+    const std::string rel =
+        row.report_value != 0.0 ? Format("%.2e", row.rel_difference) : "(abs)";
+    const std::string tol = row.checked ? "±" + Format("%.1e", row.tolerance_abs) : "-";
+    const std::string status = !row.checked ? "info" : (row.passed ? "ok" : "FAIL");
+    os << Pad(row.quantity, 68) << Pad(row.printed, 12) << Pad(Format("%.6g", row.computed), 14)
+       << Pad(rel, 10) << Pad(tol, 11) << status << "\n";
+    if (!row.checked && !row.why.empty()) os << "    note: " << row.why << "\n";
+    if (row.checked) {
+      ++checked;
+      if (row.report_value != 0.0 && row.rel_difference > worst_rel) {
+        worst_rel = row.rel_difference;
+        worst_quantity = row.problem + ": " + row.quantity;
+      }
+    } else {
+      ++info;
+    }
+  }
+  os << "\n" << report.problems.size() << " problems, " << checked << " checked rows, " << info
+     << " information rows; " << report.failures << " outside tolerance.\n";
+  if (!worst_quantity.empty()) {
+    os << "Worst relative difference of a checked row: " << Format("%.2e", worst_rel) << " ("
+       << worst_quantity << ")\n";
+  }
+  os << (report.AllPassed() ? "REPRODUCED" : "NOT REPRODUCED") << "\n";
+  std::cout << os.str();
+  return report.AllPassed() ? kExitOk : kExitFailed;
+}
+
+}  // namespace antenna::cli

@@ -1,0 +1,26 @@
+#ifndef ANTENNA_CLI_COMMANDS_H_
+#define ANTENNA_CLI_COMMANDS_H_
+
+// The CLI's subcommands: each a thin layer over one library function, and the
+// only code that prints. Exit codes: 0 success, 1 a job or check failed,
+// 2 bad input.
+
+#include <string>
+
+namespace antenna::cli {
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailed = 1;
+constexpr int kExitBadInput = 2;
+
+/// `antenna run FILE [--out DIR]`: RunProblem, then the files into DIR
+/// (default results/<problem name>).
+int Run(const std::string& file, const std::string& out_dir);
+
+/// `antenna reproduce [--problems DIR] [--out DIR]`: Reproduce, then the
+/// table; exit 1 if any checked row is outside its tolerance.
+int ReproduceReport(const std::string& problems_dir, const std::string& out_dir);
+
+}  // namespace antenna::cli
+
+#endif  // ANTENNA_CLI_COMMANDS_H_

@@ -1,0 +1,41 @@
+// antenna: command-line front end. Parsing only; the work is in the library.
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+
+#include "cli/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"antenna: vibration-controller design for the Shuttle astro-mast antenna "
+               "(Cranfield Report No. 9203)"};
+  app.require_subcommand(1);
+
+  std::string file, out_dir;
+  CLI::App* run = app.add_subcommand("run", "Run the job of one problem file");
+  run->add_option("file", file, "Problem file (YAML)")->required();
+  run->add_option("--out", out_dir, "Output directory (default results/<problem name>)");
+
+  std::string problems_dir = "problems/report-1992", reproduce_out;
+  CLI::App* reproduce = app.add_subcommand(
+      "reproduce", "Run every report problem and compare with the report's printed numbers");
+  reproduce->add_option("--problems", problems_dir, "Directory of problem files")
+      ->capture_default_str();
+  reproduce->add_option("--out", reproduce_out, "Also write each job's files under DIR/<name>");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : antenna::cli::kExitBadInput;
+  }
+  if (*run) return antenna::cli::Run(file, out_dir);
+  if (*reproduce) {
+    // Run from the build tree too: fall back to the source tree's problems.
+    if (!std::filesystem::exists(problems_dir) && !reproduce->count("--problems")) {
+      problems_dir = std::string(ANTENNA_SOURCE_DIR) + "/problems/report-1992";
+    }
+    return antenna::cli::ReproduceReport(problems_dir, reproduce_out);
+  }
+  return antenna::cli::kExitBadInput;
+}

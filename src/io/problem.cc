@@ -1,0 +1,221 @@
+#include "io/problem.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+
+#include "io/yaml_reader.h"
+
+namespace antenna {
+
+const char* ToString(JobKind kind) {
+  switch (kind) {
+    case JobKind::kIdentify: return "identify";
+    case JobKind::kModes: return "modes";
+  }
+  return "unknown";
+}
+
+bool ParsePrinted(const std::string& printed, double* value, double* unit) {
+  // Accepts [-]digits[.digits][(e|E)[ ]exponent].
+  std::string s;
+  for (char c : printed)
+    if (!std::isspace(static_cast<unsigned char>(c))) s += c;
+  size_t i = 0;
+  if (i < s.size() && (s[i] == '-' || s[i] == '+')) ++i;
+  const size_t mantissa_start = i;
+  while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+  int decimals = 0;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
+      ++i;
+      ++decimals;
+    }
+  }
+  if (i == mantissa_start) return false;
+  int exponent = 0;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    char* end = nullptr;
+    exponent = static_cast<int>(std::strtol(s.c_str() + i + 1, &end, 10));
+    if (end == s.c_str() + i + 1 || *end != '\0') return false;
+  } else if (i != s.size()) {
+    return false;
+  }
+  char* end = nullptr;
+  std::string normal = s;
+  for (char& c : normal)
+    if (c == 'E') c = 'e';
+  *value = std::strtod(normal.c_str(), &end);
+  if (*end != '\0') return false;
+  *unit = std::pow(10.0, exponent - decimals);
+  return true;
+}
+
+namespace {
+
+void ReadMast(YamlMap& m, MastParameters* p) {
+  p->length_m = m.Positive("length_m", p->length_m);
+  p->mass_per_length_kg_per_m = m.Positive("mass_per_length_kg_per_m", p->mass_per_length_kg_per_m);
+  p->tip_mass_kg = m.Positive("tip_mass_kg", p->tip_mass_kg);
+  p->tip_offset_m = m.Positive("tip_offset_m", p->tip_offset_m);
+  p->length_ratio = m.Positive("length_ratio", p->length_ratio);
+  p->base_stiffness_Nm_per_rad = m.Positive("base_stiffness_Nm_per_rad", p->base_stiffness_Nm_per_rad);
+  p->joint_stiffness_Nm_per_rad = m.Positive("joint_stiffness_Nm_per_rad", p->joint_stiffness_Nm_per_rad);
+  if (m.Has("listing_link_lengths_m")) {
+    const std::vector<double> l = m.Numbers("listing_link_lengths_m");
+    if (l.size() != 2 || !(l[0] > 0.0) || !(l[1] > 0.0)) {
+      m.Fail("listing_link_lengths_m", "expected two positive lengths [L1, L2]");
+    }
+    p->listing_link1_length_m = l[0];
+    p->listing_link2_length_m = l[1];
+  }
+  m.RejectUnknownKeys();
+}
+
+void ReadAntenna(YamlMap& m, AntennaParameters* p) {
+  p->boom_length_m = m.Positive("boom_length_m", p->boom_length_m);
+  p->boom_mass_kg = m.Positive("boom_mass_kg", p->boom_mass_kg);
+  p->dish_arm_length_m = m.Positive("dish_arm_length_m", p->dish_arm_length_m);
+  p->dish_mass_kg = m.Positive("dish_mass_kg", p->dish_mass_kg);
+  p->dish_stiffness_Nm_per_rad = m.Positive("dish_stiffness_Nm_per_rad", p->dish_stiffness_Nm_per_rad);
+  m.RejectUnknownKeys();
+}
+
+void ReadGimbal(YamlMap& m, GimbalParameters* p) {
+  p->stiffness_Nm_per_rad = m.NonNegative("stiffness_Nm_per_rad", p->stiffness_Nm_per_rad);
+  p->damping_Nms_per_rad = m.NonNegative("damping_Nms_per_rad", p->damping_Nms_per_rad);
+  m.RejectUnknownKeys();
+}
+
+void ReadMastData(YamlMap& m, MastDataParameters* p) {
+  p->length_m = m.Positive("length_m", p->length_m);
+  p->bending_stiffness_Nm2 = m.Positive("bending_stiffness_Nm2", p->bending_stiffness_Nm2);
+  p->bare_omega1_rad_s = m.Positive("bare_omega1_rad_s", p->bare_omega1_rad_s);
+  p->bare_omega2_rad_s = m.Positive("bare_omega2_rad_s", p->bare_omega2_rad_s);
+  p->offset_structure_mass_kg = m.Positive("offset_structure_mass_kg", p->offset_structure_mass_kg);
+  p->platform_mass_kg = m.Positive("platform_mass_kg", p->platform_mass_kg);
+  p->offset_structure_inertia_kgm2 =
+      m.NonNegative("offset_structure_inertia_kgm2", p->offset_structure_inertia_kgm2);
+  p->platform_inertia_kgm2 = m.NonNegative("platform_inertia_kgm2", p->platform_inertia_kgm2);
+  p->platform_offset_a_m = m.NonNegative("platform_offset_a_m", p->platform_offset_a_m);
+  p->platform_offset_b_m = m.NonNegative("platform_offset_b_m", p->platform_offset_b_m);
+  if (!(p->bare_omega1_rad_s < p->bare_omega2_rad_s)) {
+    m.Fail("bare_omega2_rad_s", "must be above bare_omega1_rad_s");
+  }
+  m.RejectUnknownKeys();
+}
+
+void ReadIdentify(YamlMap& m, IdentifyJobInput* in) {
+  if (auto d = m.OptionalMap("mast_data")) ReadMastData(*d, &in->data);
+  if (auto t = m.OptionalMap("targets")) {
+    MastIdentificationTargets targets;
+    targets.omega1_rad_s = t->Positive("omega1_rad_s", 0.0);
+    targets.omega2_rad_s = t->Positive("omega2_rad_s", 0.0);
+    targets.crossover_x_over_L = t->Positive("crossover_x_over_L", 0.0);
+    if (!(targets.omega1_rad_s < targets.omega2_rad_s)) {
+      t->Fail("omega2_rad_s", "must be above omega1_rad_s");
+    }
+    if (!(targets.crossover_x_over_L < 1.0)) {
+      t->Fail("crossover_x_over_L", "must be inside the mast, below 1");
+    }
+    t->RejectUnknownKeys();
+    in->targets = targets;
+  }
+  if (auto f = m.OptionalMap("mast")) {
+    MastModelData mast;
+    mast.length_m = f->Positive("length_m", 0.0);
+    mast.mass_per_length_kg_per_m = f->Positive("mass_per_length_kg_per_m", 0.0);
+    mast.tip_mass_kg = f->Positive("tip_mass_kg", 0.0);
+    mast.tip_offset_m = f->Positive("tip_offset_m", 0.0);
+    f->RejectUnknownKeys();
+    in->mast = mast;
+  }
+  if (auto s = m.OptionalMap("starts")) {
+    if (s->Has("length_ratios")) in->options.initial_length_ratios = s->Numbers("length_ratios");
+    if (s->Has("stiffnesses_Nm_per_rad"))
+      in->options.initial_stiffnesses_Nm_per_rad = s->Numbers("stiffnesses_Nm_per_rad");
+    in->options.max_iterations = s->Integer("max_iterations", in->options.max_iterations);
+    std::string error;
+    if (!in->options.IsValid(&error)) ThrowProblemError(s->file(), s->line(), "identify.starts", error);
+    s->RejectUnknownKeys();
+  }
+  m.RejectUnknownKeys();
+}
+
+PublishedValue ReadPublished(YamlMap& m) {
+  PublishedValue v;
+  v.line = m.line();
+  v.quantity = m.String("quantity");
+  v.path = m.String("path");
+  if (v.path.empty() || v.path[0] != '/') m.Fail("path", "expected a JSON pointer such as /modes/1/omega_rad_s");
+  v.printed = m.String("printed");
+  double unit = 0.0;
+  if (!ParsePrinted(v.printed, &v.value, &unit)) m.Fail("printed", "expected a number as the report prints it");
+  v.tolerance_abs = unit;
+  v.checked = m.Boolean("check", true);
+  if (m.Has("tolerance_rel")) {
+    const double rel = m.Positive("tolerance_rel", 1.0);
+    v.tolerance_abs = rel * std::abs(v.value);
+  }
+  v.why = m.String("why", "");
+  if ((!v.checked || m.Has("tolerance_rel")) && v.why.empty()) {
+    m.Fail("why", "a non-default tolerance or an unchecked row needs its reason");
+  }
+  m.RejectUnknownKeys();
+  return v;
+}
+
+}  // namespace
+
+Problem LoadProblem(const std::string& file) {
+  YamlMap top = LoadYamlMap(file);
+  Problem p;
+  p.file = file;
+  const std::string stem = std::filesystem::path(file).stem().string();
+  p.name = top.String("name", stem);
+  if (p.name.empty() || p.name.find("..") != std::string::npos || p.name[0] == '/') {
+    top.Fail("name", "expected a relative name such as report-1992/modes-free");
+  }
+  p.description = top.String("description", "");
+  const std::string kind = top.Choice("kind", {"identify", "modes"}, "");
+  p.kind = kind == "identify" ? JobKind::kIdentify : JobKind::kModes;
+  if (p.kind == JobKind::kModes) {
+    const std::string variant =
+        top.Choice("variant", {"report-1992", "consistent"}, "consistent");
+    p.variant = variant == "report-1992" ? ModelVariant::kReport1992 : ModelVariant::kConsistent;
+  } else if (top.Has("variant")) {
+    top.Fail("variant", "the identification (section 2) does not depend on the model variant");
+  }
+
+  if (p.kind == JobKind::kModes) {
+    if (auto model = top.OptionalMap("model")) {
+    p.model_line = model->line();
+    if (auto m = model->OptionalMap("mast")) ReadMast(*m, &p.system.mast);
+    if (auto a = model->OptionalMap("antenna")) ReadAntenna(*a, &p.system.antenna);
+    if (auto g = model->OptionalMap("gimbal")) ReadGimbal(*g, &p.system.gimbal);
+    model->RejectUnknownKeys();
+    if (p.variant == ModelVariant::kConsistent && p.system.mast.listing_link1_length_m) {
+      ThrowProblemError(file, p.model_line, "model.mast.listing_link_lengths_m",
+                        "belongs to the report-1992 variant; the consistent variant "
+                        "takes L1, L2 from length_ratio");
+    }
+    }
+    p.pitch_angle_rad = std::numbers::pi / 2;
+    if (auto modes = top.OptionalMap("modes")) {
+      p.pitch_angle_rad = modes->Number("pitch_angle_deg", 90.0) * std::numbers::pi / 180.0;
+      modes->RejectUnknownKeys();
+    }
+  } else {
+    if (auto identify = top.OptionalMap("identify")) ReadIdentify(*identify, &p.identify);
+  }
+  if (top.Has("published")) {
+    for (YamlMap& row : top.MapList("published")) p.published.push_back(ReadPublished(row));
+  }
+  top.RejectUnknownKeys();
+  return p;
+}
+
+}  // namespace antenna

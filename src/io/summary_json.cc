@@ -1,0 +1,179 @@
+#include "io/summary_json.h"
+
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+
+namespace antenna {
+namespace {
+
+using nlohmann::json;
+
+json Complex(const std::complex<double>& z) { return json::array({z.real(), z.imag()}); }
+
+json Matrix(const Eigen::Matrix4d& m) {
+  json rows = json::array();
+  for (int i = 0; i < 4; ++i) {
+    json row = json::array();
+    for (int j = 0; j < 4; ++j) row.push_back(m(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string Num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
+}  // namespace
+
+json ToJson(const IdentifyJobResult& r) {
+  json j;
+  j["kind"] = "identify";
+  const MastIdealization& ideal = r.idealization;
+  j["cantilever"]["tip_mass_kg"] = ideal.tip_mass_kg;
+  j["cantilever"]["tip_inertia_kgm2"] = ideal.tip_inertia_kgm2;
+  j["cantilever"]["tip_offset_m"] = ideal.tip_offset_m;
+  j["cantilever"]["mass_per_length_mode1_kg_per_m"] = ideal.mass_per_length_mode1;
+  j["cantilever"]["mass_per_length_mode2_kg_per_m"] = ideal.mass_per_length_mode2;
+  j["cantilever"]["mass_per_length_mean_kg_per_m"] = ideal.mass_per_length_mean;
+  json cases = json::array();
+  const TipCase& bare = r.cases.front();
+  for (const TipCase& c : r.cases) {
+    cases.push_back({{"tip_mass_kg", c.tip.mass_kg},
+                     {"tip_inertia_kgm2", c.tip.inertia_kgm2},
+                     {"omega_rad_s", {c.omega1_rad_s, c.omega2_rad_s}},
+                     {"percent_of_bare", {100.0 * c.omega1_rad_s / bare.omega1_rad_s,
+                                          100.0 * c.omega2_rad_s / bare.omega2_rad_s}}});
+  }
+  j["cantilever"]["cases"] = cases;
+  j["cantilever"]["crossover_x_over_L"] = r.crossover_x_over_L;
+  j["cantilever"]["crossover_bare_x_over_L"] = r.crossover_bare_x_over_L;
+
+  j["identification"]["fixed"] = {{"length_m", r.mast.length_m},
+                                  {"mass_per_length_kg_per_m", r.mast.mass_per_length_kg_per_m},
+                                  {"tip_mass_kg", r.mast.tip_mass_kg},
+                                  {"tip_offset_m", r.mast.tip_offset_m}};
+  j["identification"]["targets"] = {{"omega1_rad_s", r.targets.omega1_rad_s},
+                                    {"omega2_rad_s", r.targets.omega2_rad_s},
+                                    {"crossover_x_over_L", r.targets.crossover_x_over_L}};
+  const MastIdentificationSummary& s = r.identification;
+  j["identification"]["termination"] =
+      s.termination == IdentificationTermination::kConverged ? "converged" : "no_root";
+  j["identification"]["message"] = s.message;
+  j["identification"]["starts"] = s.starts;
+  j["identification"]["converged_starts"] = s.converged_starts;
+  j["identification"]["iterations"] = s.total_iterations;
+  j["identification"]["selection_reason"] = s.selection_reason;
+  j["identification"]["selected"] = s.selected;
+  json roots = json::array();
+  for (const MastRoot& root : s.roots) {
+    roots.push_back({{"lambda1_Nm_per_rad", root.lambda1_Nm_per_rad},
+                     {"lambda2_Nm_per_rad", root.lambda2_Nm_per_rad},
+                     {"R", root.length_ratio},
+                     {"residual", root.residual},
+                     {"residuals", {root.residuals(0), root.residuals(1), root.residuals(2)}},
+                     {"starts", root.starts},
+                     {"mode1_angle_ratio", root.mode1_angle_ratio},
+                     {"joint_x_over_L", root.joint_x_over_L},
+                     {"mode1_joint_deflection", root.mode1_joint_deflection},
+                     {"mode1_shape_mismatch", root.mode1_shape_mismatch}});
+  }
+  j["mast"]["roots"] = roots;
+  if (s.selected >= 0) {
+    const MastRoot& sel = s.roots[s.selected];
+    j["mast"]["lambda1_Nm_per_rad"] = sel.lambda1_Nm_per_rad;
+    j["mast"]["lambda2_Nm_per_rad"] = sel.lambda2_Nm_per_rad;
+    j["mast"]["R"] = sel.length_ratio;
+  } else {
+    j["mast"]["lambda1_Nm_per_rad"] = nullptr;
+    j["mast"]["lambda2_Nm_per_rad"] = nullptr;
+    j["mast"]["R"] = nullptr;
+  }
+  return j;
+}
+
+json ToJson(const ModesJobResult& r) {
+  json j;
+  j["kind"] = "modes";
+  j["variant"] = ToString(r.variant);
+  j["pitch_angle_rad"] = r.system.pitch_angle_rad;
+  j["system"]["mass_kgm2"] = Matrix(r.system.mass);
+  j["system"]["stiffness_Nm_per_rad"] = Matrix(r.system.stiffness);
+  j["system"]["damping_Nms_per_rad"] = Matrix(r.system.damping);
+  j["system"]["input"] = {r.system.input(0), r.system.input(1), r.system.input(2),
+                          r.system.input(3)};
+  const ModalAnalysis& a = r.analysis;
+  json eig = json::array();
+  for (Eigen::Index k = 0; k < a.eigenvalues.size(); ++k) eig.push_back(Complex(a.eigenvalues(k)));
+  j["eigenvalues"] = eig;
+  j["eigenvalue_real_part_sum"] = a.real_part_sum;
+  json modes = json::array();
+  for (const Mode& m : a.modes) {
+    json shape = json::array();
+    for (Eigen::Index i = 0; i < m.shape.size(); ++i) shape.push_back(Complex(m.shape(i)));
+    modes.push_back({{"kind", ToString(m.kind)},
+                     {"omega_rad_s", m.omega_rad_s},
+                     {"frequency_hz", m.omega_rad_s / (2.0 * std::numbers::pi)},
+                     {"natural_frequency_rad_s", m.natural_frequency_rad_s},
+                     {"damping_ratio", m.damping_ratio},
+                     {"eigenvalue", Complex(m.eigenvalue)},
+                     {"eigenvalues",
+                      {Complex(a.eigenvalues(m.index)), Complex(a.eigenvalues(m.partner_index))}},
+                     {"left_vector_normalized", static_cast<bool>(a.normalized[m.index])},
+                     {"shape", shape}});
+  }
+  j["modes"] = modes;
+  return j;
+}
+
+std::string EigenvaluesCsv(const ModesJobResult& r) {
+  const ModalAnalysis& a = r.analysis;
+  std::vector<int> mode_of(a.eigenvalues.size(), -1);
+  for (size_t m = 0; m < a.modes.size(); ++m) {
+    mode_of[a.modes[m].index] = static_cast<int>(m) + 1;
+    mode_of[a.modes[m].partner_index] = static_cast<int>(m) + 1;
+  }
+  std::ostringstream os;
+  os << "index,real_per_s,imag_rad_s,mode,mode_kind,omega_rad_s,damping_ratio\n";
+  for (Eigen::Index k = 0; k < a.eigenvalues.size(); ++k) {
+    const int m = mode_of[k];
+    os << k << "," << Num(a.eigenvalues(k).real()) << "," << Num(a.eigenvalues(k).imag()) << ","
+       << m << ",";
+    if (m > 0) {
+      const Mode& mode = a.modes[m - 1];
+      os << ToString(mode.kind) << "," << Num(mode.omega_rad_s) << "," << Num(mode.damping_ratio);
+    } else {
+      os << ",,";
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+std::string RootsCsv(const IdentifyJobResult& r) {
+  std::ostringstream os;
+  os << "root,lambda1_Nm_per_rad,lambda2_Nm_per_rad,R,max_residual,starts,selected\n";
+  const MastIdentificationSummary& s = r.identification;
+  for (size_t i = 0; i < s.roots.size(); ++i) {
+    const MastRoot& root = s.roots[i];
+    os << i << "," << Num(root.lambda1_Nm_per_rad) << "," << Num(root.lambda2_Nm_per_rad) << ","
+       << Num(root.length_ratio) << "," << Num(root.residual) << "," << root.starts << ","
+       << (static_cast<int>(i) == s.selected ? "yes" : "no") << "\n";
+  }
+  return os.str();
+}
+
+std::string TipCasesCsv(const IdentifyJobResult& r) {
+  std::ostringstream os;
+  os << "tip_mass_kg,tip_inertia_kgm2,omega1_rad_s,omega2_rad_s\n";
+  for (const TipCase& c : r.cases) {
+    os << Num(c.tip.mass_kg) << "," << Num(c.tip.inertia_kgm2) << "," << Num(c.omega1_rad_s)
+       << "," << Num(c.omega2_rad_s) << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace antenna

@@ -1,0 +1,27 @@
+#ifndef ANTENNA_IO_SUMMARY_JSON_H_
+#define ANTENNA_IO_SUMMARY_JSON_H_
+
+// Job results as summary.json objects and CSV tables (keys: README).
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "jobs/identify_job.h"
+#include "jobs/modes_job.h"
+
+namespace antenna {
+
+nlohmann::json ToJson(const IdentifyJobResult& result);
+nlohmann::json ToJson(const ModesJobResult& result);
+
+/// One row per eigenvalue: index, re, im, mode, omega, damping ratio.
+std::string EigenvaluesCsv(const ModesJobResult& result);
+/// One row per identification root.
+std::string RootsCsv(const IdentifyJobResult& result);
+/// The table of section 2.2.
+std::string TipCasesCsv(const IdentifyJobResult& result);
+
+}  // namespace antenna
+
+#endif  // ANTENNA_IO_SUMMARY_JSON_H_

@@ -1,0 +1,56 @@
+#include "jobs/reproduce.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "io/yaml_reader.h"
+
+namespace antenna {
+
+ReproductionReport Reproduce(const std::string& directory) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(directory, ec)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".yaml") {
+      files.push_back(entry.path().string());
+    }
+  }
+  if (ec) ThrowProblemError(directory, 0, "", "cannot read the directory: " + ec.message());
+  if (files.empty()) ThrowProblemError(directory, 0, "", "no .yaml problem files");
+  std::sort(files.begin(), files.end());
+
+  ReproductionReport report;
+  for (const std::string& file : files) {
+    const Problem problem = LoadProblem(file);
+    JobOutput out = RunProblem(problem);
+    for (const PublishedValue& v : problem.published) {
+      const nlohmann::json::json_pointer pointer(v.path);
+      if (!out.summary.contains(pointer) || !out.summary.at(pointer).is_number()) {
+        ThrowProblemError(file, v.line, "published.path",
+                          "'" + v.path + "' is not a number in this job's summary");
+      }
+      ReproductionRow row;
+      row.problem = problem.name;
+      row.quantity = v.quantity;
+      row.printed = v.printed;
+      row.report_value = v.value;
+      row.computed = out.summary.at(pointer).get<double>();
+      row.abs_difference = std::abs(row.computed - row.report_value);
+      row.rel_difference =
+          row.report_value != 0.0 ? row.abs_difference / std::abs(row.report_value) : 0.0;
+      row.tolerance_abs = v.tolerance_abs;
+      row.checked = v.checked;
+      row.why = v.why;
+      row.passed = !row.checked || row.abs_difference <= row.tolerance_abs;
+      if (!row.passed) ++report.failures;
+      report.rows.push_back(row);
+    }
+    report.problems.push_back(file);
+    report.outputs.push_back(std::move(out));
+  }
+  return report;
+}
+
+}  // namespace antenna

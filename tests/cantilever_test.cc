@@ -1,0 +1,3 @@
+#include "model/cantilever.h"
+#include <gtest/gtest.h>
+TEST(Cantilever, Placeholder) { SUCCEED(); }
