@@ -1,7 +1,17 @@
 include(GoogleTest)
 add_executable(antenna_tests
+  antenna_model_test.cc
   cantilever_test.cc
+  eigen_analysis_test.cc
+  errata_effects_test.cc
+  linearization_test.cc
+  mast_identification_test.cc
+  problem_test.cc
+  reproduce_test.cc
 )
 target_link_libraries(antenna_tests PRIVATE antenna_io GTest::gtest_main)
-target_compile_definitions(antenna_tests PRIVATE ANTENNA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(antenna_tests PRIVATE
+  ANTENNA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ANTENNA_CLI="$<TARGET_FILE:antenna>")
+add_dependencies(antenna_tests antenna)
 gtest_discover_tests(antenna_tests DISCOVERY_TIMEOUT 60)

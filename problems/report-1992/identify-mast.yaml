@@ -25,7 +25,7 @@ published:
     path: /cantilever/tip_inertia_kgm2
     printed: "2725.777"
     check: false
-    why: "I3 + I4 + m4 (b^2 - a^2) with the report's own data is 2725.957; the printed value is a slip (0.007 %)"
+    why: "I3 + I4 + m4 (b^2 - a^2) with the report's own data is 2725.960; the printed value is a slip (0.007 %)"
   - {quantity: "2.5: tip link L0 [m]", path: /cantilever/tip_offset_m, printed: "3.150"}
   - {quantity: "2.7: m1, mode 1 [kg/m]", path: /cantilever/mass_per_length_mode1_kg_per_m, printed: "17.623"}
   - {quantity: "2.7: m2, mode 2 [kg/m]", path: /cantilever/mass_per_length_mode2_kg_per_m, printed: "14.238"}

@@ -180,7 +180,7 @@ Problem LoadProblem(const std::string& file) {
     top.Fail("name", "expected a relative name such as report-1992/modes-free");
   }
   p.description = top.String("description", "");
-  const std::string kind = top.Choice("kind", {"identify", "modes"}, "");
+  const std::string kind = top.Choice("kind", {"identify", "modes"});
   p.kind = kind == "identify" ? JobKind::kIdentify : JobKind::kModes;
   if (p.kind == JobKind::kModes) {
     const std::string variant =

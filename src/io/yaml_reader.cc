@@ -127,7 +127,12 @@ std::string YamlMap::String(const std::string& key, const std::string& fallback)
 
 std::string YamlMap::Choice(const std::string& key, const std::vector<std::string>& choices,
                             const std::string& fallback) {
-  const std::string v = String(key, fallback);
+  used_.insert(key);
+  return Has(key) ? Choice(key, choices) : fallback;
+}
+
+std::string YamlMap::Choice(const std::string& key, const std::vector<std::string>& choices) {
+  const std::string v = String(key);
   for (const std::string& c : choices)
     if (v == c) return v;
   std::string list;

@@ -47,7 +47,8 @@ class YamlMap {
   bool Boolean(const std::string& key, bool fallback);
   std::string String(const std::string& key);
   std::string String(const std::string& key, const std::string& fallback);
-  /// A string that must be one of `choices`.
+  /// A string that must be one of `choices` (required, or with a fallback).
+  std::string Choice(const std::string& key, const std::vector<std::string>& choices);
   std::string Choice(const std::string& key, const std::vector<std::string>& choices,
                      const std::string& fallback);
   std::vector<double> Numbers(const std::string& key);
