@@ -6,7 +6,14 @@ add_library(antenna_core STATIC
   model/antenna_model.cc
   linear/linearization.cc
   linear/eigen_analysis.cc
+  dynamics/lagrange.cc
+  sim/torque_profile.cc
+  sim/integrator.cc
+  sim/simulation.cc
+  sim/rigid_body_loads.cc
   jobs/modes_job.cc
+  jobs/maneuver_job.cc
+  jobs/response_job.cc
 )
 target_include_directories(antenna_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(antenna_core PUBLIC Eigen3::Eigen Boost::headers)
@@ -27,6 +34,7 @@ add_library(antenna_io STATIC
   io/problem.cc
   io/summary_json.cc
   io/output_files.cc
+  io/plots.cc
   jobs/run_job.cc
   jobs/reproduce.cc
 )
@@ -38,3 +46,5 @@ add_executable(antenna cli/main.cc cli/commands.cc)
 target_link_libraries(antenna PRIVATE antenna_io CLI11::CLI11)
 target_compile_options(antenna PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(antenna PRIVATE ANTENNA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# GCC 12 reports false -Wmaybe-uninitialized inside Boost.Odeint's steppers.
+set_source_files_properties(sim/integrator.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

@@ -8,6 +8,7 @@ add_executable(antenna_tests
   mast_identification_test.cc
   problem_test.cc
   reproduce_test.cc
+  simulation_test.cc
 )
 target_link_libraries(antenna_tests PRIVATE antenna_io GTest::gtest_main)
 target_compile_definitions(antenna_tests PRIVATE

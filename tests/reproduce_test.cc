@@ -38,8 +38,10 @@ TEST(Reproduce, ConsistentProblemsRun) {
   for (const auto& entry : fs::directory_iterator(kConsistentProblems)) {
     if (entry.path().extension() != ".yaml") continue;
     const JobOutput out = RunProblem(LoadProblem(entry.path().string()));
-    EXPECT_TRUE(out.summary.contains("eigenvalues") || out.summary.contains("mast"))
-        << entry.path();
+    ASSERT_TRUE(out.summary.contains("kind")) << entry.path();
+    if (out.summary.contains("termination")) {
+      EXPECT_EQ(out.summary["termination"], "completed") << entry.path();
+    }
   }
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/output_files.h"
+#include "io/plots.h"
 #include "io/problem.h"
 #include "io/yaml_reader.h"
 #include "jobs/reproduce.h"
@@ -26,7 +27,7 @@ std::string Pad(const std::string& s, size_t width) {
 
 }  // namespace
 
-int Run(const std::string& file, const std::string& out_dir) {
+int Run(const std::string& file, const std::string& out_dir, PlotChoice plots) {
   try {
     const Problem problem = LoadProblem(file);
     const JobOutput out = RunProblem(problem);
@@ -36,6 +37,13 @@ int Run(const std::string& file, const std::string& out_dir) {
     std::cout << problem.name << ": " << ToString(problem.kind) << " job done in "
               << Format("%.3g", out.summary.value("wall_time_s", 0.0)) << " s, wrote " << dir
               << "/summary.json\n";
+    const bool want_plots = plots == PlotChoice::kAlways ||
+                            (plots == PlotChoice::kAsProblemSays && problem.plots);
+    if (want_plots && !out.plot_csv.empty()) {
+      const std::vector<PlotSpec> specs = StandardPlots(ToString(problem.kind));
+      RenderPlots(dir, out.plot_csv, problem.name, specs);
+      std::cout << "  plots: " << specs.size() << " diagrams as PNG and SVG in " << dir << "\n";
+    }
     return kExitOk;
   } catch (const ProblemError& e) {
     std::cerr << e.what() << "\n";

@@ -13,9 +13,11 @@ constexpr int kExitOk = 0;
 constexpr int kExitFailed = 1;
 constexpr int kExitBadInput = 2;
 
-/// `antenna run FILE [--out DIR]`: RunProblem, then the files into DIR
-/// (default results/<problem name>).
-int Run(const std::string& file, const std::string& out_dir);
+/// `antenna run FILE [--out DIR] [--plots|--no-plots]`: RunProblem, then the
+/// files into DIR (default results/<problem name>), and the plots if the
+/// problem asks for them (plots: true) or `plots` is forced.
+enum class PlotChoice { kAsProblemSays, kAlways, kNever };
+int Run(const std::string& file, const std::string& out_dir, PlotChoice plots);
 
 /// `antenna reproduce [--problems DIR] [--out DIR]`: Reproduce, then the
 /// table; exit 1 if any checked row is outside its tolerance.

@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "Run the job of one problem file");
   run->add_option("file", file, "Problem file (YAML)")->required();
   run->add_option("--out", out_dir, "Output directory (default results/<problem name>)");
+  bool plots = false, no_plots = false;
+  run->add_flag("--plots", plots, "Draw the plots even if the problem does not ask for them");
+  run->add_flag("--no-plots", no_plots, "Do not draw plots");
 
   std::string problems_dir = "problems/report-1992", reproduce_out;
   CLI::App* reproduce = app.add_subcommand(
@@ -29,7 +32,12 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : antenna::cli::kExitBadInput;
   }
-  if (*run) return antenna::cli::Run(file, out_dir);
+  if (*run) {
+    using antenna::cli::PlotChoice;
+    const PlotChoice choice =
+        no_plots ? PlotChoice::kNever : (plots ? PlotChoice::kAlways : PlotChoice::kAsProblemSays);
+    return antenna::cli::Run(file, out_dir, choice);
+  }
   if (*reproduce) {
     // Run from the build tree too: fall back to the source tree's problems.
     if (!std::filesystem::exists(problems_dir) && !reproduce->count("--problems")) {

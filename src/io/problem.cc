@@ -14,6 +14,8 @@ const char* ToString(JobKind kind) {
   switch (kind) {
     case JobKind::kIdentify: return "identify";
     case JobKind::kModes: return "modes";
+    case JobKind::kManeuver: return "maneuver";
+    case JobKind::kResponse: return "response";
   }
   return "unknown";
 }
@@ -145,6 +147,100 @@ void ReadIdentify(YamlMap& m, IdentifyJobInput* in) {
   m.RejectUnknownKeys();
 }
 
+IntegratorOptions ReadIntegrator(YamlMap& m) {
+  IntegratorOptions o;
+  const std::string method = m.Choice(
+      "method", {"bulirsch_stoer", "dopri5", "fehlberg78"}, "bulirsch_stoer");
+  o.method = method == "dopri5"       ? IntegratorMethod::kDopri5
+             : method == "fehlberg78" ? IntegratorMethod::kFehlberg78
+                                      : IntegratorMethod::kBulirschStoer;
+  o.relative_tolerance = m.Positive("rtol", o.relative_tolerance);
+  if (!(o.relative_tolerance < 1.0)) m.Fail("rtol", "must be below 1");
+  o.absolute_tolerance = m.Positive("atol", o.absolute_tolerance);
+  o.max_steps = m.Integer("max_steps", o.max_steps);
+  if (o.max_steps < 1) m.Fail("max_steps", "must be at least 1");
+  o.initial_step_s = m.Positive("initial_step_s", o.initial_step_s);
+  m.RejectUnknownKeys();
+  return o;
+}
+
+State ReadState(YamlMap& m, const std::string& key) {
+  const std::vector<double> v = m.Numbers(key);
+  if (v.size() != 8) {
+    m.Fail(key, "expected 8 numbers (th1..th4 [rad], th1'..th4' [rad/s]), got " +
+                    std::to_string(v.size()));
+  }
+  State x{};
+  std::copy(v.begin(), v.end(), x.begin());
+  return x;
+}
+
+int ReadOutputPoints(YamlMap& m, int fallback) {
+  const int n = m.Integer("output_points", fallback);
+  if (n < 2) m.Fail("output_points", "must be at least 2");
+  return n;
+}
+
+void ReadManeuver(YamlMap& m, ManeuverJobInput* in) {
+  YamlMap prof = m.Map("profile");
+  ProfileSpec& p = in->profile;
+  const std::string type =
+      prof.Choice("type", {"bang_bang", "bang_coast_bang", "piecewise"});
+  if (type == "bang_bang") {
+    p.type = ProfileSpec::Type::kBangBang;
+    p.torque_Nm = prof.Positive("torque_Nm", p.torque_Nm);
+    p.angle_rad = prof.Positive("angle_deg", 90.0) * std::numbers::pi / 180.0;
+  } else if (type == "bang_coast_bang") {
+    p.type = ProfileSpec::Type::kBangCoastBang;
+    p.torque_Nm = prof.Positive("torque_Nm", p.torque_Nm);
+    p.switch_off_s = prof.Positive("switch_off_s", 0.0);
+    p.switch_on_s = prof.Positive("switch_on_s", 0.0);
+    if (!(p.switch_on_s > p.switch_off_s)) {
+      prof.Fail("switch_on_s", "switch times out of order: switch_on_s must follow switch_off_s");
+    }
+  } else {
+    p.type = ProfileSpec::Type::kPiecewise;
+    p.piecewise.switch_times_s = {0.0};
+    for (YamlMap& seg : prof.MapList("segments")) {
+      const double until = seg.Number("until_s");
+      if (!(until > p.piecewise.switch_times_s.back())) {
+        seg.Fail("until_s", "switch times out of order: each until_s must exceed the previous");
+      }
+      p.piecewise.switch_times_s.push_back(until);
+      p.piecewise.torques_Nm.push_back(seg.Number("torque_Nm"));
+      seg.RejectUnknownKeys();
+    }
+    if (p.piecewise.torques_Nm.empty()) prof.Fail("segments", "needs at least one segment");
+  }
+  prof.RejectUnknownKeys();
+  in->free_time_s = m.NonNegative("free_time_s", in->free_time_s);
+  in->output_points = ReadOutputPoints(m, in->output_points);
+  if (m.Has("initial_state")) in->initial_state = ReadState(m, "initial_state");
+  m.RejectUnknownKeys();
+}
+
+void ReadResponse(YamlMap& m, Problem* p) {
+  ResponseJobInput& in = p->response;
+  const std::string plant = m.Choice("plant", {"linear", "nonlinear"}, "linear");
+  in.plant = plant == "linear" ? ResponseJobInput::Plant::kLinear
+                               : ResponseJobInput::Plant::kNonlinear;
+  in.pitch_angle_rad = m.Number("pitch_angle_deg", 90.0) * std::numbers::pi / 180.0;
+  if (m.Has("initial_state")) in.initial_deviation = ReadState(m, "initial_state");
+  in.horizon_s = m.Positive("horizon_s", in.horizon_s);
+  in.output_points = ReadOutputPoints(m, in.output_points);
+  if (auto g = m.OptionalMap("gains")) {
+    p->gain_units = g->Choice("units", {"report", "si"});
+    const std::vector<double> v = g->Numbers("values");
+    if (v.size() != 8) {
+      g->Fail("values", "expected 8 gains (th1..th4, th1'..th4'), got " + std::to_string(v.size()));
+    }
+    for (int i = 0; i < 8; ++i) p->gains_as_given(i) = v[i];
+    g->RejectUnknownKeys();
+  }
+  if (m.Has("saturation_Nm")) in.saturation_Nm = m.Positive("saturation_Nm", 0.0);
+  m.RejectUnknownKeys();
+}
+
 PublishedValue ReadPublished(YamlMap& m) {
   PublishedValue v;
   v.line = m.line();
@@ -180,9 +276,13 @@ Problem LoadProblem(const std::string& file) {
     top.Fail("name", "expected a relative name such as report-1992/modes-free");
   }
   p.description = top.String("description", "");
-  const std::string kind = top.Choice("kind", {"identify", "modes"});
-  p.kind = kind == "identify" ? JobKind::kIdentify : JobKind::kModes;
-  if (p.kind == JobKind::kModes) {
+  const std::string kind = top.Choice("kind", {"identify", "modes", "maneuver", "response"});
+  p.kind = kind == "identify"   ? JobKind::kIdentify
+           : kind == "modes"    ? JobKind::kModes
+           : kind == "maneuver" ? JobKind::kManeuver
+                                : JobKind::kResponse;
+  p.plots = top.Boolean("plots", false);
+  if (p.kind != JobKind::kIdentify) {
     const std::string variant =
         top.Choice("variant", {"report-1992", "consistent"}, "consistent");
     p.variant = variant == "report-1992" ? ModelVariant::kReport1992 : ModelVariant::kConsistent;
@@ -190,26 +290,39 @@ Problem LoadProblem(const std::string& file) {
     top.Fail("variant", "the identification (section 2) does not depend on the model variant");
   }
 
-  if (p.kind == JobKind::kModes) {
+  if (p.kind != JobKind::kIdentify) {
     if (auto model = top.OptionalMap("model")) {
-    p.model_line = model->line();
-    if (auto m = model->OptionalMap("mast")) ReadMast(*m, &p.system.mast);
-    if (auto a = model->OptionalMap("antenna")) ReadAntenna(*a, &p.system.antenna);
-    if (auto g = model->OptionalMap("gimbal")) ReadGimbal(*g, &p.system.gimbal);
-    model->RejectUnknownKeys();
-    if (p.variant == ModelVariant::kConsistent && p.system.mast.listing_link1_length_m) {
-      ThrowProblemError(file, p.model_line, "model.mast.listing_link_lengths_m",
-                        "belongs to the report-1992 variant; the consistent variant "
-                        "takes L1, L2 from length_ratio");
+      p.model_line = model->line();
+      if (auto m = model->OptionalMap("mast")) ReadMast(*m, &p.system.mast);
+      if (auto a = model->OptionalMap("antenna")) ReadAntenna(*a, &p.system.antenna);
+      if (auto g = model->OptionalMap("gimbal")) ReadGimbal(*g, &p.system.gimbal);
+      model->RejectUnknownKeys();
+      if (p.variant == ModelVariant::kConsistent && p.system.mast.listing_link1_length_m) {
+        ThrowProblemError(file, p.model_line, "model.mast.listing_link_lengths_m",
+                          "belongs to the report-1992 variant; the consistent variant "
+                          "takes L1, L2 from length_ratio");
+      }
     }
-    }
+  }
+  if (p.kind == JobKind::kModes) {
     p.pitch_angle_rad = std::numbers::pi / 2;
     if (auto modes = top.OptionalMap("modes")) {
       p.pitch_angle_rad = modes->Number("pitch_angle_deg", 90.0) * std::numbers::pi / 180.0;
       modes->RejectUnknownKeys();
     }
-  } else {
+  } else if (p.kind == JobKind::kIdentify) {
     if (auto identify = top.OptionalMap("identify")) ReadIdentify(*identify, &p.identify);
+  } else {
+    IntegratorOptions integrator;
+    if (auto i = top.OptionalMap("integrator")) integrator = ReadIntegrator(*i);
+    if (p.kind == JobKind::kManeuver) {
+      p.maneuver.integrator = integrator;
+      YamlMap maneuver = top.Map("maneuver");
+      ReadManeuver(maneuver, &p.maneuver);
+    } else {
+      p.response.integrator = integrator;
+      if (auto r = top.OptionalMap("response")) ReadResponse(*r, &p);
+    }
   }
   if (top.Has("published")) {
     for (YamlMap& row : top.MapList("published")) p.published.push_back(ReadPublished(row));

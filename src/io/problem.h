@@ -7,12 +7,14 @@
 #include <vector>
 
 #include "jobs/identify_job.h"
+#include "jobs/maneuver_job.h"
+#include "jobs/response_job.h"
 #include "linear/eigen_analysis.h"
 #include "model/parameters.h"
 
 namespace antenna {
 
-enum class JobKind { kIdentify, kModes };
+enum class JobKind { kIdentify, kModes, kManeuver, kResponse };
 
 const char* ToString(JobKind kind);
 
@@ -42,6 +44,13 @@ struct Problem {
   double pitch_angle_rad = 0.0;
   EigenAnalysisOptions eigen;
   IdentifyJobInput identify;
+  ManeuverJobInput maneuver;
+  ResponseJobInput response;
+  /// response: the gains as given (units "report" or "si"), for the summary.
+  std::string gain_units;
+  Vector8d gains_as_given = Vector8d::Zero();
+  /// Write PNG/SVG plots next to the tables (needs gnuplot).
+  bool plots = false;
   std::vector<PublishedValue> published;
 };
 

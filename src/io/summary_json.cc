@@ -1,6 +1,8 @@
 #include "io/summary_json.h"
 
 #include <cstdio>
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <sstream>
 
@@ -127,6 +129,128 @@ json ToJson(const ModesJobResult& r) {
   }
   j["modes"] = modes;
   return j;
+}
+
+namespace {
+
+json StateJson(const State& x) { return json(std::vector<double>(x.begin(), x.end())); }
+
+json IntegratorJson(const IntegratorOptions& o, const IntegrationResult& r) {
+  return {{"name", ToString(o.method)},
+          {"rtol", o.relative_tolerance},
+          {"atol", o.absolute_tolerance},
+          {"max_steps", o.max_steps},
+          {"steps", r.stats.steps},
+          {"rhs_evaluations", r.stats.rhs_evaluations},
+          {"termination", ToString(r.termination)},
+          {"message", r.message}};
+}
+
+}  // namespace
+
+json ToJson(const ManeuverJobResult& r, const IntegratorOptions& integrator) {
+  json j;
+  j["kind"] = "maneuver";
+  j["variant"] = ToString(r.variant);
+  j["rigid_inertia_kgm2"] = r.rigid_inertia_kgm2;
+  j["profile"] = {{"switch_times_s", r.profile.switch_times_s}, {"torques_Nm", r.profile.torques_Nm}};
+  j["tau1_s"] = r.tau1_s;
+  j["tau2_s"] = r.tau2_s;
+  j["state_at"]["tau1"] = StateJson(r.at_tau1);
+  j["state_at"]["tau2"] = StateJson(r.at_tau2);
+  const IntegrationResult& traj = r.simulation.integration;
+  j["final"]["t_s"] = traj.t.empty() ? 0.0 : traj.t.back();
+  j["final"]["state"] = traj.x.empty() ? json() : StateJson(traj.x.back());
+  j["energy"]["at_tau2_J"] = r.energy_at_tau2_J;
+  for (size_t i = 0; i < traj.t.size(); ++i) {
+    if (traj.t[i] == r.tau1_s) j["energy"]["vibrational_at_tau1_J"] = r.vibrational_energy_J[i];
+    if (traj.t[i] == r.tau2_s) j["energy"]["vibrational_at_tau2_J"] = r.vibrational_energy_J[i];
+  }
+  j["energy"]["relative_drift_after_maneuver"] = r.relative_energy_drift_after_maneuver;
+  j["energy"]["balance_error"] = r.energy_balance_error;
+  double peak[4] = {0, 0, 0, 0}, peak_te = 0.0;
+  for (size_t i = 0; i < traj.x.size(); ++i) {
+    peak[0] = std::max(peak[0], std::abs(traj.x[i][0]));
+    peak[1] = std::max(peak[1], std::abs(traj.x[i][1]));
+    peak[2] = std::max(peak[2], std::abs(traj.x[i][2] - r.rigid_pitch[i].angle_rad));
+    peak[3] = std::max(peak[3], std::abs(traj.x[i][3]));
+    peak_te = std::max(peak_te, r.vibrational_energy_J[i]);
+  }
+  j["peaks"] = {{"theta1_rad", peak[0]}, {"theta2_rad", peak[1]},
+                {"theta3_minus_alpha_rad", peak[2]}, {"theta4_rad", peak[3]},
+                {"vibrational_energy_J", peak_te}};
+  double peak_m1 = 0.0, th4_static = 0.0;
+  for (const GimbalLoads& g : r.loads) {
+    peak_m1 = std::max(peak_m1, std::abs(g.base_moment_Nm));
+    th4_static = std::max(th4_static, std::abs(g.theta4_static_rad));
+  }
+  j["static"] = {{"peak_base_moment_Nm", peak_m1}, {"theta4_static_rad", th4_static}};
+  j["integrator"] = IntegratorJson(integrator, traj);
+  j["termination"] = ToString(traj.termination);
+  j["job_wall_time_s"] = r.wall_time_s;
+  return j;
+}
+
+json ToJson(const ResponseJobResult& r, const IntegratorOptions& integrator) {
+  json j;
+  j["kind"] = "response";
+  j["variant"] = ToString(r.variant);
+  j["plant"] = r.plant == ResponseJobInput::Plant::kLinear ? "linear" : "nonlinear";
+  j["pitch_angle_rad"] = r.pitch_angle_rad;
+  j["peak_torque_Nm"] = r.peak_torque_Nm;
+  j["peak_dish_angle_rad"] = r.peak_dish_angle_rad;
+  if (r.settling_time_s >= 0.0) {
+    j["settling_time_s"] = r.settling_time_s;
+    j["settled"] = true;
+  } else {
+    j["settling_time_s"] = nullptr;
+    j["settled"] = false;
+    j["settling_note"] = "the dish angle does not stay below 1 % of its peak within the horizon";
+  }
+  j["final_energy_J"] = r.final_energy_J;
+  j["initial_energy_J"] = r.simulation.energy_J.empty() ? 0.0 : r.simulation.energy_J.front();
+  j["saturated"] = r.saturated;
+  const IntegrationResult& traj = r.simulation.integration;
+  j["final"]["state"] = traj.x.empty() ? json() : StateJson(traj.x.back());
+  j["integrator"] = IntegratorJson(integrator, traj);
+  j["termination"] = ToString(traj.termination);
+  j["job_wall_time_s"] = r.wall_time_s;
+  return j;
+}
+
+std::string ManeuverCsv(const ManeuverJobResult& r) {
+  std::ostringstream os;
+  os << "t_s,th1_rad,th2_rad,th3_rad,th4_rad,th1d_rad_s,th2d_rad_s,th3d_rad_s,th4d_rad_s,"
+        "torque_Nm,alpha_rad,alphad_rad_s,energy_J,vibrational_energy_J,"
+        "fx_N,fy_N,gimbal_moment_Nm,base_moment_Nm,joint_moment_Nm,"
+        "th1_static_rad,th2_static_rad,th4_static_rad\n";
+  const IntegrationResult& traj = r.simulation.integration;
+  for (size_t i = 0; i < traj.t.size(); ++i) {
+    os << Num(traj.t[i]);
+    for (double v : traj.x[i]) os << "," << Num(v);
+    const GimbalLoads& g = r.loads[i];
+    os << "," << Num(r.simulation.torque_Nm[i]) << "," << Num(r.rigid_pitch[i].angle_rad) << ","
+       << Num(r.rigid_pitch[i].rate_rad_s) << "," << Num(r.simulation.energy_J[i]) << ","
+       << Num(r.vibrational_energy_J[i]) << "," << Num(g.fx_N) << "," << Num(g.fy_N) << ","
+       << Num(g.moment_Nm) << "," << Num(g.base_moment_Nm) << "," << Num(g.joint_moment_Nm)
+       << "," << Num(g.theta1_static_rad) << "," << Num(g.theta2_static_rad) << ","
+       << Num(g.theta4_static_rad) << "\n";
+  }
+  return os.str();
+}
+
+std::string ResponseCsv(const ResponseJobResult& r) {
+  std::ostringstream os;
+  os << "t_s,th1_rad,th2_rad,th3_dev_rad,th4_rad,th1d_rad_s,th2d_rad_s,th3d_rad_s,th4d_rad_s,"
+        "torque_Nm,energy_J,dish_angle_rad\n";
+  const IntegrationResult& traj = r.simulation.integration;
+  for (size_t i = 0; i < traj.t.size(); ++i) {
+    os << Num(traj.t[i]);
+    for (double v : traj.x[i]) os << "," << Num(v);
+    os << "," << Num(r.simulation.torque_Nm[i]) << "," << Num(r.simulation.energy_J[i]) << ","
+       << Num(r.dish_angle_rad[i]) << "\n";
+  }
+  return os.str();
 }
 
 std::string EigenvaluesCsv(const ModesJobResult& r) {

@@ -8,12 +8,22 @@
 #include <nlohmann/json.hpp>
 
 #include "jobs/identify_job.h"
+#include "jobs/maneuver_job.h"
 #include "jobs/modes_job.h"
+#include "jobs/response_job.h"
 
 namespace antenna {
 
 nlohmann::json ToJson(const IdentifyJobResult& result);
 nlohmann::json ToJson(const ModesJobResult& result);
+
+nlohmann::json ToJson(const ManeuverJobResult& result, const IntegratorOptions& integrator);
+nlohmann::json ToJson(const ResponseJobResult& result, const IntegratorOptions& integrator);
+
+/// Time histories: t, states, torque, energies, rigid pitch, G_FORCES loads.
+std::string ManeuverCsv(const ManeuverJobResult& result);
+/// Time histories: t, state deviations, torque, energy, dish angle.
+std::string ResponseCsv(const ResponseJobResult& result);
 
 /// One row per eigenvalue: index, re, im, mode, omega, damping ratio.
 std::string EigenvaluesCsv(const ModesJobResult& result);

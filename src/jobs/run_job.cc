@@ -19,11 +19,35 @@ JobOutput RunProblem(const Problem& problem) {
       out.summary = ToJson(r);
       out.files.emplace_back("roots.csv", RootsCsv(r));
       out.files.emplace_back("cantilever.csv", TipCasesCsv(r));
-    } else {
+    } else if (problem.kind == JobKind::kModes) {
       const AntennaModel model(problem.system, problem.variant);
       const ModesJobResult r = RunModesJob(model, problem.pitch_angle_rad, problem.eigen);
       out.summary = ToJson(r);
       out.files.emplace_back("eigenvalues.csv", EigenvaluesCsv(r));
+    } else if (problem.kind == JobKind::kManeuver) {
+      const AntennaModel model(problem.system, problem.variant);
+      const ManeuverJobResult r = RunManeuverJob(model, problem.maneuver);
+      out.summary = ToJson(r, problem.maneuver.integrator);
+      out.files.emplace_back("maneuver.csv", ManeuverCsv(r));
+      out.plot_csv = "maneuver.csv";
+    } else {
+      const AntennaModel model(problem.system, problem.variant);
+      ResponseJobInput input = problem.response;
+      if (!problem.gain_units.empty()) {
+        input.gains_si = problem.gain_units == "report"
+                             ? GainsToSi(problem.gains_as_given, model.normalization_kgm2())
+                             : problem.gains_as_given;
+        const Vector8d report = *input.gains_si / model.normalization_kgm2();
+        out.summary["gains"]["report_units"] = std::vector<double>(report.data(), report.data() + 8);
+        out.summary["gains"]["si"] =
+            std::vector<double>(input.gains_si->data(), input.gains_si->data() + 8);
+      }
+      const ResponseJobResult r = RunResponseJob(model, input);
+      const nlohmann::json gains = out.summary["gains"];
+      out.summary = ToJson(r, input.integrator);
+      if (!gains.is_null()) out.summary["gains"] = gains;
+      out.files.emplace_back("response.csv", ResponseCsv(r));
+      out.plot_csv = "response.csv";
     }
   } catch (const std::invalid_argument& e) {
     ThrowProblemError(problem.file, problem.model_line,

@@ -13,6 +13,8 @@ namespace antenna {
 struct JobOutput {
   nlohmann::json summary;  ///< what summary.json holds
   OutputFiles files;       ///< summary.json and the CSV tables
+  /// Time-history CSV the standard plots are drawn from ("" if none).
+  std::string plot_csv;
 };
 
 /// Runs `problem`'s job. A model that the job cannot use (for example a mass

@@ -44,6 +44,17 @@ double AntennaModel::PotentialEnergy(const Eigen::Vector4d& q,
   return 0.5 * dq.dot(StiffnessMatrix() * dq);
 }
 
+Eigen::Vector4d AntennaModel::PotentialGradient(const Eigen::Vector4d& q,
+                                                double gimbal_rest_rad) const {
+  return StiffnessMatrix() * (q - Eigen::Vector4d(0.0, 0.0, gimbal_rest_rad, 0.0));
+}
+
+double AntennaModel::RigidAntennaInertia() const {
+  const AntennaParameters& a = parameters_.antenna;
+  const double arm = a.boom_length_m + a.dish_arm_length_m;
+  return a.boom_length_m * a.boom_length_m * a.boom_mass_kg + arm * arm * a.dish_mass_kg;
+}
+
 Eigen::Matrix4d AntennaModel::StiffnessMatrix() const {
   const SystemParameters& p = parameters_;
   return SpringStiffness(p.mast.base_stiffness_Nm_per_rad,

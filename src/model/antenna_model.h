@@ -120,6 +120,13 @@ class AntennaModel {
   /// V(q) [J]; the gimbal spring lambda3 acts on th3 - gimbal_rest_rad.
   double PotentialEnergy(const Eigen::Vector4d& q, double gimbal_rest_rad) const;
 
+  /// dV/dq [Nm] = K (q - q_rest), q_rest = (0, 0, gimbal_rest_rad, 0) (3.29).
+  Eigen::Vector4d PotentialGradient(const Eigen::Vector4d& q, double gimbal_rest_rad) const;
+
+  /// Inertia of the rigid antenna about the gimbal [kg m^2]:
+  /// I_A = L23^2 M3 + (L23 + Ls1)^2 M4 (section 3.5).
+  double RigidAntennaInertia() const;
+
   /// K = d^2 V / dq^2 [Nm/rad] (4.16) = sum_s lambda_s d_s d_s^T.
   Eigen::Matrix4d StiffnessMatrix() const;
 

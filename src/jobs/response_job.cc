@@ -1,0 +1,62 @@
+#include "jobs/response_job.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "linear/linearization.h"
+
+namespace antenna {
+
+double SettlingTime(const std::vector<double>& t, const std::vector<double>& y, double fraction) {
+  double peak = 0.0;
+  for (double v : y) peak = std::max(peak, std::abs(v));
+  if (peak == 0.0) return t.empty() ? -1.0 : t.front();
+  const double band = fraction * peak;
+  if (std::abs(y.back()) >= band) return -1.0;
+  for (size_t i = y.size(); i-- > 0;) {
+    if (std::abs(y[i]) >= band) return t[i + 1];
+  }
+  return t.front();
+}
+
+ResponseJobResult RunResponseJob(const AntennaModel& model, const ResponseJobInput& in) {
+  const auto start = std::chrono::steady_clock::now();
+  ResponseJobResult r;
+  r.variant = model.variant();
+  r.plant = in.plant;
+  r.pitch_angle_rad = in.pitch_angle_rad;
+  MotorLaw motor;
+  motor.saturation_Nm = in.saturation_Nm;
+  if (in.gains_si) {
+    motor.feedback = true;
+    motor.gain_si = *in.gains_si;
+  }
+  SimulationSetup setup;
+  setup.t_end_s = in.horizon_s;
+  setup.output_points = in.output_points;
+  setup.integrator = in.integrator;
+  setup.gimbal_rest_rad = in.pitch_angle_rad;
+  if (in.plant == ResponseJobInput::Plant::kLinear) {
+    setup.x0 = in.initial_deviation;
+    r.simulation = SimulateLinear(Linearize(model, in.pitch_angle_rad), motor, setup);
+  } else {
+    motor.reference_pitch_rad = in.pitch_angle_rad;
+    setup.x0 = in.initial_deviation;
+    setup.x0[2] += in.pitch_angle_rad;
+    r.simulation = SimulateNonlinear(model, motor, setup);
+    for (State& x : r.simulation.integration.x) x[2] -= in.pitch_angle_rad;  // deviations
+  }
+  const IntegrationResult& traj = r.simulation.integration;
+  for (size_t i = 0; i < traj.t.size(); ++i) {
+    r.dish_angle_rad.push_back(traj.x[i][1] + traj.x[i][2] + traj.x[i][3]);
+    r.peak_torque_Nm = std::max(r.peak_torque_Nm, std::abs(r.simulation.torque_Nm[i]));
+    r.peak_dish_angle_rad = std::max(r.peak_dish_angle_rad, std::abs(r.dish_angle_rad.back()));
+  }
+  r.settling_time_s = SettlingTime(traj.t, r.dish_angle_rad, 0.01);
+  r.final_energy_J = r.simulation.energy_J.empty() ? 0.0 : r.simulation.energy_J.back();
+  r.saturated = r.simulation.saturated;
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace antenna

@@ -1,0 +1,51 @@
+#ifndef ANTENNA_JOBS_RESPONSE_JOB_H_
+#define ANTENNA_JOBS_RESPONSE_JOB_H_
+
+// Job "response": time response at a constant pitch angle (program IVPC,
+// sections 4.4.1 and 5.5), open or closed loop, on the linearized or the
+// nonlinear plant, with optional motor saturation.
+
+#include <optional>
+#include <vector>
+
+#include "model/antenna_model.h"
+#include "sim/simulation.h"
+
+namespace antenna {
+
+struct ResponseJobInput {
+  enum class Plant { kLinear, kNonlinear } plant = Plant::kLinear;
+  double pitch_angle_rad = 1.5707963267948966;
+  State initial_deviation{};       ///< (th1, th2, th3 - alpha, th4, rates)
+  double horizon_s = 120.0;
+  int output_points = 1201;
+  std::optional<Vector8d> gains_si;  ///< u = -k . z; unset: open loop
+  double saturation_Nm = std::numeric_limits<double>::infinity();
+  IntegratorOptions integrator;
+};
+
+struct ResponseJobResult {
+  ModelVariant variant = ModelVariant::kConsistent;
+  ResponseJobInput::Plant plant = ResponseJobInput::Plant::kLinear;
+  double pitch_angle_rad = 0.0;
+  SimulationResult simulation;     ///< states as deviations from (0, 0, alpha, 0)
+  std::vector<double> dish_angle_rad;  ///< th2 + (th3 - alpha) + th4 (section 3.7)
+  double peak_torque_Nm = 0.0;
+  double peak_dish_angle_rad = 0.0;
+  /// Time after which |dish angle| stays below 1 % of its peak; negative if
+  /// it never settles within the horizon.
+  double settling_time_s = -1.0;
+  double final_energy_J = 0.0;
+  bool saturated = false;
+  double wall_time_s = 0.0;
+};
+
+ResponseJobResult RunResponseJob(const AntennaModel& model, const ResponseJobInput& input);
+
+/// The 1 % settling time of a signal: the first output time after which
+/// |y| < fraction * max|y| for good; -1 if the last sample is not below it.
+double SettlingTime(const std::vector<double>& t, const std::vector<double>& y, double fraction);
+
+}  // namespace antenna
+
+#endif  // ANTENNA_JOBS_RESPONSE_JOB_H_

@@ -1,0 +1,149 @@
+#include "sim/integrator.h"
+
+#include <algorithm>
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+
+namespace antenna {
+
+namespace odeint = boost::numeric::odeint;
+
+const char* ToString(IntegratorMethod method) {
+  switch (method) {
+    case IntegratorMethod::kDopri5: return "runge_kutta_dopri5";
+    case IntegratorMethod::kFehlberg78: return "runge_kutta_fehlberg78";
+    case IntegratorMethod::kBulirschStoer: return "bulirsch_stoer_dense_out";
+  }
+  return "unknown";
+}
+
+const char* ToString(IntegrationTermination t) {
+  switch (t) {
+    case IntegrationTermination::kCompleted: return "completed";
+    case IntegrationTermination::kMaxSteps: return "max_steps";
+    case IntegrationTermination::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
+bool IntegratorOptions::IsValid(std::string* error) const {
+  auto fail = [error](const char* what) {
+    if (error) *error = what;
+    return false;
+  };
+  if (!(relative_tolerance > 0.0 && relative_tolerance < 1.0)) return fail("rtol must be in (0, 1)");
+  if (!(absolute_tolerance > 0.0)) return fail("atol must be positive");
+  if (max_steps < 1) return fail("max_steps must be at least 1");
+  if (!(initial_step_s > 0.0)) return fail("initial_step_s must be positive");
+  return true;
+}
+
+std::vector<double> OutputTimes(double t0, double t_end, int points,
+                                const std::vector<double>& breakpoints) {
+  std::vector<double> t;
+  const int n = std::max(points, 2);
+  for (int i = 0; i < n; ++i) t.push_back(t0 + (t_end - t0) * i / (n - 1));
+  t.back() = t_end;
+  for (double b : breakpoints)
+    if (b > t0 && b < t_end) t.push_back(b);
+  std::sort(t.begin(), t.end());
+  // Merge times closer than rounding; keep breakpoints exact.
+  std::vector<double> out;
+  for (double x : t) {
+    if (!out.empty() && std::abs(x - out.back()) <= 1e-12 * std::max(1.0, std::abs(x))) {
+      if (std::find(breakpoints.begin(), breakpoints.end(), x) != breakpoints.end()) out.back() = x;
+      continue;
+    }
+    out.push_back(x);
+  }
+  return out;
+}
+
+namespace {
+
+template <class Stepper>
+size_t IntegrateSegment(Stepper stepper, const OdeSystem& counted, State& x,
+                        std::vector<double>::const_iterator begin,
+                        std::vector<double>::const_iterator end, double dt, int max_steps,
+                        IntegrationResult* out, bool skip_first) {
+  bool first = true;
+  auto observer = [&](const State& state, double t) {
+    if (first && skip_first) {
+      first = false;
+      return;
+    }
+    first = false;
+    out->t.push_back(t);
+    out->x.push_back(state);
+  };
+  return odeint::integrate_times(stepper, counted, x, begin, end, dt, observer,
+                                 odeint::max_step_checker(max_steps));
+}
+
+}  // namespace
+
+IntegrationResult Integrate(const OdeSystem& system, const State& x0,
+                            const std::vector<double>& times,
+                            const std::vector<double>& breakpoints,
+                            const IntegratorOptions& options) {
+  IntegrationResult out;
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  if (times.size() < 2) throw std::invalid_argument("Integrate: need at least two output times");
+  long rhs = 0;
+  const OdeSystem counted = [&](const State& x, State& dxdt, double t) {
+    ++rhs;
+    system(x, dxdt, t);
+  };
+  // Segment ends: the breakpoints strictly inside, and the last time.
+  std::vector<double> ends;
+  for (double b : breakpoints)
+    if (b > times.front() && b < times.back()) ends.push_back(b);
+  std::sort(ends.begin(), ends.end());
+  ends.push_back(times.back());
+
+  State x = x0;
+  auto seg_begin = times.begin();
+  const double atol = options.absolute_tolerance, rtol = options.relative_tolerance;
+  try {
+    for (size_t s = 0; s < ends.size(); ++s) {
+      auto seg_end = std::find(seg_begin, times.end(), ends[s]);
+      if (seg_end == times.end()) throw std::invalid_argument("Integrate: a breakpoint is not an output time");
+      ++seg_end;  // inclusive
+      const double span = *(seg_end - 1) - *seg_begin;
+      const double dt = std::min(options.initial_step_s, span > 0 ? span : options.initial_step_s);
+      const bool skip_first = s > 0;
+      size_t steps = 0;
+      switch (options.method) {
+        case IntegratorMethod::kDopri5:
+          steps = IntegrateSegment(
+              odeint::make_dense_output(atol, rtol, odeint::runge_kutta_dopri5<State>()), counted,
+              x, seg_begin, seg_end, dt, options.max_steps, &out, skip_first);
+          break;
+        case IntegratorMethod::kFehlberg78:
+          steps = IntegrateSegment(
+              odeint::make_controlled(atol, rtol, odeint::runge_kutta_fehlberg78<State>()),
+              counted, x, seg_begin, seg_end, dt, options.max_steps, &out, skip_first);
+          break;
+        case IntegratorMethod::kBulirschStoer:
+          steps = IntegrateSegment(odeint::bulirsch_stoer_dense_out<State>(atol, rtol), counted, x,
+                                   seg_begin, seg_end, dt, options.max_steps, &out, skip_first);
+          break;
+      }
+      out.stats.steps += static_cast<long>(steps);
+      // Restart the next segment from the breakpoint's state exactly.
+      x = out.x.back();
+      seg_begin = seg_end - 1;
+    }
+  } catch (const odeint::no_progress_error& e) {
+    out.termination = IntegrationTermination::kMaxSteps;
+    out.message = std::string("more than max_steps steps between two output times: ") + e.what();
+  } catch (const std::runtime_error& e) {
+    out.termination = IntegrationTermination::kFailed;
+    out.message = e.what();
+  }
+  out.stats.rhs_evaluations = rhs;
+  return out;
+}
+
+}  // namespace antenna

@@ -1,0 +1,75 @@
+#ifndef ANTENNA_SIM_INTEGRATOR_H_
+#define ANTENNA_SIM_INTEGRATOR_H_
+
+// Integration of x' = f(x, t) with Boost.Odeint, restarting at every
+// breakpoint so that no step crosses a discontinuity of f.
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace antenna {
+
+/// The state (th1..th4, th1'..th4') [rad, rad/s].
+using State = std::array<double, 8>;
+
+enum class IntegratorMethod {
+  kDopri5,          ///< runge_kutta_dopri5 with dense output (order 5(4))
+  kFehlberg78,      ///< runge_kutta_fehlberg78, controlled (order 7(8))
+  kBulirschStoer,   ///< bulirsch_stoer_dense_out (extrapolation)
+};
+
+const char* ToString(IntegratorMethod method);
+
+/// Defaults: Bulirsch-Stoer at rtol 1e-11, atol 1e-13 keeps the energy of the
+/// free system constant to about 1e-9 over 70 s (design/simulator.md).
+/// fehlberg78 is offered, but odeint's error estimate for it does not
+/// control the error on this problem (design/simulator.md).
+struct IntegratorOptions {
+  IntegratorMethod method = IntegratorMethod::kBulirschStoer;
+  /// Odeint's error control: |err_i| <= atol + rtol (|x_i| + dt |x'_i|).
+  double relative_tolerance = 1e-11;
+  double absolute_tolerance = 1e-13;
+  /// Steps allowed between two consecutive output times (odeint's
+  /// max_step_checker); more is reported as kMaxSteps, not as success.
+  int max_steps = 100000;
+  double initial_step_s = 1e-3;
+
+  bool IsValid(std::string* error) const;
+};
+
+struct IntegrationStats {
+  long steps = 0;
+  long rhs_evaluations = 0;
+};
+
+enum class IntegrationTermination { kCompleted, kMaxSteps, kFailed };
+const char* ToString(IntegrationTermination termination);
+
+struct IntegrationResult {
+  std::vector<double> t;
+  std::vector<State> x;
+  IntegrationStats stats;
+  IntegrationTermination termination = IntegrationTermination::kCompleted;
+  std::string message;  ///< why it stopped, if not completed
+};
+
+using OdeSystem = std::function<void(const State& x, State& dxdt, double t)>;
+
+/// The output grid: `points` uniform times on [t0, t_end] plus every
+/// breakpoint inside, sorted and without duplicates.
+std::vector<double> OutputTimes(double t0, double t_end, int points,
+                                const std::vector<double>& breakpoints);
+
+/// Integrates from output_times.front() to output_times.back(), restarting
+/// the stepper at each breakpoint; output_times must contain every
+/// breakpoint that lies inside (OutputTimes does that).
+IntegrationResult Integrate(const OdeSystem& system, const State& x0,
+                            const std::vector<double>& output_times,
+                            const std::vector<double>& breakpoints,
+                            const IntegratorOptions& options);
+
+}  // namespace antenna
+
+#endif  // ANTENNA_SIM_INTEGRATOR_H_

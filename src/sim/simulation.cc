@@ -1,0 +1,116 @@
+#include "sim/simulation.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+
+#include "dynamics/lagrange.h"
+
+namespace antenna {
+namespace {
+
+Eigen::Vector4d Q(const State& x) { return {x[0], x[1], x[2], x[3]}; }
+Eigen::Vector4d Qd(const State& x) { return {x[4], x[5], x[6], x[7]}; }
+
+void Finish(SimulationResult* r, const MotorLaw& motor,
+            const std::function<double(const State&)>& energy) {
+  for (size_t i = 0; i < r->integration.t.size(); ++i) {
+    bool clipped = false;
+    r->torque_Nm.push_back(motor.Torque(r->integration.t[i], r->integration.x[i], &clipped));
+    r->saturated = r->saturated || clipped;
+    r->energy_J.push_back(energy(r->integration.x[i]));
+  }
+}
+
+std::vector<double> Breakpoints(const MotorLaw& motor) { return motor.profile.switch_times_s; }
+
+}  // namespace
+
+double MotorLaw::Torque(double t, const State& x, bool* clipped) const {
+  double u = profile.TorqueAt(t);
+  if (feedback) {
+    Vector8d dz;
+    for (int i = 0; i < 8; ++i) dz(i) = x[i];
+    dz(2) -= reference_pitch_rad;
+    u -= gain_si.dot(dz);
+  }
+  const double limited = std::clamp(u, -saturation_Nm, saturation_Nm);
+  if (clipped) *clipped = limited != u;
+  return limited;
+}
+
+Vector8d GainsToSi(const Vector8d& report_units, double normalization_kgm2) {
+  return normalization_kgm2 * report_units;
+}
+
+bool SimulationSetup::IsValid(std::string* error) const {
+  if (!(t_end_s > t0_s)) {
+    if (error) *error = "the horizon must be positive (t_end > t0)";
+    return false;
+  }
+  if (output_points < 2) {
+    if (error) *error = "output_points must be at least 2";
+    return false;
+  }
+  for (double v : x0) {
+    if (!std::isfinite(v)) {
+      if (error) *error = "the initial state must be finite";
+      return false;
+    }
+  }
+  return integrator.IsValid(error);
+}
+
+SimulationResult SimulateNonlinear(const AntennaModel& model, const MotorLaw& motor,
+                                   const SimulationSetup& setup) {
+  std::string error;
+  if (!setup.IsValid(&error)) throw std::invalid_argument(error);
+  if (!motor.profile.IsValid(&error)) throw std::invalid_argument(error);
+  const OdeSystem system = [&](const State& x, State& dxdt, double t) {
+    const Eigen::Vector4d qdd =
+        Accelerations(model, Q(x), Qd(x), motor.Torque(t, x), setup.gimbal_rest_rad);
+    for (int i = 0; i < 4; ++i) {
+      dxdt[i] = x[4 + i];
+      dxdt[4 + i] = qdd(i);
+    }
+  };
+  const std::vector<double> breaks = Breakpoints(motor);
+  SimulationResult r;
+  r.integration = Integrate(system, setup.x0,
+                            OutputTimes(setup.t0_s, setup.t_end_s, setup.output_points, breaks),
+                            breaks, setup.integrator);
+  Finish(&r, motor, [&](const State& x) {
+    return MechanicalEnergy(model, Q(x), Qd(x), setup.gimbal_rest_rad);
+  });
+  return r;
+}
+
+SimulationResult SimulateLinear(const LinearizedSystem& sys, const MotorLaw& motor_in,
+                                const SimulationSetup& setup) {
+  std::string error;
+  if (!setup.IsValid(&error)) throw std::invalid_argument(error);
+  MotorLaw motor = motor_in;
+  motor.reference_pitch_rad = 0.0;  // states are deviations already
+  const Eigen::LLT<Eigen::Matrix4d> llt(sys.mass);
+  const Eigen::Matrix4d minv_k = llt.solve(sys.stiffness), minv_c = llt.solve(sys.damping);
+  const Eigen::Vector4d minv_b = llt.solve(sys.input);
+  const OdeSystem system = [&](const State& x, State& dxdt, double t) {
+    const Eigen::Vector4d qdd =
+        -minv_k * Q(x) - minv_c * Qd(x) + minv_b * motor.Torque(t, x);
+    for (int i = 0; i < 4; ++i) {
+      dxdt[i] = x[4 + i];
+      dxdt[4 + i] = qdd(i);
+    }
+  };
+  const std::vector<double> breaks = Breakpoints(motor);
+  SimulationResult r;
+  r.integration = Integrate(system, setup.x0,
+                            OutputTimes(setup.t0_s, setup.t_end_s, setup.output_points, breaks),
+                            breaks, setup.integrator);
+  Finish(&r, motor, [&](const State& x) {
+    return 0.5 * Qd(x).dot(sys.mass * Qd(x)) + 0.5 * Q(x).dot(sys.stiffness * Q(x));
+  });
+  return r;
+}
+
+}  // namespace antenna

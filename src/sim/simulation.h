@@ -1,0 +1,72 @@
+#ifndef ANTENNA_SIM_SIMULATION_H_
+#define ANTENNA_SIM_SIMULATION_H_
+
+// Time responses of the model: the nonlinear equations of motion (IVP, and
+// IVPC's closed loop on the nonlinear plant) and the linearized system at a
+// constant pitch angle (IVPC).
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "linear/linearization.h"
+#include "model/antenna_model.h"
+#include "sim/integrator.h"
+#include "sim/torque_profile.h"
+
+namespace antenna {
+
+using Vector8d = Eigen::Matrix<double, 8, 1>;
+
+/// The gimbal motor: an open-loop profile, plus optionally full-state
+/// feedback u = -k . (x - x_ref) with x_ref = (0, 0, reference_pitch, 0, 0...)
+/// (5.30), clipped to |u| <= saturation_Nm.
+struct MotorLaw {
+  TorqueProfile profile;
+  bool feedback = false;
+  Vector8d gain_si = Vector8d::Zero();  ///< k [Nm/rad, Nm s/rad]
+  double reference_pitch_rad = 0.0;
+  double saturation_Nm = std::numeric_limits<double>::infinity();
+
+  /// The torque at time t for the state x (absolute coordinates);
+  /// `*clipped` is set if the saturation limited it.
+  double Torque(double t, const State& x, bool* clipped = nullptr) const;
+};
+
+/// The report's normalised gains (5.37) to SI: k = m L^3 g, so that
+/// u = -m L^3 g . z (errata note "Gains").
+Vector8d GainsToSi(const Vector8d& report_units, double normalization_kgm2);
+
+struct SimulationSetup {
+  double t0_s = 0.0;
+  double t_end_s = 0.0;
+  int output_points = 301;
+  State x0{};                    ///< initial state
+  double gimbal_rest_rad = 0.0;  ///< rest angle of the gimbal spring lambda3
+  IntegratorOptions integrator;
+
+  bool IsValid(std::string* error) const;
+};
+
+struct SimulationResult {
+  IntegrationResult integration;
+  std::vector<double> torque_Nm;  ///< motor torque at each output time
+  std::vector<double> energy_J;   ///< T + V at each output time
+  bool saturated = false;         ///< the clipping was active at an output time
+};
+
+/// Integrates the nonlinear equations of motion (dynamics/lagrange.h).
+SimulationResult SimulateNonlinear(const AntennaModel& model, const MotorLaw& motor,
+                                   const SimulationSetup& setup);
+
+/// Integrates the linearized system M dq'' + C dq' + K dq = b u about the
+/// pitch `system.pitch_angle_rad`; states are deviations (th3 - alpha).
+/// The motor's reference pitch is ignored: the reference is dq = 0.
+SimulationResult SimulateLinear(const LinearizedSystem& system, const MotorLaw& motor,
+                                const SimulationSetup& setup);
+
+}  // namespace antenna
+
+#endif  // ANTENNA_SIM_SIMULATION_H_
