@@ -130,6 +130,46 @@ TEST_F(ProblemFileTest, IdentificationTargetsAreChecked) {
       << e;
 }
 
+TEST_F(ProblemFileTest, NegativeTolerance) {
+  const std::string e = ErrorOf(
+      "kind: maneuver\nmaneuver:\n  profile: {type: bang_bang}\nintegrator:\n  rtol: -1e-9\n");
+  EXPECT_NE(e.find(":5: integrator.rtol: must be positive, got -1e-09"), std::string::npos) << e;
+}
+
+TEST_F(ProblemFileTest, SwitchTimesOutOfOrder) {
+  const std::string e = ErrorOf(
+      "kind: maneuver\nmaneuver:\n  profile:\n    type: bang_coast_bang\n    switch_off_s: 50\n"
+      "    switch_on_s: 20\n");
+  EXPECT_NE(e.find("maneuver.profile.switch_on_s: switch times out of order"), std::string::npos) << e;
+  const std::string e2 = ErrorOf(
+      "kind: maneuver\nmaneuver:\n  profile:\n    type: piecewise\n    segments:\n"
+      "      - {until_s: 10, torque_Nm: 30}\n      - {until_s: 5, torque_Nm: -30}\n");
+  EXPECT_NE(e2.find("maneuver.profile.segments[1].until_s: switch times out of order"),
+            std::string::npos) << e2;
+}
+
+TEST_F(ProblemFileTest, GainVectorOfTheWrongLength) {
+  const std::string e = ErrorOf(
+      "kind: response\nresponse:\n  gains:\n    units: report\n    values: [1, 2, 3]\n");
+  EXPECT_NE(e.find(":5: response.gains.values: expected 8 gains"), std::string::npos) << e;
+}
+
+TEST_F(ProblemFileTest, NonPositiveHorizon) {
+  const std::string e = ErrorOf("kind: response\nresponse:\n  horizon_s: 0\n");
+  EXPECT_NE(e.find(":3: response.horizon_s: must be positive, got 0"), std::string::npos) << e;
+}
+
+TEST_F(ProblemFileTest, InitialStateOfTheWrongLength) {
+  const std::string e = ErrorOf("kind: response\nresponse:\n  initial_state: [0, 0]\n");
+  EXPECT_NE(e.find("response.initial_state: expected 8 numbers"), std::string::npos) << e;
+}
+
+TEST_F(ProblemFileTest, UnknownIntegrator) {
+  const std::string e = ErrorOf(
+      "kind: maneuver\nmaneuver:\n  profile: {type: bang_bang}\nintegrator: {method: euler}\n");
+  EXPECT_NE(e.find("integrator.method: 'euler' is not one of"), std::string::npos) << e;
+}
+
 TEST_F(ProblemFileTest, DefaultsAreTheReportsSystem) {
   const Problem p = LoadProblem(Write("kind: modes\n"));
   EXPECT_EQ(p.variant, ModelVariant::kConsistent);
