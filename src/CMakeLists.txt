@@ -11,9 +11,12 @@ add_library(antenna_core STATIC
   sim/integrator.cc
   sim/simulation.cc
   sim/rigid_body_loads.cc
+  design/closed_loop.cc
+  design/eigop.cc
   jobs/modes_job.cc
   jobs/maneuver_job.cc
   jobs/response_job.cc
+  jobs/design_job.cc
 )
 target_include_directories(antenna_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(antenna_core PUBLIC Eigen3::Eigen Boost::headers)

@@ -2,6 +2,7 @@ include(GoogleTest)
 add_executable(antenna_tests
   antenna_model_test.cc
   cantilever_test.cc
+  design_test.cc
   eigen_analysis_test.cc
   errata_effects_test.cc
   linearization_test.cc

@@ -39,7 +39,9 @@ TEST(Reproduce, ConsistentProblemsRun) {
     if (entry.path().extension() != ".yaml") continue;
     const JobOutput out = RunProblem(LoadProblem(entry.path().string()));
     ASSERT_TRUE(out.summary.contains("kind")) << entry.path();
-    if (out.summary.contains("termination")) {
+    if (out.summary.contains("success")) {
+      EXPECT_TRUE(out.summary["success"].get<bool>()) << entry.path();
+    } else if (out.summary.contains("termination")) {
       EXPECT_EQ(out.summary["termination"], "completed") << entry.path();
     }
   }

@@ -52,6 +52,18 @@ std::vector<PlotSpec> StandardPlots(const std::string& kind) {
          {{12, urad, "dish"}}},
     };
   }
+  if (kind == "design") {
+    // Columns of DesignCsv: 1 t, 2 dish (linear), 3 torque, 4 energy,
+    // 5 dish (nonlinear, clipped), 6 torque, 7 energy.
+    return {
+        {"dish_angle", "closed-loop dish vibration, linear and nonlinear (clipped)", "angle [urad]",
+         {{2, urad, "linear"}, {5, urad, "nonlinear, clipped", true}}},
+        {"torque", "gimbal motor torque", "torque [Nm]",
+         {{3, 1.0, "linear"}, {6, 1.0, "nonlinear, clipped", true}}},
+        {"energy", "total energy T + V", "energy [J]",
+         {{4, 1.0, "linear"}, {7, 1.0, "nonlinear, clipped", true}}},
+    };
+  }
   return {};
 }
 

@@ -16,6 +16,7 @@ const char* ToString(JobKind kind) {
     case JobKind::kModes: return "modes";
     case JobKind::kManeuver: return "maneuver";
     case JobKind::kResponse: return "response";
+    case JobKind::kDesign: return "design";
   }
   return "unknown";
 }
@@ -234,10 +235,69 @@ void ReadResponse(YamlMap& m, Problem* p) {
     if (v.size() != 8) {
       g->Fail("values", "expected 8 gains (th1..th4, th1'..th4'), got " + std::to_string(v.size()));
     }
-    for (int i = 0; i < 8; ++i) p->gains_as_given(i) = v[i];
+    p->gains_as_given = Vector8d(v.data());
     g->RejectUnknownKeys();
   }
   if (m.Has("saturation_Nm")) in.saturation_Nm = m.Positive("saturation_Nm", 0.0);
+  m.RejectUnknownKeys();
+}
+
+Vector8d ReadGains(YamlMap& m, const std::string& key) {
+  const std::vector<double> v = m.Numbers(key);
+  if (v.size() != 8) {
+    m.Fail(key, "expected 8 gains (th1..th4, th1'..th4'), got " + std::to_string(v.size()));
+  }
+  Vector8d g;
+  for (int i = 0; i < 8; ++i) g(i) = v[i];
+  return g;
+}
+
+void ReadDesign(YamlMap& m, DesignJobInput* in) {
+  in->method = m.Choice("method", {"eigop"});
+  in->pitch_angle_rad = m.Number("pitch_angle_deg", 90.0) * std::numbers::pi / 180.0;
+  EigopOptions& e = in->eigop;
+  if (m.Has("modes")) {
+    e.modes.clear();
+    for (double v : m.Numbers("modes")) {
+      if (v != std::floor(v) || v < 1 || v > 4) m.Fail("modes", "modes are numbered 1 to 4");
+      e.modes.push_back(static_cast<int>(v) - 1);
+    }
+  }
+  if (m.Has("damping_ratio")) {
+    const double beta = m.Number("damping_ratio");
+    if (!(beta > 0.0 && beta < 1.0)) m.Fail("damping_ratio", "a target damping ratio must be in (0, 1)");
+    e.damping_ratios.assign(e.modes.size(), beta);
+  } else {
+    e.damping_ratios.assign(e.modes.size(), 0.1);
+  }
+  e.target_frequencies = m.Boolean("target_frequencies", e.target_frequencies);
+  e.homotopy_steps = m.Integer("homotopy_steps", e.homotopy_steps);
+  if (e.homotopy_steps < 1) m.Fail("homotopy_steps", "must be at least 1");
+  e.max_inner_iterations = m.Integer("max_inner_iterations", e.max_inner_iterations);
+  if (e.max_inner_iterations < 1) m.Fail("max_inner_iterations", "must be at least 1");
+  e.tolerance = m.Positive("tolerance", e.tolerance);
+  if (m.Has("weights")) {
+    e.weights = ReadGains(m, "weights");
+    if (!(e.weights.array() > 0.0).all()) m.Fail("weights", "weights must be positive");
+  }
+  if (m.Has("initial_gains")) e.initial_gains = ReadGains(m, "initial_gains");
+  m.RejectUnknownKeys();
+}
+
+void ReadVerification(YamlMap& m, DesignVerificationInput* v) {
+  if (m.Has("initial_state")) {
+    if (m.HasScalar("initial_state")) {
+      if (m.String("initial_state") != "own_maneuver") {
+        m.Fail("initial_state", "expected 8 numbers or own_maneuver");
+      }
+      v->from_own_maneuver = true;
+    } else {
+      v->initial_deviation = ReadState(m, "initial_state");
+    }
+  }
+  v->horizon_s = m.Positive("horizon_s", v->horizon_s);
+  v->output_points = ReadOutputPoints(m, v->output_points);
+  v->saturation_Nm = m.Positive("saturation_Nm", v->saturation_Nm);
   m.RejectUnknownKeys();
 }
 
@@ -276,11 +336,13 @@ Problem LoadProblem(const std::string& file) {
     top.Fail("name", "expected a relative name such as report-1992/modes-free");
   }
   p.description = top.String("description", "");
-  const std::string kind = top.Choice("kind", {"identify", "modes", "maneuver", "response"});
+  const std::string kind =
+      top.Choice("kind", {"identify", "modes", "maneuver", "response", "design"});
   p.kind = kind == "identify"   ? JobKind::kIdentify
            : kind == "modes"    ? JobKind::kModes
            : kind == "maneuver" ? JobKind::kManeuver
-                                : JobKind::kResponse;
+           : kind == "response" ? JobKind::kResponse
+                                : JobKind::kDesign;
   p.plots = top.Boolean("plots", false);
   if (p.kind != JobKind::kIdentify) {
     const std::string variant =
@@ -319,9 +381,14 @@ Problem LoadProblem(const std::string& file) {
       p.maneuver.integrator = integrator;
       YamlMap maneuver = top.Map("maneuver");
       ReadManeuver(maneuver, &p.maneuver);
-    } else {
+    } else if (p.kind == JobKind::kResponse) {
       p.response.integrator = integrator;
       if (auto r = top.OptionalMap("response")) ReadResponse(*r, &p);
+    } else {
+      p.design.verification.integrator = integrator;
+      YamlMap design = top.Map("design");
+      ReadDesign(design, &p.design);
+      if (auto v = top.OptionalMap("verification")) ReadVerification(*v, &p.design.verification);
     }
   }
   if (top.Has("published")) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "jobs/identify_job.h"
+#include "jobs/design_job.h"
 #include "jobs/maneuver_job.h"
 #include "jobs/response_job.h"
 #include "linear/eigen_analysis.h"
@@ -14,7 +15,7 @@
 
 namespace antenna {
 
-enum class JobKind { kIdentify, kModes, kManeuver, kResponse };
+enum class JobKind { kIdentify, kModes, kManeuver, kResponse, kDesign };
 
 const char* ToString(JobKind kind);
 
@@ -46,6 +47,7 @@ struct Problem {
   IdentifyJobInput identify;
   ManeuverJobInput maneuver;
   ResponseJobInput response;
+  DesignJobInput design;
   /// response: the gains as given (units "report" or "si"), for the summary.
   std::string gain_units;
   Vector8d gains_as_given = Vector8d::Zero();

@@ -218,6 +218,77 @@ json ToJson(const ResponseJobResult& r, const IntegratorOptions& integrator) {
   return j;
 }
 
+namespace {
+
+json Vec(const Vector8d& v) { return json(std::vector<double>(v.data(), v.data() + 8)); }
+
+json VerificationJson(const ResponseJobResult& r) {
+  json j = {{"peak_torque_Nm", r.peak_torque_Nm},
+            {"peak_dish_angle_rad", r.peak_dish_angle_rad},
+            {"final_energy_J", r.final_energy_J},
+            {"saturated", r.saturated},
+            {"termination", ToString(r.simulation.integration.termination)}};
+  j["settling_time_s"] = r.settling_time_s >= 0 ? json(r.settling_time_s) : json();
+  return j;
+}
+
+}  // namespace
+
+json ToJson(const DesignJobResult& r) {
+  json j;
+  j["kind"] = "design";
+  j["variant"] = ToString(r.variant);
+  j["method"] = r.method;
+  j["solver"] = r.solver;
+  j["success"] = r.success;
+  j["termination"] = r.termination;
+  j["message"] = r.message;
+  j["iterations"] = r.iterations;
+  j["evaluations"] = r.evaluations;
+  j["design_wall_time_s"] = r.design_wall_time_s;
+  j["gains"]["report_units"] = Vec(r.gains_report);
+  j["gains"]["si"] = Vec(r.gains_si);
+  json eig = json::array();
+  for (const auto& l : r.closed_loop.eigenvalues) eig.push_back(Complex(l));
+  j["closed_loop"]["eigenvalues"] = eig;
+  j["closed_loop"]["damping_ratios"] = r.closed_loop.damping_ratios;
+  j["closed_loop"]["omega_rad_s"] = r.closed_loop.omega_rad_s;
+  j["closed_loop"]["slowest_decay_rate_per_s"] = r.closed_loop.slowest_decay_rate_per_s;
+  j["closed_loop"]["stable"] = r.closed_loop.stable;
+  j["peak_torque_Nm"] = r.linear.peak_torque_Nm;
+  j["settling_time_s"] = r.linear.settling_time_s >= 0 ? json(r.linear.settling_time_s) : json();
+  j["constraint_violation"] = r.constraint_violation;
+  j["verification"]["linear"] = VerificationJson(r.linear);
+  j["verification"]["nonlinear_clipped"] = VerificationJson(r.nonlinear);
+  if (r.method == "eigop") {
+    json steps = json::array();
+    for (const EigopStep& s : r.eigop.history) {
+      steps.push_back({{"alpha", s.alpha}, {"iterations", s.iterations}, {"error", s.error},
+                       {"gains", Vec(s.gains)}});
+    }
+    j["eigop"]["history"] = steps;
+    j["eigop"]["target"] = r.eigop.target;
+    j["eigop"]["achieved"] = r.eigop.achieved;
+  }
+  return j;
+}
+
+std::string DesignCsv(const DesignJobResult& r) {
+  std::ostringstream os;
+  os << "t_s,dish_angle_linear_rad,torque_linear_Nm,energy_linear_J,"
+        "dish_angle_nonlinear_rad,torque_nonlinear_Nm,energy_nonlinear_J\n";
+  const auto& a = r.linear;
+  const auto& b = r.nonlinear;
+  const size_t n = std::min(a.dish_angle_rad.size(), b.dish_angle_rad.size());
+  for (size_t i = 0; i < n; ++i) {
+    os << Num(a.simulation.integration.t[i]) << "," << Num(a.dish_angle_rad[i]) << ","
+       << Num(a.simulation.torque_Nm[i]) << "," << Num(a.simulation.energy_J[i]) << ","
+       << Num(b.dish_angle_rad[i]) << "," << Num(b.simulation.torque_Nm[i]) << ","
+       << Num(b.simulation.energy_J[i]) << "\n";
+  }
+  return os.str();
+}
+
 std::string ManeuverCsv(const ManeuverJobResult& r) {
   std::ostringstream os;
   os << "t_s,th1_rad,th2_rad,th3_rad,th4_rad,th1d_rad_s,th2d_rad_s,th3d_rad_s,th4d_rad_s,"

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "jobs/design_job.h"
 #include "jobs/identify_job.h"
 #include "jobs/maneuver_job.h"
 #include "jobs/modes_job.h"
@@ -19,6 +20,10 @@ nlohmann::json ToJson(const ModesJobResult& result);
 
 nlohmann::json ToJson(const ManeuverJobResult& result, const IntegratorOptions& integrator);
 nlohmann::json ToJson(const ResponseJobResult& result, const IntegratorOptions& integrator);
+
+nlohmann::json ToJson(const DesignJobResult& result);
+/// Closed-loop time histories of the verification: linear and nonlinear.
+std::string DesignCsv(const DesignJobResult& result);
 
 /// Time histories: t, states, torque, energies, rigid pitch, G_FORCES loads.
 std::string ManeuverCsv(const ManeuverJobResult& result);

@@ -36,6 +36,10 @@ int YamlMap::line() const { return node_.Mark().line + 1; }
 
 bool YamlMap::Has(const std::string& key) const { return static_cast<bool>(node_[key]); }
 
+bool YamlMap::HasScalar(const std::string& key) const {
+  return Has(key) && node_[key].IsScalar();
+}
+
 std::string YamlMap::KeyPath(const std::string& key) const {
   return key_path_.empty() ? key : key_path_ + "." + key;
 }

@@ -33,6 +33,8 @@ class YamlMap {
   YamlMap(const YAML::Node& node, std::string file, std::string key_path);
 
   bool Has(const std::string& key) const;
+  /// The key exists and holds a scalar (not a list or map).
+  bool HasScalar(const std::string& key) const;
   int line() const;  ///< 1-based line of the map itself
   const std::string& file() const { return file_; }
   std::string KeyPath(const std::string& key) const;

@@ -30,6 +30,12 @@ JobOutput RunProblem(const Problem& problem) {
       out.summary = ToJson(r, problem.maneuver.integrator);
       out.files.emplace_back("maneuver.csv", ManeuverCsv(r));
       out.plot_csv = "maneuver.csv";
+    } else if (problem.kind == JobKind::kDesign) {
+      const AntennaModel model(problem.system, problem.variant);
+      const DesignJobResult r = RunDesignJob(model, problem.design);
+      out.summary = ToJson(r);
+      out.files.emplace_back("closed_loop.csv", DesignCsv(r));
+      out.plot_csv = "closed_loop.csv";
     } else {
       const AntennaModel model(problem.system, problem.variant);
       ResponseJobInput input = problem.response;

@@ -1,0 +1,56 @@
+#ifndef ANTENNA_DESIGN_CLOSED_LOOP_H_
+#define ANTENNA_DESIGN_CLOSED_LOOP_H_
+
+// The closed loop of section 5.3 and its first-order eigenvalue
+// sensitivities (5.29), shared by every gain designer.
+//
+//   u = -m L^3 g . z,  z = (dq, dq'),  g in the report's normalised units (5.37)
+//   A z' = B(g) z,     B(g) = B0 - m L^3 [0; b] g^T   (5.49 for b = (0, -1, 1, 0))
+//   d lambda_k / d g_l = psi_k^T (dB/dg_l) phi_k = -m L^3 (psi_k^T [0; b]) phi_k(l)
+//   with psi_k^T A phi_k = 1 (5.13, 5.60; dA/dg = 0).
+
+#include <complex>
+
+#include <Eigen/Core>
+
+#include "linear/eigen_analysis.h"
+#include "linear/linearization.h"
+
+namespace antenna {
+
+using Vector8d = Eigen::Matrix<double, 8, 1>;
+using Matrix8d = Eigen::Matrix<double, 8, 8>;
+
+/// The plant of a design: the linearized system and the gain normalisation.
+struct DesignPlant {
+  LinearizedSystem system;
+  double normalization_kgm2 = 1.0;  ///< m L^3: k_SI = m L^3 g
+
+  Matrix8d A() const { return system.FirstOrderA(); }
+  /// B(g) for gains in report units.
+  Matrix8d ClosedLoopB(const Vector8d& gains) const;
+  /// A^-1 B(g): the closed-loop state matrix, z' = A_cl z.
+  Matrix8d ClosedLoopMatrix(const Vector8d& gains) const;
+  /// dB/dg_l = -m L^3 [0; b] e_l^T, the same for every l up to the column.
+  Vector8d InputColumn() const { return system.FirstOrderInput(); }
+};
+
+/// Eigenvalues of the closed loop and their gradients with respect to g.
+struct ClosedLoopEigen {
+  ModalAnalysis analysis;
+  /// Row k: d lambda_k / d g (1x8), eigenvalues in analysis order.
+  Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 8> gradients;
+};
+
+/// Solves the closed loop at `gains` and the sensitivities (5.29)/(5.60).
+ClosedLoopEigen ClosedLoopEigenSensitivities(const DesignPlant& plant, const Vector8d& gains);
+
+/// d omega / dg and d beta / dg of one eigenvalue from d lambda / dg
+/// (5.57), (5.58): omega = Im lambda, beta = -Re lambda / |lambda|.
+Eigen::Matrix<double, 1, 8> OmegaGradient(const Eigen::Matrix<std::complex<double>, 1, 8>& dl);
+Eigen::Matrix<double, 1, 8> DampingRatioGradient(std::complex<double> lambda,
+                                                 const Eigen::Matrix<std::complex<double>, 1, 8>& dl);
+
+}  // namespace antenna
+
+#endif  // ANTENNA_DESIGN_CLOSED_LOOP_H_

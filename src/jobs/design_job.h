@@ -1,0 +1,68 @@
+#ifndef ANTENNA_JOBS_DESIGN_JOB_H_
+#define ANTENNA_JOBS_DESIGN_JOB_H_
+
+// Job "design": a gain vector for the gimbal motor (section 5), by EIGOP or
+// by an optimization formulation, always verified afterwards by simulation
+// of the linear and the nonlinear closed loop (motor clipped at u_max).
+
+#include <string>
+#include <vector>
+
+#include "design/closed_loop.h"
+#include "design/eigop.h"
+#include "jobs/response_job.h"
+#include "model/antenna_model.h"
+
+namespace antenna {
+
+struct DesignVerificationInput {
+  State initial_deviation{};  ///< post-maneuver state, th3 - alpha
+  /// Instead: simulate the model's own bang-bang maneuver (30 Nm, 0 to the
+  /// pitch angle) and start from its state at tau2.
+  bool from_own_maneuver = false;
+  double horizon_s = 120.0;
+  int output_points = 2401;
+  double saturation_Nm = 30.0;  ///< the nonlinear check clips the motor here
+  IntegratorOptions integrator;
+};
+
+struct DesignJobInput {
+  double pitch_angle_rad = 1.5707963267948966;
+  std::string method = "eigop";
+  EigopOptions eigop;
+  DesignVerificationInput verification;
+};
+
+/// Closed-loop figures of merit of one gain vector.
+struct ClosedLoopReport {
+  std::vector<std::complex<double>> eigenvalues;  ///< all 8, sorted
+  std::vector<double> omega_rad_s;     ///< the 4 modes, ascending
+  std::vector<double> damping_ratios;  ///< the 4 modes
+  double slowest_decay_rate_per_s = 0.0;  ///< min over all eigenvalues of -Re
+  bool stable = false;
+};
+
+ClosedLoopReport AnalyzeClosedLoop(const DesignPlant& plant, const Vector8d& gains);
+
+struct DesignJobResult {
+  ModelVariant variant = ModelVariant::kConsistent;
+  std::string method, solver;
+  bool success = false;
+  std::string termination, message;
+  int iterations = 0, evaluations = 0;
+  double design_wall_time_s = 0.0;
+  Vector8d gains_report = Vector8d::Zero();
+  Vector8d gains_si = Vector8d::Zero();
+  EigopSummary eigop;  ///< for method eigop
+  ClosedLoopReport closed_loop;
+  ResponseJobResult linear;     ///< verification, no saturation
+  ResponseJobResult nonlinear;  ///< verification, clipped at u_max
+  double constraint_violation = 0.0;  ///< max(0, peak linear torque - u_max) and the like
+  State initial_deviation{};          ///< the verification's initial state
+};
+
+DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& input);
+
+}  // namespace antenna
+
+#endif  // ANTENNA_JOBS_DESIGN_JOB_H_
