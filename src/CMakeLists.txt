@@ -13,10 +13,11 @@ add_library(antenna_core STATIC
   sim/rigid_body_loads.cc
   design/closed_loop.cc
   design/eigop.cc
+  design/closed_loop_response.cc
+  design/formulation.cc
   jobs/modes_job.cc
   jobs/maneuver_job.cc
   jobs/response_job.cc
-  jobs/design_job.cc
 )
 target_include_directories(antenna_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(antenna_core PUBLIC Eigen3::Eigen Boost::headers)
@@ -31,6 +32,15 @@ add_library(antenna_identification STATIC
 target_link_libraries(antenna_identification PUBLIC antenna_core PRIVATE Ceres::ceres)
 target_compile_options(antenna_identification PRIVATE -Wall -Wextra)
 
+# The optimization solvers (each adapter in its own small translation unit)
+# and the design job that uses them.
+find_package(NLopt REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+add_library(antenna_solvers STATIC design/nlopt_solver.cc design/ipopt_solver.cc jobs/design_job.cc)
+target_link_libraries(antenna_solvers PUBLIC antenna_core PRIVATE NLopt::nlopt PkgConfig::IPOPT)
+target_compile_options(antenna_solvers PRIVATE -Wall -Wextra)
+
 # Problem files in, summaries out: the only code that touches files.
 add_library(antenna_io STATIC
   io/yaml_reader.cc
@@ -41,7 +51,7 @@ add_library(antenna_io STATIC
   jobs/run_job.cc
   jobs/reproduce.cc
 )
-target_link_libraries(antenna_io PUBLIC antenna_core antenna_identification
+target_link_libraries(antenna_io PUBLIC antenna_core antenna_identification antenna_solvers
   yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_options(antenna_io PRIVATE -Wall -Wextra -Wpedantic)
 

@@ -5,6 +5,7 @@ add_executable(antenna_tests
   design_test.cc
   eigen_analysis_test.cc
   errata_effects_test.cc
+  formulation_test.cc
   linearization_test.cc
   mast_identification_test.cc
   problem_test.cc

@@ -170,6 +170,32 @@ TEST_F(ProblemFileTest, UnknownIntegrator) {
   EXPECT_NE(e.find("integrator.method: 'euler' is not one of"), std::string::npos) << e;
 }
 
+TEST_F(ProblemFileTest, UnknownDesignAlgorithm) {
+  const std::string e = ErrorOf(
+      "kind: design\ndesign:\n  method: max_decay\n  solver: LD_MAGIC\n");
+  EXPECT_NE(e.find(":4: design.solver: unknown algorithm 'LD_MAGIC'"), std::string::npos) << e;
+}
+
+TEST_F(ProblemFileTest, TargetDampingRatioOutsideZeroOne) {
+  const std::string e = ErrorOf("kind: design\ndesign:\n  method: eigop\n  damping_ratio: 1.5\n");
+  EXPECT_NE(e.find("design.damping_ratio: a target damping ratio must be in (0, 1)"), std::string::npos) << e;
+  const std::string e2 = ErrorOf(
+      "kind: design\ndesign:\n  method: min_peak_torque\n  min_damping_ratio: 0\n");
+  EXPECT_NE(e2.find("design.min_damping_ratio"), std::string::npos) << e2;
+}
+
+TEST_F(ProblemFileTest, WrongLengthDesignVectors) {
+  const std::string e = ErrorOf(
+      "kind: design\ndesign:\n  method: eigop\n  initial_gains: [0, 0, 0.002]\n");
+  EXPECT_NE(e.find("design.initial_gains: expected 8 gains"), std::string::npos) << e;
+}
+
+TEST_F(ProblemFileTest, InfeasibleTorqueBound) {
+  const std::string e = ErrorOf(
+      "kind: design\ndesign:\n  method: max_decay\n  max_torque_Nm: -30\n");
+  EXPECT_NE(e.find("design.max_torque_Nm: must be positive"), std::string::npos) << e;
+}
+
 TEST_F(ProblemFileTest, DefaultsAreTheReportsSystem) {
   const Problem p = LoadProblem(Write("kind: modes\n"));
   EXPECT_EQ(p.variant, ModelVariant::kConsistent);

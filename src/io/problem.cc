@@ -253,7 +253,29 @@ Vector8d ReadGains(YamlMap& m, const std::string& key) {
 }
 
 void ReadDesign(YamlMap& m, DesignJobInput* in) {
-  in->method = m.Choice("method", {"eigop"});
+  in->method = m.Choice("method", {"eigop", "min_norm", "max_decay", "min_peak_torque"});
+  if (in->method != "eigop") {
+    const std::string solver = m.String("solver", "LD_SLSQP");
+    if (solver != "ipopt" && !IsKnownNloptAlgorithm(solver)) {
+      m.Fail("solver", "unknown algorithm '" + solver +
+                           "' (LD_SLSQP, LD_MMA, LD_CCSAQ, LN_COBYLA, AUGLAG, ipopt)");
+    }
+    in->solver.algorithm = solver;
+    in->solver.relative_tolerance = m.Positive("solver_tolerance", in->solver.relative_tolerance);
+    in->solver.max_evaluations = m.Integer("max_evaluations", in->solver.max_evaluations);
+    if (in->solver.max_evaluations < 1) m.Fail("max_evaluations", "must be at least 1");
+    FormulationOptions& f = in->formulation;
+    f.min_damping_ratio = m.Number("min_damping_ratio", f.min_damping_ratio);
+    if (!(f.min_damping_ratio > 0.0 && f.min_damping_ratio < 1.0)) {
+      m.Fail("min_damping_ratio", "a damping ratio must be in (0, 1)");
+    }
+    f.max_torque_Nm = m.Positive("max_torque_Nm", f.max_torque_Nm);
+    f.horizon_s = m.Positive("horizon_s", f.horizon_s);
+    f.samples = m.Integer("samples", f.samples);
+    if (f.samples < 2) m.Fail("samples", "must be at least 2");
+    if (m.Has("reference_gains")) f.reference_gains = ReadGains(m, "reference_gains");
+    f.gain_bound = m.Positive("gain_bound", f.gain_bound);
+  }
   in->pitch_angle_rad = m.Number("pitch_angle_deg", 90.0) * std::numbers::pi / 180.0;
   EigopOptions& e = in->eigop;
   if (m.Has("modes")) {
@@ -279,8 +301,15 @@ void ReadDesign(YamlMap& m, DesignJobInput* in) {
   if (m.Has("weights")) {
     e.weights = ReadGains(m, "weights");
     if (!(e.weights.array() > 0.0).all()) m.Fail("weights", "weights must be positive");
+    in->formulation.weights = e.weights;
   }
-  if (m.Has("initial_gains")) e.initial_gains = ReadGains(m, "initial_gains");
+  if (m.Has("initial_gains")) {
+    if (in->method == "eigop") {
+      e.initial_gains = ReadGains(m, "initial_gains");
+    } else {
+      in->initial_gains = ReadGains(m, "initial_gains");
+    }
+  }
   m.RejectUnknownKeys();
 }
 

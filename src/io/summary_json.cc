@@ -258,6 +258,7 @@ json ToJson(const DesignJobResult& r) {
   j["peak_torque_Nm"] = r.linear.peak_torque_Nm;
   j["settling_time_s"] = r.linear.settling_time_s >= 0 ? json(r.linear.settling_time_s) : json();
   j["constraint_violation"] = r.constraint_violation;
+  j["solver_termination"] = r.solver_termination;
   j["verification"]["linear"] = VerificationJson(r.linear);
   j["verification"]["nonlinear_clipped"] = VerificationJson(r.nonlinear);
   if (r.method == "eigop") {

@@ -5,11 +5,13 @@
 // by an optimization formulation, always verified afterwards by simulation
 // of the linear and the nonlinear closed loop (motor clipped at u_max).
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "design/closed_loop.h"
 #include "design/eigop.h"
+#include "design/formulation.h"
 #include "jobs/response_job.h"
 #include "model/antenna_model.h"
 
@@ -28,8 +30,12 @@ struct DesignVerificationInput {
 
 struct DesignJobInput {
   double pitch_angle_rad = 1.5707963267948966;
-  std::string method = "eigop";
-  EigopOptions eigop;
+  std::string method = "eigop";  ///< eigop | min_norm | max_decay | min_peak_torque
+  EigopOptions eigop;            ///< eigop; also the default start of the others
+  FormulationOptions formulation;  ///< kind, limits, samples (z0 from verification)
+  SolverOptions solver;
+  /// Start of an optimization; unset: the EIGOP design with `eigop`.
+  std::optional<Vector8d> initial_gains;
   DesignVerificationInput verification;
 };
 
@@ -57,7 +63,11 @@ struct DesignJobResult {
   ClosedLoopReport closed_loop;
   ResponseJobResult linear;     ///< verification, no saturation
   ResponseJobResult nonlinear;  ///< verification, clipped at u_max
-  double constraint_violation = 0.0;  ///< max(0, peak linear torque - u_max) and the like
+  /// Recomputed after the solve, never taken from the solver: the largest of
+  /// max(0, peak |u| - u_max) [Nm] on a grid 10 times finer than the
+  /// constraint samples and max(0, beta_min - beta_k) over the modes.
+  double constraint_violation = 0.0;
+  std::string solver_termination;  ///< what the solver itself reported
   State initial_deviation{};          ///< the verification's initial state
 };
 

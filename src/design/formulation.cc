@@ -1,0 +1,211 @@
+#include "design/formulation.h"
+
+#include <algorithm>
+#include <complex>
+#include <cmath>
+#include <stdexcept>
+
+#include "design/closed_loop_response.h"
+
+namespace antenna {
+
+const char* ToString(FormulationKind kind) {
+  switch (kind) {
+    case FormulationKind::kMinNorm: return "min_norm";
+    case FormulationKind::kMaxDecay: return "max_decay";
+    case FormulationKind::kMinPeakTorque: return "min_peak_torque";
+  }
+  return "unknown";
+}
+
+bool FormulationOptions::IsValid(std::string* error) const {
+  auto fail = [error](const char* what) {
+    if (error) *error = what;
+    return false;
+  };
+  if (!(min_damping_ratio > 0.0 && min_damping_ratio < 1.0)) return fail("min_damping_ratio must be in (0, 1)");
+  if (!(max_torque_Nm > 0.0)) return fail("max_torque_Nm must be positive");
+  if (!(horizon_s > 0.0)) return fail("the horizon must be positive");
+  if (samples < 2) return fail("at least 2 torque samples");
+  if (!(weights.array() > 0.0).all()) return fail("weights must be positive");
+  if (!(gain_bound > 0.0)) return fail("gain_bound must be positive");
+  return true;
+}
+
+GainFormulation::GainFormulation(const DesignPlant& plant, const FormulationOptions& options)
+    : plant_(plant), options_(options), has_slack_(options.kind != FormulationKind::kMinNorm) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw std::invalid_argument(error);
+}
+
+// Decay constraints: one per real eigenvalue and per conjugate pair.
+constexpr int kDecayConstraints = 8;
+
+int GainFormulation::num_constraints() const {
+  const int torque = 2 * options_.samples;
+  return options_.kind == FormulationKind::kMaxDecay ? kDecayConstraints + torque : 4 + torque;
+}
+
+std::vector<double> GainFormulation::LowerBounds() const {
+  std::vector<double> lb(num_variables());
+  const double bound = options_.gain_bound * variable_scale_.maxCoeff();
+  for (int i = 0; i < 8; ++i) lb[i] = -bound / variable_scale_(i);
+  if (has_slack_) lb[8] = options_.kind == FormulationKind::kMaxDecay ? -10.0 : 0.0;
+  return lb;
+}
+
+std::vector<double> GainFormulation::UpperBounds() const {
+  std::vector<double> ub(num_variables());
+  const double bound = options_.gain_bound * variable_scale_.maxCoeff();
+  for (int i = 0; i < 8; ++i) ub[i] = bound / variable_scale_(i);
+  if (has_slack_) ub[8] = options_.kind == FormulationKind::kMaxDecay ? 10.0 : 1e3;
+  return ub;
+}
+
+Vector8d GainFormulation::Gains(const double* x) const {
+  return variable_scale_.cwiseProduct(Vector8d(x));
+}
+
+std::vector<double> GainFormulation::StartingPoint(const Vector8d& gains) const {
+  const double largest = std::max(gains.cwiseAbs().maxCoeff(), 1e-12);
+  for (int i = 0; i < 8; ++i) variable_scale_(i) = std::max(std::abs(gains(i)), 1e-2 * largest);
+  const Vector8d xs = gains.cwiseQuotient(variable_scale_);
+  std::vector<double> x(xs.data(), xs.data() + 8);
+  {
+    const ModalAnalysis a = AnalyzeModes(plant_.A(), plant_.ClosedLoopB(gains));
+    const double w_max = a.eigenvalues.imag().cwiseAbs().maxCoeff();
+    const double h = options_.horizon_s / (options_.samples - 1);
+    torque_margin_ = (w_max * h < 2.0 ? std::cos(0.5 * w_max * h) : 0.5) *
+                     options_.torque_limit_factor;
+  }
+  if (options_.kind == FormulationKind::kMinNorm) {
+    const Vector8d d = gains - options_.reference_gains;
+    const double f = 0.5 * d.dot(options_.weights.cwiseProduct(d));
+    objective_scale_ = f > 0.0 ? 1.0 / f : 1.0;
+    return x;
+  }
+  if (options_.kind == FormulationKind::kMaxDecay) {
+    x.push_back(0.0);
+    const ModalAnalysis a = AnalyzeModes(plant_.A(), plant_.ClosedLoopB(gains));
+    x[8] = (-a.eigenvalues.real()).minCoeff();
+  } else {
+    x.push_back(0.0);
+    const TorqueSamples u = ClosedLoopTorque(plant_, gains, options_.initial_deviation,
+                                             options_.horizon_s, options_.samples, false);
+    double peak = 0.0;
+    for (double v : u.torque_Nm) peak = std::max(peak, std::abs(v));
+    x[8] = peak / (options_.max_torque_Nm * torque_margin_);
+  }
+  return x;
+}
+
+double GainFormulation::Objective(const double* x, double* grad) const {
+  const int n = num_variables();
+  switch (options_.kind) {
+    case FormulationKind::kMinNorm: {
+      const Vector8d d = Gains(x) - options_.reference_gains;
+      if (grad) {  // df/dx = df/dg * c
+        const Vector8d gd =
+            objective_scale_ * options_.weights.cwiseProduct(d).cwiseProduct(variable_scale_);
+        std::copy(gd.data(), gd.data() + 8, grad);
+      }
+      return objective_scale_ * 0.5 * d.dot(options_.weights.cwiseProduct(d));
+    }
+    case FormulationKind::kMaxDecay:  // maximize s = minimize -s
+      if (grad) {
+        std::fill(grad, grad + n, 0.0);
+        grad[8] = -1.0;
+      }
+      return -x[8];
+    case FormulationKind::kMinPeakTorque:  // minimize s (in units of u_max)
+      if (grad) {
+        std::fill(grad, grad + n, 0.0);
+        grad[8] = 1.0;
+      }
+      return x[8];
+  }
+  return 0.0;
+}
+
+void GainFormulation::Evaluate(const double* x, bool gradient) const {
+  const int n = num_variables();
+  if (static_cast<int>(cached_x_.size()) == n && std::equal(x, x + n, cached_x_.begin()) &&
+      (cached_gradient_ || !gradient)) {
+    return;
+  }
+  ++evaluations_;
+  const int m = num_constraints();
+  c_.assign(m, 0.0);
+  jac_.assign(static_cast<size_t>(m) * n, 0.0);
+  cached_x_.assign(x, x + n);
+  cached_gradient_ = gradient;
+  const Vector8d g = Gains(x);
+  ClosedLoopEigen ce;
+  try {
+    ce = ClosedLoopEigenSensitivities(plant_, g);
+  } catch (const std::exception&) {
+    // Where the closed loop cannot be evaluated, report every constraint as
+    // violated (the solver must step back); no gradient information.
+    std::fill(c_.begin(), c_.end(), 1e3);
+    return;
+  }
+  int row = 0;
+  if (options_.kind == FormulationKind::kMaxDecay) {
+    // s + Re lambda_k <= 0: real eigenvalues, and one row per conjugate pair
+    // (its two members have the same real part); unused rows stay at -1.
+    for (Eigen::Index k = 0; k < 8; ++k) {
+      const std::complex<double> l = ce.analysis.eigenvalues(k);
+      if (l.imag() < -ce.analysis.zero_tolerance) continue;
+      c_[row] = x[8] + l.real();
+      for (int j = 0; j < 8; ++j) jac_[row * n + j] = ce.gradients(k, j).real() * variable_scale_(j);
+      jac_[row * n + 8] = 1.0;
+      ++row;
+    }
+    for (; row < kDecayConstraints; ++row) c_[row] = -1.0;
+  } else {
+    // beta_min - beta_k <= 0 for the four oscillatory modes (by frequency);
+    // a mode that no longer oscillates counts as beta = 1.
+    std::vector<int> upper;
+    for (Eigen::Index k = 0; k < 8; ++k)
+      if (ce.analysis.eigenvalues(k).imag() > ce.analysis.zero_tolerance) upper.push_back(static_cast<int>(k));
+    std::sort(upper.begin(), upper.end(), [&](int a, int b) {
+      return ce.analysis.eigenvalues(a).imag() < ce.analysis.eigenvalues(b).imag();
+    });
+    for (int k = 0; k < 4; ++k, ++row) {
+      if (k >= static_cast<int>(upper.size())) {
+        c_[row] = options_.min_damping_ratio - 1.0;
+        continue;
+      }
+      const std::complex<double> l = ce.analysis.eigenvalues(upper[k]);
+      c_[row] = options_.min_damping_ratio + l.real() / std::abs(l);
+      const Eigen::Matrix<double, 1, 8> db = DampingRatioGradient(l, ce.gradients.row(upper[k]));
+      for (int j = 0; j < 8; ++j) jac_[row * n + j] = -db(j) * variable_scale_(j);
+    }
+  }
+  // Torque samples: (+-u_i - U) / u_max <= 0 with U = u_max or s.
+  const TorqueSamples u = ClosedLoopTorque(plant_, g, options_.initial_deviation,
+                                           options_.horizon_s, options_.samples, gradient);
+  const double scale = 1.0 / options_.max_torque_Nm;
+  const bool epigraph = options_.kind == FormulationKind::kMinPeakTorque;
+  // In units of u_max: +-u_i / u_max - (1 or s) <= 0.
+  const double bound = (epigraph ? x[8] : 1.0) * torque_margin_;
+  for (int i = 0; i < options_.samples; ++i) {
+    for (int sign : {1, -1}) {
+      c_[row] = std::min(1e3, scale * sign * u.torque_Nm[i] - bound);
+      if (gradient) {
+        for (int j = 0; j < 8; ++j)
+          jac_[row * n + j] = scale * sign * u.gradient[i](j) * variable_scale_(j);
+        if (epigraph) jac_[row * n + 8] = -torque_margin_;
+      }
+      ++row;
+    }
+  }
+}
+
+void GainFormulation::Constraints(const double* x, double* c, double* jac) const {
+  Evaluate(x, jac != nullptr);
+  std::copy(c_.begin(), c_.end(), c);
+  if (jac) std::copy(jac_.begin(), jac_.end(), jac);
+}
+
+}  // namespace antenna
