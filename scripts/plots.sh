@@ -7,3 +7,5 @@ cd "$(dirname "$0")/.."
 for f in problems/report-1992/*.yaml problems/consistent/*.yaml; do
   ./build/src/antenna run "$f"
 done
+./build/src/antenna compare problems/report-1992 > /dev/null
+./build/src/antenna compare problems/consistent > /dev/null

@@ -50,6 +50,7 @@ add_library(antenna_io STATIC
   io/plots.cc
   jobs/run_job.cc
   jobs/reproduce.cc
+  jobs/compare_designs.cc
 )
 target_link_libraries(antenna_io PUBLIC antenna_core antenna_identification antenna_solvers
   yaml-cpp nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include "io/plots.h"
 #include "io/problem.h"
 #include "io/yaml_reader.h"
+#include "jobs/compare_designs.h"
 #include "jobs/reproduce.h"
 #include "jobs/run_job.h"
 
@@ -110,6 +111,25 @@ int ReproduceReport(const std::string& problems_dir, const std::string& out_dir)
   os << (report.AllPassed() ? "REPRODUCED" : "NOT REPRODUCED") << "\n";
   std::cout << os.str();
   return report.AllPassed() ? kExitOk : kExitFailed;
+}
+
+int CompareDesignsCommand(const std::string& problems_dir, const std::string& out_dir) {
+  try {
+    const nlohmann::json rows = CompareDesigns(problems_dir);
+    const std::string name = std::filesystem::path(problems_dir).filename().string();
+    const std::string dir =
+        out_dir.empty() ? (std::filesystem::path("results") / name).string() : out_dir;
+    const OutputFiles files = DesignComparisonFiles(rows, "Gain designs: " + name);
+    WriteOutputFiles(dir, files);
+    std::cout << files.front().second << "\nwrote " << dir << "/designs.md and designs.json\n";
+    return kExitOk;
+  } catch (const ProblemError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "compare failed: " << e.what() << "\n";
+    return kExitFailed;
+  }
 }
 
 }  // namespace antenna::cli

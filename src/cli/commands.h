@@ -23,6 +23,10 @@ int Run(const std::string& file, const std::string& out_dir, PlotChoice plots);
 /// table; exit 1 if any checked row is outside its tolerance.
 int ReproduceReport(const std::string& problems_dir, const std::string& out_dir);
 
+/// `antenna compare DIR [--out DIR2]`: CompareDesigns, then designs.md and
+/// designs.json into DIR2 (default results/<last part of DIR>).
+int CompareDesignsCommand(const std::string& problems_dir, const std::string& out_dir);
+
 }  // namespace antenna::cli
 
 #endif  // ANTENNA_CLI_COMMANDS_H_

@@ -26,6 +26,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   reproduce->add_option("--out", reproduce_out, "Also write each job's files under DIR/<name>");
 
+  std::string compare_dir, compare_out;
+  CLI::App* compare = app.add_subcommand(
+      "compare", "Run every design problem of a directory and tabulate the designs");
+  compare->add_option("dir", compare_dir, "Directory of problem files")->required();
+  compare->add_option("--out", compare_out, "Output directory (default results/<dir name>)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -45,5 +51,6 @@ int main(int argc, char** argv) {
     }
     return antenna::cli::ReproduceReport(problems_dir, reproduce_out);
   }
+  if (*compare) return antenna::cli::CompareDesignsCommand(compare_dir, compare_out);
   return antenna::cli::kExitBadInput;
 }
