@@ -22,8 +22,6 @@ void Finish(SimulationResult* r, const MotorLaw& motor,
   }
 }
 
-std::vector<double> Breakpoints(const MotorLaw& motor) { return motor.profile.switch_times_s; }
-
 }  // namespace
 
 double MotorLaw::Torque(double t, const State& x, bool* clipped) const {
@@ -61,56 +59,62 @@ bool SimulationSetup::IsValid(std::string* error) const {
   return integrator.IsValid(error);
 }
 
-SimulationResult SimulateNonlinear(const AntennaModel& model, const MotorLaw& motor,
-                                   const SimulationSetup& setup) {
-  std::string error;
-  if (!setup.IsValid(&error)) throw std::invalid_argument(error);
-  if (!motor.profile.IsValid(&error)) throw std::invalid_argument(error);
+namespace {
+
+// x' = (q', q''(x, t)) integrated through the motor's switch times, then the
+// torque and energy at every output time.
+SimulationResult Run(const std::function<Eigen::Vector4d(const State&, double)>& accelerations,
+                     const MotorLaw& motor, const SimulationSetup& setup,
+                     const std::function<double(const State&)>& energy) {
   const OdeSystem system = [&](const State& x, State& dxdt, double t) {
-    const Eigen::Vector4d qdd =
-        Accelerations(model, Q(x), Qd(x), motor.Torque(t, x), setup.gimbal_rest_rad);
+    const Eigen::Vector4d qdd = accelerations(x, t);
     for (int i = 0; i < 4; ++i) {
       dxdt[i] = x[4 + i];
       dxdt[4 + i] = qdd(i);
     }
   };
-  const std::vector<double> breaks = Breakpoints(motor);
+  const std::vector<double>& breaks = motor.profile.switch_times_s;
   SimulationResult r;
   r.integration = Integrate(system, setup.x0,
                             OutputTimes(setup.t0_s, setup.t_end_s, setup.output_points, breaks),
                             breaks, setup.integrator);
-  Finish(&r, motor, [&](const State& x) {
-    return MechanicalEnergy(model, Q(x), Qd(x), setup.gimbal_rest_rad);
-  });
+  Finish(&r, motor, energy);
   return r;
+}
+
+}  // namespace
+
+SimulationResult SimulateNonlinear(const AntennaModel& model, const MotorLaw& motor,
+                                   const SimulationSetup& setup) {
+  std::string error;
+  if (!setup.IsValid(&error)) throw std::invalid_argument(error);
+  if (!motor.profile.IsValid(&error)) throw std::invalid_argument(error);
+  return Run(
+      [&](const State& x, double t) {
+        return Accelerations(model, Q(x), Qd(x), motor.Torque(t, x), setup.gimbal_rest_rad);
+      },
+      motor, setup,
+      [&](const State& x) { return MechanicalEnergy(model, Q(x), Qd(x), setup.gimbal_rest_rad); });
 }
 
 SimulationResult SimulateLinear(const LinearizedSystem& sys, const MotorLaw& motor_in,
                                 const SimulationSetup& setup) {
   std::string error;
   if (!setup.IsValid(&error)) throw std::invalid_argument(error);
+  if (!motor_in.profile.IsValid(&error)) throw std::invalid_argument(error);
   MotorLaw motor = motor_in;
   motor.reference_pitch_rad = 0.0;  // states are deviations already
   const Eigen::LLT<Eigen::Matrix4d> llt(sys.mass);
   const Eigen::Matrix4d minv_k = llt.solve(sys.stiffness), minv_c = llt.solve(sys.damping);
   const Eigen::Vector4d minv_b = llt.solve(sys.input);
-  const OdeSystem system = [&](const State& x, State& dxdt, double t) {
-    const Eigen::Vector4d qdd =
-        -minv_k * Q(x) - minv_c * Qd(x) + minv_b * motor.Torque(t, x);
-    for (int i = 0; i < 4; ++i) {
-      dxdt[i] = x[4 + i];
-      dxdt[4 + i] = qdd(i);
-    }
-  };
-  const std::vector<double> breaks = Breakpoints(motor);
-  SimulationResult r;
-  r.integration = Integrate(system, setup.x0,
-                            OutputTimes(setup.t0_s, setup.t_end_s, setup.output_points, breaks),
-                            breaks, setup.integrator);
-  Finish(&r, motor, [&](const State& x) {
-    return 0.5 * Qd(x).dot(sys.mass * Qd(x)) + 0.5 * Q(x).dot(sys.stiffness * Q(x));
-  });
-  return r;
+  return Run(
+      [&](const State& x, double t) -> Eigen::Vector4d {
+        return -minv_k * Q(x) - minv_c * Qd(x) + minv_b * motor.Torque(t, x);
+      },
+      motor, setup,
+      [&](const State& x) {
+        return 0.5 * Qd(x).dot(sys.mass * Qd(x)) + 0.5 * Q(x).dot(sys.stiffness * Q(x));
+      });
 }
 
 }  // namespace antenna
