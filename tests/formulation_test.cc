@@ -63,6 +63,8 @@ TEST(GainFormulation, ConstraintJacobiansEqualCentralDifferences) {
        {FormulationKind::kMinNorm, FormulationKind::kMaxDecay, FormulationKind::kMinPeakTorque}) {
     FormulationOptions o;
     o.kind = kind;
+    o.omega_min_rad_s = {0.1, 0.3, 1.0, 9.0};  // windows active, so their rows are checked
+    o.omega_max_rad_s = {1.0, 1.0, 2.0, 11.0};
     o.samples = 41;
     o.horizon_s = 20.0;
     o.initial_deviation = Tau2();
@@ -117,6 +119,18 @@ TEST(DesignJob, MaxDecayStaysInsideThirtyNewtonMetres) {
   EXPECT_FALSE(r.nonlinear.saturated);
   // The report's design decays at 0.0239 1/s.
   EXPECT_GT(r.closed_loop.slowest_decay_rate_per_s, 0.05);
+}
+
+TEST(DesignJob, MinNormRespectsAFrequencyWindow) {
+  const AntennaModel model(SystemParameters{}, ModelVariant::kReport1992);
+  DesignJobInput in = ReportDesign("min_norm", "LN_COBYLA");  // SLSQP stalls: the start misses the window
+  in.formulation.reference_gains = ReportGains();  // stay near the report's design
+  in.formulation.omega_min_rad_s = {0.0, 0.0, 0.0, 10.4};  // EIGOP puts mode 4 at 10.12
+  const DesignJobResult r = RunDesignJob(model, in);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_GE(r.closed_loop.omega_rad_s[3], 10.4 - 1e-6);
+  EXPECT_LE(r.linear.peak_torque_Nm, 30.0);
+  for (double beta : r.closed_loop.damping_ratios) EXPECT_GE(beta, 0.1 - 1e-6);
 }
 
 TEST(DesignJob, AnUnknownSolverIsRejected) {

@@ -29,6 +29,11 @@ bool FormulationOptions::IsValid(std::string* error) const {
   if (samples < 2) return fail("at least 2 torque samples");
   if (!(weights.array() > 0.0).all()) return fail("weights must be positive");
   if (!(gain_bound > 0.0)) return fail("gain_bound must be positive");
+  for (int k = 0; k < 4; ++k) {
+    if (!(omega_min_rad_s[k] >= 0.0) || !(omega_max_rad_s[k] > omega_min_rad_s[k])) {
+      return fail("each frequency window needs 0 <= omega_min < omega_max");
+    }
+  }
   return true;
 }
 
@@ -43,7 +48,8 @@ constexpr int kDecayConstraints = 8;
 
 int GainFormulation::num_constraints() const {
   const int torque = 2 * options_.samples;
-  return options_.kind == FormulationKind::kMaxDecay ? kDecayConstraints + torque : 4 + torque;
+  // Damping rows (4) and frequency-window rows (2 x 4), or decay rows.
+  return options_.kind == FormulationKind::kMaxDecay ? kDecayConstraints + torque : 12 + torque;
 }
 
 std::vector<double> GainFormulation::LowerBounds() const {
@@ -180,6 +186,24 @@ void GainFormulation::Evaluate(const double* x, bool gradient) const {
       c_[row] = options_.min_damping_ratio + l.real() / std::abs(l);
       const Eigen::Matrix<double, 1, 8> db = DampingRatioGradient(l, ce.gradients.row(upper[k]));
       for (int j = 0; j < 8; ++j) jac_[row * n + j] = -db(j) * variable_scale_(j);
+    }
+    // omega_min,k - omega_k <= 0 and omega_k - omega_max,k <= 0 [rad/s];
+    // a side without a window is the constant row -1.
+    for (int k = 0; k < 4; ++k) {
+      const bool has = k < static_cast<int>(upper.size());
+      const std::complex<double> l = has ? ce.analysis.eigenvalues(upper[k]) : 0.0;
+      const double lo = options_.omega_min_rad_s[k], hi = options_.omega_max_rad_s[k];
+      for (int side = 0; side < 2; ++side, ++row) {
+        const bool active = has && (side == 0 ? lo > 0.0 : std::isfinite(hi));
+        if (!active) {
+          c_[row] = has || side == 1 || lo == 0.0 ? -1.0 : lo;  // a lost mode misses its window
+          continue;
+        }
+        const double sign = side == 0 ? -1.0 : 1.0;
+        c_[row] = side == 0 ? lo - l.imag() : l.imag() - hi;
+        for (int j = 0; j < 8; ++j)
+          jac_[row * n + j] = sign * ce.gradients(upper[k], j).imag() * variable_scale_(j);
+      }
     }
   }
   // Torque samples: (+-u_i - U) / u_max <= 0 with U = u_max or s.

@@ -6,7 +6,8 @@
 // 8) and, for the epigraph forms, s. All constraints are c(x) <= 0:
 //
 //   min_norm:        min 1/2 (g - g_ref)^T W (g - g_ref)
-//                    s.t. beta_min - beta_k <= 0 (4 modes), |u(t_i)| - u_max <= 0
+//                    s.t. beta_min - beta_k <= 0 (4 modes), |u(t_i)| - u_max <= 0,
+//                    and the optional windows omega_min,k <= omega_k <= omega_max,k
 //   max_decay:       max s  s.t. s + Re lambda_k <= 0 (all 8), |u(t_i)| - u_max <= 0
 //   min_peak_torque: min s  s.t. |u(t_i)| - s <= 0, beta_min - beta_k <= 0
 //
@@ -17,6 +18,8 @@
 // units of u_max (torque); constraints are O(1) (torque / u_max).
 // Complex-conjugate eigenvalues give one decay constraint per pair.
 
+#include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -41,6 +44,11 @@ struct FormulationOptions {
   /// |g_i| <= gain_bound * max_j |g_start_j| (report units): keeps the
   /// search where the closed loop can be evaluated (10: ten times the start).
   double gain_bound = 10.0;
+  /// Optional windows on the damped frequencies of the 4 modes [rad/s]
+  /// (min_norm and min_peak_torque); 0 and infinity mean no window.
+  std::array<double, 4> omega_min_rad_s{0.0, 0.0, 0.0, 0.0};
+  std::array<double, 4> omega_max_rad_s{kNoLimit, kNoLimit, kNoLimit, kNoLimit};
+  static constexpr double kNoLimit = std::numeric_limits<double>::infinity();
   /// Extra factor on the sampled torque limit (<= 1); the design job lowers
   /// it when the re-check finds a peak between the samples.
   double torque_limit_factor = 1.0;

@@ -275,6 +275,21 @@ void ReadDesign(YamlMap& m, DesignJobInput* in) {
     if (f.samples < 2) m.Fail("samples", "must be at least 2");
     if (m.Has("reference_gains")) f.reference_gains = ReadGains(m, "reference_gains");
     f.gain_bound = m.Positive("gain_bound", f.gain_bound);
+    // omega_windows_rad_s: [lo1, hi1, ..., lo4, hi4] for modes 1..4;
+    // 0 and 1e9 (or more) mean no bound.
+    if (m.Has("omega_windows_rad_s")) {
+      const std::vector<double> flat = m.Numbers("omega_windows_rad_s");
+      if (flat.size() != 8) {
+        m.Fail("omega_windows_rad_s", "expected 8 numbers: [lo1, hi1, ..., lo4, hi4] in rad/s (use 0 and 1e9 for none)");
+      }
+      for (int k = 0; k < 4; ++k) {
+        f.omega_min_rad_s[k] = flat[2 * k];
+        f.omega_max_rad_s[k] = flat[2 * k + 1] >= 1e9 ? FormulationOptions::kNoLimit : flat[2 * k + 1];
+        if (!(f.omega_min_rad_s[k] >= 0.0 && f.omega_max_rad_s[k] > f.omega_min_rad_s[k])) {
+          m.Fail("omega_windows_rad_s", "each window needs 0 <= lo < hi");
+        }
+      }
+    }
   }
   in->pitch_angle_rad = m.Number("pitch_angle_deg", 90.0) * std::numbers::pi / 180.0;
   EigopOptions& e = in->eigop;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include "design/closed_loop_response.h"
@@ -128,6 +129,9 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
     if (f.kind != FormulationKind::kMaxDecay) {
       for (size_t k = 0; k < r.closed_loop.damping_ratios.size(); ++k) {
         violation = std::max(violation, f.min_damping_ratio - r.closed_loop.damping_ratios[k]);
+        const double w = r.closed_loop.omega_rad_s[k];
+        violation = std::max(violation, f.omega_min_rad_s[k] - w);
+        if (std::isfinite(f.omega_max_rad_s[k])) violation = std::max(violation, w - f.omega_max_rad_s[k]);
       }
     }
     if (!r.closed_loop.stable) violation = std::max(violation, -r.closed_loop.slowest_decay_rate_per_s);
