@@ -51,6 +51,7 @@ add_library(antenna_io STATIC
   jobs/run_job.cc
   jobs/reproduce.cc
   jobs/compare_designs.cc
+  jobs/golden.cc
 )
 target_link_libraries(antenna_io PUBLIC antenna_core antenna_identification antenna_solvers
   yaml-cpp nlohmann_json::nlohmann_json)

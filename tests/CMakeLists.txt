@@ -6,6 +6,7 @@ add_executable(antenna_tests
   eigen_analysis_test.cc
   errata_effects_test.cc
   formulation_test.cc
+  golden_test.cc
   linearization_test.cc
   mast_identification_test.cc
   problem_test.cc

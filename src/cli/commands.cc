@@ -10,6 +10,7 @@
 #include "io/problem.h"
 #include "io/yaml_reader.h"
 #include "jobs/compare_designs.h"
+#include "jobs/golden.h"
 #include "jobs/reproduce.h"
 #include "jobs/run_job.h"
 
@@ -128,6 +129,30 @@ int CompareDesignsCommand(const std::string& problems_dir, const std::string& ou
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "compare failed: " << e.what() << "\n";
+    return kExitFailed;
+  }
+}
+
+int GoldenCommand(const std::string& golden_dir, const std::string& source_dir, bool update) {
+  try {
+    int changed = 0;
+    for (const GoldenComparison& c : CheckGolden(golden_dir, source_dir)) {
+      std::cout << c.Table() << "\n";
+      if (c.passed) continue;
+      ++changed;
+      if (update && !c.fixed) {
+        WriteFileAtomically(c.file, c.updated.dump(2) + "\n");
+        std::cout << "  updated " << c.file << "\n\n";
+      }
+    }
+    std::cout << changed << " golden file(s) differ" << (update ? " (non-fixed ones rewritten)" : "")
+              << "\n";
+    return changed == 0 || update ? kExitOk : kExitFailed;
+  } catch (const ProblemError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "golden failed: " << e.what() << "\n";
     return kExitFailed;
   }
 }

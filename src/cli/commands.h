@@ -27,6 +27,11 @@ int ReproduceReport(const std::string& problems_dir, const std::string& out_dir)
 /// designs.json into DIR2 (default results/<last part of DIR>).
 int CompareDesignsCommand(const std::string& problems_dir, const std::string& out_dir);
 
+/// `antenna golden [--update]`: CheckGolden over tests/golden, printing old and
+/// new vectors side by side; with --update the files are rewritten (fixed
+/// entries never). Exit 1 if anything changed and not updated.
+int GoldenCommand(const std::string& golden_dir, const std::string& source_dir, bool update);
+
 }  // namespace antenna::cli
 
 #endif  // ANTENNA_CLI_COMMANDS_H_

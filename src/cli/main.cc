@@ -32,6 +32,13 @@ int main(int argc, char** argv) {
   compare->add_option("dir", compare_dir, "Directory of problem files")->required();
   compare->add_option("--out", compare_out, "Output directory (default results/<dir name>)");
 
+  std::string golden_dir = std::string(ANTENNA_SOURCE_DIR) + "/tests/golden";
+  bool golden_update = false;
+  CLI::App* golden = app.add_subcommand(
+      "golden", "Recompute the golden gain vectors and show old and new side by side");
+  golden->add_option("--dir", golden_dir, "Directory of golden files")->capture_default_str();
+  golden->add_flag("--update", golden_update, "Rewrite the golden files that differ");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -50,6 +57,9 @@ int main(int argc, char** argv) {
       problems_dir = std::string(ANTENNA_SOURCE_DIR) + "/problems/report-1992";
     }
     return antenna::cli::ReproduceReport(problems_dir, reproduce_out);
+  }
+  if (*golden) {
+    return antenna::cli::GoldenCommand(golden_dir, ANTENNA_SOURCE_DIR, golden_update);
   }
   if (*compare) return antenna::cli::CompareDesignsCommand(compare_dir, compare_out);
   return antenna::cli::kExitBadInput;

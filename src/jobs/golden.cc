@@ -1,0 +1,92 @@
+#include "jobs/golden.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/problem.h"
+#include "jobs/run_job.h"
+
+namespace antenna {
+namespace {
+
+nlohmann::json ReadJson(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+std::string GoldenComparison::Table() const {
+  std::ostringstream os;
+  os << file << (fixed ? " (fixed: the report's printed vector)" : " <- " + problem) << "\n";
+  char line[200];
+  std::snprintf(line, sizeof line, "  %-22s %16s %16s %12s %12s\n", "component", "golden", "computed",
+                "difference", "tolerance");
+  os << line;
+  for (size_t i = 0; i < golden.size(); ++i) {
+    std::snprintf(line, sizeof line, "  %-22s %16.9e %16.9e %12.3e %12.3e %s\n", labels[i].c_str(),
+                  golden[i], computed[i], computed[i] - golden[i], tolerance_abs[i],
+                  within[i] ? "" : "  <-- changed");
+    os << line;
+  }
+  return os.str();
+}
+
+std::vector<GoldenComparison> CheckGolden(const std::string& golden_dir,
+                                          const std::string& source_dir) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(golden_dir))
+    if (e.path().extension() == ".json") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  std::vector<GoldenComparison> out;
+  for (const std::string& file : files) {
+    const nlohmann::json g = ReadJson(file);
+    GoldenComparison c;
+    c.file = file;
+    c.problem = g.at("problem").get<std::string>();
+    c.fixed = g.value("fixed", false);
+    const Problem problem = LoadProblem((fs::path(source_dir) / c.problem).string());
+    const nlohmann::json summary = RunProblem(problem).summary;
+    c.updated = g;
+    const std::vector<double> gains = summary.at("gains").at("report_units").get<std::vector<double>>();
+    const std::vector<double> golden_gains = g.at("gains_report_units").get<std::vector<double>>();
+    const double rel = g.at("gain_tolerance_rel").get<double>();
+    for (size_t i = 0; i < golden_gains.size(); ++i) {
+      c.labels.push_back("g" + std::to_string(i + 1));
+      c.golden.push_back(golden_gains[i]);
+      c.computed.push_back(gains.at(i));
+      c.tolerance_abs.push_back(rel * std::abs(golden_gains[i]));
+    }
+    if (!c.fixed) {
+      c.updated["gains_report_units"] = gains;
+      const nlohmann::json eig = summary.at("closed_loop").at("eigenvalues");
+      c.updated["closed_loop_eigenvalues"] = eig;
+      const double etol = g.at("eigenvalue_tolerance_abs").get<double>();
+      const nlohmann::json golden_eig = g.at("closed_loop_eigenvalues");
+      for (size_t k = 0; k < golden_eig.size(); ++k) {
+        for (int part = 0; part < 2; ++part) {
+          c.labels.push_back("lambda" + std::to_string(k + 1) + (part ? ".im" : ".re"));
+          c.golden.push_back(golden_eig[k][part].get<double>());
+          c.computed.push_back(eig.at(k).at(part).get<double>());
+          c.tolerance_abs.push_back(etol);
+        }
+      }
+    }
+    for (size_t i = 0; i < c.golden.size(); ++i) {
+      const bool ok = std::abs(c.computed[i] - c.golden[i]) <= c.tolerance_abs[i];
+      c.within.push_back(ok);
+      c.passed = c.passed && ok;
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace antenna
