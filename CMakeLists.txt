@@ -31,6 +31,10 @@ find_package(Boost 1.70 REQUIRED)
 
 add_subdirectory(src)
 
+if(ANTENNA_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
 if(ANTENNA_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

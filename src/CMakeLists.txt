@@ -52,6 +52,7 @@ add_library(antenna_io STATIC
   jobs/reproduce.cc
   jobs/compare_designs.cc
   jobs/golden.cc
+  jobs/benchmark.cc
 )
 target_link_libraries(antenna_io PUBLIC antenna_core antenna_identification antenna_solvers
   yaml-cpp nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include "io/plots.h"
 #include "io/problem.h"
 #include "io/yaml_reader.h"
+#include "jobs/benchmark.h"
 #include "jobs/compare_designs.h"
 #include "jobs/golden.h"
 #include "jobs/reproduce.h"
@@ -153,6 +154,33 @@ int GoldenCommand(const std::string& golden_dir, const std::string& source_dir, 
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "golden failed: " << e.what() << "\n";
+    return kExitFailed;
+  }
+}
+
+int BenchCommand(const std::string& problem_filter, const std::string& method_filter, int repeats,
+                 double max_solver_time_s, const std::string& out_dir) {
+  try {
+    BenchmarkOptions o;
+    o.problem_filter = problem_filter;
+    o.method_filter = method_filter;
+    o.repeats = repeats;
+    o.max_solver_time_s = max_solver_time_s;
+    std::string error;
+    if (!o.IsValid(&error)) {
+      std::cerr << "bench: " << error << "\n";
+      return kExitBadInput;
+    }
+    const nlohmann::json rows =
+        RunBenchmarks(o, [](const std::string& line) { std::cout << line << std::endl; });
+    WriteOutputFiles(out_dir, BenchmarkFiles(rows, o));
+    std::cout << "wrote " << out_dir << "/benchmarks.md and benchmarks.json\n";
+    return kExitOk;
+  } catch (const ProblemError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "bench failed: " << e.what() << "\n";
     return kExitFailed;
   }
 }

@@ -32,6 +32,11 @@ int CompareDesignsCommand(const std::string& problems_dir, const std::string& ou
 /// entries never). Exit 1 if anything changed and not updated.
 int GoldenCommand(const std::string& golden_dir, const std::string& source_dir, bool update);
 
+/// `antenna bench [--problem X] [--method Y] [--repeats R] [--out DIR]`:
+/// RunBenchmarks with a progress line per variant, then benchmarks.md/.json.
+int BenchCommand(const std::string& problem_filter, const std::string& method_filter, int repeats,
+                 double max_solver_time_s, const std::string& out_dir);
+
 }  // namespace antenna::cli
 
 #endif  // ANTENNA_CLI_COMMANDS_H_

@@ -39,6 +39,17 @@ int main(int argc, char** argv) {
   golden->add_option("--dir", golden_dir, "Directory of golden files")->capture_default_str();
   golden->add_flag("--update", golden_update, "Rewrite the golden files that differ");
 
+  std::string bench_problem, bench_method, bench_out = "results";
+  int bench_repeats = 3;
+  double bench_time = 10.0;
+  CLI::App* bench = app.add_subcommand(
+      "bench", "Benchmark every design method, solver and integrator on the problems");
+  bench->add_option("--problem", bench_problem, "Only problems whose name contains this");
+  bench->add_option("--method", bench_method, "Only variants whose 'method solver' contains this");
+  bench->add_option("--repeats", bench_repeats, "Repetitions per variant")->capture_default_str();
+  bench->add_option("--max-solver-time", bench_time, "Seconds per optimization run")->capture_default_str();
+  bench->add_option("--out", bench_out, "Output directory")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -57,6 +68,9 @@ int main(int argc, char** argv) {
       problems_dir = std::string(ANTENNA_SOURCE_DIR) + "/problems/report-1992";
     }
     return antenna::cli::ReproduceReport(problems_dir, reproduce_out);
+  }
+  if (*bench) {
+    return antenna::cli::BenchCommand(bench_problem, bench_method, bench_repeats, bench_time, bench_out);
   }
   if (*golden) {
     return antenna::cli::GoldenCommand(golden_dir, ANTENNA_SOURCE_DIR, golden_update);

@@ -7,15 +7,18 @@
 
 namespace antenna {
 
-Eigen::Vector4d VelocityTerms(const AntennaModel& model, const Eigen::Vector4d& q,
-                              const Eigen::Vector4d& qd) {
+LagrangeTerms EvaluateLagrangeTerms(const AntennaModel& model, const Eigen::Vector4d& q,
+                                    const Eigen::Vector4d& qd) {
   using Jet = ceres::Jet<double, 4>;
   Vector4T<Jet> qj;
   for (int k = 0; k < 4; ++k) qj(k) = Jet(q(k), k);
   const Matrix4T<Jet> mj = model.MassMatrix(qj);
-  // dM/dq_k and M' = sum_k dM/dq_k q'_k.
+  // M = the Jets' values; dM/dq_k their derivative parts; M' = sum_k dM/dq_k q'_k.
+  LagrangeTerms out;
   Eigen::Matrix4d mdot = Eigen::Matrix4d::Zero();
   Eigen::Vector4d dtdq;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) out.mass(i, j) = mj(i, j).a;
   for (int k = 0; k < 4; ++k) {
     Eigen::Matrix4d dm;
     for (int i = 0; i < 4; ++i)
@@ -23,16 +26,23 @@ Eigen::Vector4d VelocityTerms(const AntennaModel& model, const Eigen::Vector4d& 
     mdot += dm * qd(k);
     dtdq(k) = 0.5 * qd.dot(dm * qd);
   }
-  return mdot * qd - dtdq;
+  out.velocity_terms = mdot * qd - dtdq;
+  return out;
+}
+
+Eigen::Vector4d VelocityTerms(const AntennaModel& model, const Eigen::Vector4d& q,
+                              const Eigen::Vector4d& qd) {
+  return EvaluateLagrangeTerms(model, q, qd).velocity_terms;
 }
 
 Eigen::Vector4d Accelerations(const AntennaModel& model, const Eigen::Vector4d& q,
                               const Eigen::Vector4d& qd, double torque_Nm,
                               double gimbal_rest_rad) {
-  const Eigen::Vector4d rhs = model.MotorInputVector() * torque_Nm - VelocityTerms(model, q, qd) -
+  const LagrangeTerms terms = EvaluateLagrangeTerms(model, q, qd);
+  const Eigen::Vector4d rhs = model.MotorInputVector() * torque_Nm - terms.velocity_terms -
                               model.PotentialGradient(q, gimbal_rest_rad) -
                               model.DampingMatrix() * qd;
-  const Eigen::LLT<Eigen::Matrix4d> llt(model.MassMatrix(q));
+  const Eigen::LLT<Eigen::Matrix4d> llt(terms.mass);
   if (llt.info() != Eigen::Success) {
     throw std::runtime_error("the mass matrix is not positive definite along the trajectory");
   }

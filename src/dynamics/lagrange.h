@@ -19,6 +19,14 @@
 
 namespace antenna {
 
+/// M(q) and h(q, q') from one forward-mode pass over q.
+struct LagrangeTerms {
+  Eigen::Matrix4d mass;             ///< M(q) [kg m^2]
+  Eigen::Vector4d velocity_terms;   ///< h(q, q') [Nm]
+};
+LagrangeTerms EvaluateLagrangeTerms(const AntennaModel& model, const Eigen::Vector4d& q,
+                                    const Eigen::Vector4d& qd);
+
 /// h(q, q') = M'(q, q') q' - dT/dq [Nm], the centrifugal and Coriolis terms.
 Eigen::Vector4d VelocityTerms(const AntennaModel& model, const Eigen::Vector4d& q,
                               const Eigen::Vector4d& qd);

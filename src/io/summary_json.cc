@@ -188,6 +188,7 @@ json ToJson(const ManeuverJobResult& r, const IntegratorOptions& integrator) {
   j["integrator"] = IntegratorJson(integrator, traj);
   j["termination"] = ToString(traj.termination);
   j["job_wall_time_s"] = r.wall_time_s;
+  j["simulation_wall_time_s"] = r.simulation_wall_time_s;
   return j;
 }
 

@@ -41,7 +41,10 @@ ManeuverJobResult RunManeuverJob(const AntennaModel& model, const ManeuverJobInp
   setup.x0 = input.initial_state;
   setup.gimbal_rest_rad = 0.0;  // no gimbal spring during a maneuver
   setup.integrator = input.integrator;
+  const auto sim_start = std::chrono::steady_clock::now();
   r.simulation = SimulateNonlinear(model, motor, setup);
+  r.simulation_wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - sim_start).count();
 
   const IntegrationResult& traj = r.simulation.integration;
   const Eigen::Vector4d b = model.MotorInputVector();

@@ -51,6 +51,7 @@ struct ManeuverJobResult {
   /// the motor's work W = sum over segments of u b^T dq (exact for constant u).
   double energy_balance_error = 0.0;
   double wall_time_s = 0.0;
+  double simulation_wall_time_s = 0.0;  ///< the integration alone
 };
 
 ManeuverJobResult RunManeuverJob(const AntennaModel& model, const ManeuverJobInput& input);

@@ -29,6 +29,11 @@ AntennaModel::AntennaModel(const SystemParameters& parameters,
     geometry_.link1_length_m = R * L / (R + 1.0);  // (2.24)
     geometry_.link2_length_m = L / (R + 1.0);
   }
+  const SystemParameters& p = parameters_;
+  stiffness_ = SpringStiffness(p.mast.base_stiffness_Nm_per_rad, p.mast.joint_stiffness_Nm_per_rad,
+                               p.gimbal.stiffness_Nm_per_rad, p.antenna.dish_stiffness_Nm_per_rad);
+  const Eigen::Vector4d d(0, 0, 1, 0);  // F = 1/2 D th3'^2 (4.8)
+  damping_ = p.gimbal.damping_Nms_per_rad * d * d.transpose();
 }
 
 double AntennaModel::KineticEnergy(const Eigen::Vector4d& q,
@@ -41,12 +46,12 @@ double AntennaModel::PotentialEnergy(const Eigen::Vector4d& q,
   // Every spring is linear in q; only lambda3 has a non-zero rest angle, so
   // V = 1/2 (q - q_rest)^T K (q - q_rest) with q_rest = (0, 0, rest, 0).
   const Eigen::Vector4d dq = q - Eigen::Vector4d(0.0, 0.0, gimbal_rest_rad, 0.0);
-  return 0.5 * dq.dot(StiffnessMatrix() * dq);
+  return 0.5 * dq.dot(stiffness_ * dq);
 }
 
 Eigen::Vector4d AntennaModel::PotentialGradient(const Eigen::Vector4d& q,
                                                 double gimbal_rest_rad) const {
-  return StiffnessMatrix() * (q - Eigen::Vector4d(0.0, 0.0, gimbal_rest_rad, 0.0));
+  return stiffness_ * (q - Eigen::Vector4d(0.0, 0.0, gimbal_rest_rad, 0.0));
 }
 
 double AntennaModel::RigidAntennaInertia() const {
@@ -55,18 +60,9 @@ double AntennaModel::RigidAntennaInertia() const {
   return a.boom_length_m * a.boom_length_m * a.boom_mass_kg + arm * arm * a.dish_mass_kg;
 }
 
-Eigen::Matrix4d AntennaModel::StiffnessMatrix() const {
-  const SystemParameters& p = parameters_;
-  return SpringStiffness(p.mast.base_stiffness_Nm_per_rad,
-                         p.mast.joint_stiffness_Nm_per_rad,
-                         p.gimbal.stiffness_Nm_per_rad,
-                         p.antenna.dish_stiffness_Nm_per_rad);
-}
+Eigen::Matrix4d AntennaModel::StiffnessMatrix() const { return stiffness_; }
 
-Eigen::Matrix4d AntennaModel::DampingMatrix() const {
-  const Eigen::Vector4d d(0, 0, 1, 0);  // F = 1/2 D th3'^2 (4.8)
-  return parameters_.gimbal.damping_Nms_per_rad * d * d.transpose();
-}
+Eigen::Matrix4d AntennaModel::DampingMatrix() const { return damping_; }
 
 Eigen::Vector4d AntennaModel::MotorInputVector() const {
   if (variant_ == ModelVariant::kReport1992) return {0.0, -1.0, 1.0, 0.0};

@@ -144,6 +144,8 @@ class AntennaModel {
   ModelGeometry<double> geometry_;
   double normalization_kgm2_;
   KineticEnergyCoefficients listing_;
+  Eigen::Matrix4d stiffness_;  ///< K, fixed by the parameters
+  Eigen::Matrix4d damping_;    ///< C, fixed by the parameters
 };
 
 // ---------------------------------------------------------------------------
