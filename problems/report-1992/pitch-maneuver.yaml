@@ -11,7 +11,7 @@ maneuver:
   profile: {type: bang_bang, torque_Nm: 30, angle_deg: 90}
   free_time_s: 70
   output_points: 2161
-# integrator: the defaults (bulirsch_stoer, rtol 1e-11, atol 1e-13)
+# integrator: the defaults (bulirsch_stoer_dense, rtol 1e-11, atol 1e-13)
 published:
   - {quantity: "3.5: antenna inertia I_A [kg m^2]", path: /rigid_inertia_kgm2, printed: "102143.4"}
   - quantity: "3.5: tau1 [s]"

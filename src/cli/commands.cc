@@ -105,7 +105,11 @@ int ReproduceReport(const std::string& problems_dir, const std::string& out_dir)
     }
   }
   os << "\n" << report.problems.size() << " problems, " << checked << " checked rows, " << info
-     << " information rows; " << report.failures << " outside tolerance.\n";
+     << " information rows; " << report.failures << " outside tolerance.";
+  if (!report.skipped.empty()) {
+    os << " (" << report.skipped.size() << " problems without published numbers not run)";
+  }
+  os << "\n";
   if (!worst_quantity.empty()) {
     os << "Worst relative difference of a checked row: " << Format("%.2e", worst_rel) << " ("
        << worst_quantity << ")\n";

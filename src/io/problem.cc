@@ -151,10 +151,12 @@ void ReadIdentify(YamlMap& m, IdentifyJobInput* in) {
 IntegratorOptions ReadIntegrator(YamlMap& m) {
   IntegratorOptions o;
   const std::string method = m.Choice(
-      "method", {"bulirsch_stoer", "dopri5", "fehlberg78"}, "bulirsch_stoer");
-  o.method = method == "dopri5"       ? IntegratorMethod::kDopri5
-             : method == "fehlberg78" ? IntegratorMethod::kFehlberg78
-                                      : IntegratorMethod::kBulirschStoer;
+      "method", {"bulirsch_stoer_dense", "bulirsch_stoer", "dopri5", "fehlberg78"},
+      "bulirsch_stoer_dense");
+  o.method = method == "dopri5"           ? IntegratorMethod::kDopri5
+             : method == "fehlberg78"     ? IntegratorMethod::kFehlberg78
+             : method == "bulirsch_stoer" ? IntegratorMethod::kBulirschStoer
+                                          : IntegratorMethod::kBulirschStoerDense;
   o.relative_tolerance = m.Positive("rtol", o.relative_tolerance);
   if (!(o.relative_tolerance < 1.0)) m.Fail("rtol", "must be below 1");
   o.absolute_tolerance = m.Positive("atol", o.absolute_tolerance);

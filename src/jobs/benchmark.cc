@@ -45,7 +45,8 @@ std::vector<BenchmarkVariant> EnumerateBenchmarkVariants(const BenchmarkOptions&
         out.push_back({p.name, kind, method, solver, p, std::move(apply)});
       };
       if (p.kind == JobKind::kManeuver) {
-        for (auto [name, m] : {std::pair{"bulirsch_stoer", IntegratorMethod::kBulirschStoer},
+        for (auto [name, m] : {std::pair{"bulirsch_stoer_dense", IntegratorMethod::kBulirschStoerDense},
+                               std::pair{"bulirsch_stoer", IntegratorMethod::kBulirschStoer},
                                std::pair{"dopri5", IntegratorMethod::kDopri5},
                                std::pair{"fehlberg78", IntegratorMethod::kFehlberg78}}) {
           add("maneuver", "integration", name, [m, o](Problem* q) {

@@ -24,6 +24,10 @@ ReproductionReport Reproduce(const std::string& directory) {
   ReproductionReport report;
   for (const std::string& file : files) {
     const Problem problem = LoadProblem(file);
+    if (problem.published.empty()) {  // nothing of the report to compare
+      report.skipped.push_back(file);
+      continue;
+    }
     JobOutput out = RunProblem(problem);
     for (const PublishedValue& v : problem.published) {
       const nlohmann::json::json_pointer pointer(v.path);

@@ -29,12 +29,14 @@ struct ReproductionRow {
 struct ReproductionReport {
   std::vector<ReproductionRow> rows;
   std::vector<std::string> problems;   ///< files run, in order
+  std::vector<std::string> skipped;    ///< files without published numbers (not run)
   std::vector<JobOutput> outputs;      ///< one per problem
   int failures = 0;
   bool AllPassed() const { return failures == 0; }
 };
 
-/// Runs every *.yaml under `directory` (sorted by name). Throws ProblemError
+/// Runs every *.yaml under `directory` (sorted by name) that lists published
+/// numbers; the others are validated and skipped. Throws ProblemError
 /// for a bad problem file or a published path the summary does not have.
 ReproductionReport Reproduce(const std::string& directory);
 

@@ -12,7 +12,8 @@ const char* ToString(IntegratorMethod method) {
   switch (method) {
     case IntegratorMethod::kDopri5: return "runge_kutta_dopri5";
     case IntegratorMethod::kFehlberg78: return "runge_kutta_fehlberg78";
-    case IntegratorMethod::kBulirschStoer: return "bulirsch_stoer_dense_out";
+    case IntegratorMethod::kBulirschStoer: return "bulirsch_stoer";
+    case IntegratorMethod::kBulirschStoerDense: return "bulirsch_stoer_dense_out";
   }
   return "unknown";
 }
@@ -126,11 +127,23 @@ IntegrationResult Integrate(const OdeSystem& system, const State& x0,
               counted, x, seg_begin, seg_end, dt, options.max_steps, &out, skip_first);
           break;
         case IntegratorMethod::kBulirschStoer:
+          // Few output times: cheaper than the dense variant, which spends a
+          // third of its instructions in boost::math factorials (callgrind,
+          // design/performance.md).
+          steps = IntegrateSegment(odeint::bulirsch_stoer<State>(atol, rtol), counted, x,
+                                   seg_begin, seg_end, dt, options.max_steps, &out, skip_first);
+          break;
+        case IntegratorMethod::kBulirschStoerDense:
           steps = IntegrateSegment(odeint::bulirsch_stoer_dense_out<State>(atol, rtol), counted, x,
                                    seg_begin, seg_end, dt, options.max_steps, &out, skip_first);
           break;
       }
       out.stats.steps += static_cast<long>(steps);
+      if (out.x.empty()) {
+        throw std::runtime_error("the integrator produced no output (segment " + std::to_string(s) +
+                                 " of " + std::to_string(ends.size()) + ", " +
+                                 std::to_string(seg_end - seg_begin) + " times)");
+      }
       // Restart the next segment from the breakpoint's state exactly.
       x = out.x.back();
       seg_begin = seg_end - 1;

@@ -17,17 +17,19 @@ using State = std::array<double, 8>;
 enum class IntegratorMethod {
   kDopri5,          ///< runge_kutta_dopri5 with dense output (order 5(4))
   kFehlberg78,      ///< runge_kutta_fehlberg78, controlled (order 7(8))
-  kBulirschStoer,   ///< bulirsch_stoer_dense_out (extrapolation)
+  kBulirschStoer,   ///< bulirsch_stoer, controlled: steps onto every output time
+  kBulirschStoerDense,  ///< bulirsch_stoer_dense_out: interpolates the output times
 };
 
 const char* ToString(IntegratorMethod method);
 
-/// Defaults: Bulirsch-Stoer at rtol 1e-11, atol 1e-13 keeps the energy of the
-/// free system constant to about 1e-9 over 70 s (design/simulator.md).
+/// Defaults: Bulirsch-Stoer with dense output at rtol 1e-11, atol 1e-13 keeps
+/// the energy of the free system constant to about 1e-9 over 70 s
+/// (design/simulator.md).
 /// fehlberg78 is offered, but odeint's error estimate for it does not
 /// control the error on this problem (design/simulator.md).
 struct IntegratorOptions {
-  IntegratorMethod method = IntegratorMethod::kBulirschStoer;
+  IntegratorMethod method = IntegratorMethod::kBulirschStoerDense;
   /// Odeint's error control: |err_i| <= atol + rtol (|x_i| + dt |x'_i|).
   double relative_tolerance = 1e-11;
   double absolute_tolerance = 1e-13;
