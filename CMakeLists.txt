@@ -18,6 +18,11 @@ option(ANTENNA_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" OFF
 option(ANTENNA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(ANTENNA_SANITIZE)
+  # Eigen switches to its own aligned allocator under AddressSanitizer, while
+  # the uninstrumented libceres.a carries inline Eigen allocation code that
+  # uses malloc: mixing the two frees memory the wrong way. Without explicit
+  # alignment every translation unit agrees on plain malloc.
+  add_compile_definitions(EIGEN_MAX_ALIGN_BYTES=0)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -52,6 +52,7 @@ std::vector<GoldenComparison> CheckGolden(const std::string& golden_dir,
     c.file = file;
     c.problem = g.at("problem").get<std::string>();
     c.fixed = g.value("fixed", false);
+    c.optimized_build_only = g.value("optimized_build_only", false);
     const Problem problem = LoadProblem((fs::path(source_dir) / c.problem).string());
     const nlohmann::json summary = RunProblem(problem).summary;
     c.updated = g;

@@ -17,6 +17,9 @@ struct GoldenComparison {
   std::string file;          ///< the golden file
   std::string problem;       ///< the problem file it guards ("" for fixed entries)
   bool fixed = false;        ///< a fixed entry (the report's printed vector)
+  /// The result depends on the build's rounding (a solver stopped at its
+  /// cap): compared in optimized (NDEBUG) builds only.
+  bool optimized_build_only = false;
   std::vector<std::string> labels;
   std::vector<double> golden, computed, tolerance_abs;
   std::vector<bool> within;
