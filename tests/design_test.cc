@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 
 #include "jobs/design_job.h"
+#include "report_values.h"
 
 namespace antenna {
 namespace {
@@ -16,11 +17,7 @@ DesignPlant Plant(ModelVariant v) {
   return {Linearize(model, M_PI / 2), model.normalization_kgm2()};
 }
 
-Vector8d ReportGains() {
-  return (Vector8d() << -9.0716e-3, 3.6000e-3, 2.0000e-3, -2.3008e-4, -6.4060e-2, 1.9892e-2,
-          2.7535e-3, 1.5554e-3)
-      .finished();
-}
+Vector8d ReportGains() { return testing_values::ReportGainVector(); }
 
 // Eigenvalue of `a` nearest `l`.
 std::complex<double> Nearest(const ModalAnalysis& a, std::complex<double> l) {
@@ -156,8 +153,7 @@ TEST(Eigop, OptionsAreValidated) {
 
 TEST(DesignJob, VerifiesTheReportDesignBySimulation) {
   DesignJobInput in;
-  in.verification.initial_deviation = {2.053e-4, 4.311e-4, -1.7963e-3, 9.252e-4,
-                                       -6.438e-6, -1.157e-4, -6.173e-3, 9.496e-3};
+  in.verification.initial_deviation = testing_values::ReportTau2Deviation();
   const DesignJobResult r = RunDesignJob(AntennaModel(SystemParameters{}, ModelVariant::kReport1992), in);
   ASSERT_TRUE(r.success);
   EXPECT_TRUE(r.closed_loop.stable);

@@ -9,6 +9,7 @@
 
 #include "design/closed_loop_response.h"
 #include "jobs/design_job.h"
+#include "report_values.h"
 
 namespace antenna {
 namespace {
@@ -17,14 +18,8 @@ DesignPlant Plant() {
   const AntennaModel model(SystemParameters{}, ModelVariant::kReport1992);
   return {Linearize(model, M_PI / 2), model.normalization_kgm2()};
 }
-Vector8d ReportGains() {
-  return (Vector8d() << -9.0716e-3, 3.6000e-3, 2.0000e-3, -2.3008e-4, -6.4060e-2, 1.9892e-2,
-          2.7535e-3, 1.5554e-3).finished();
-}
-Vector8d Tau2() {
-  return (Vector8d() << 2.053e-4, 4.311e-4, -1.7963e-3, 9.252e-4, -6.438e-6, -1.157e-4,
-          -6.173e-3, 9.496e-3).finished();
-}
+Vector8d ReportGains() { return testing_values::ReportGainVector(); }
+Vector8d Tau2() { return Vector8d(testing_values::ReportTau2Deviation().data()); }
 
 TEST(ClosedLoopTorque, EqualsTheDirectMatrixExponential) {
   const DesignPlant plant = Plant();

@@ -12,6 +12,7 @@
 #include "jobs/response_job.h"
 #include "linear/eigen_analysis.h"
 #include "linear/linearization.h"
+#include "report_values.h"
 #include "sim/rigid_body_loads.h"
 
 namespace antenna {
@@ -19,10 +20,7 @@ namespace {
 
 const ModelVariant kVariants[] = {ModelVariant::kReport1992, ModelVariant::kConsistent};
 
-// The report's state at tau2 with th3 - pi/2 (table of 3.5, errata).
-State ReportTau2Deviation() {
-  return {2.053e-4, 4.311e-4, -1.7963e-3, 9.252e-4, -6.438e-6, -1.157e-4, -6.173e-3, 9.496e-3};
-}
+using testing_values::ReportTau2Deviation;
 
 TEST(Simulation, EnergyIsConservedWithoutTorqueAndDamping) {
   for (ModelVariant v : kVariants) {
@@ -178,8 +176,7 @@ TEST(Simulation, LinearResponseEqualsTheMatrixExponential) {
   const LinearizedSystem lin = Linearize(model, M_PI / 2);
   MotorLaw motor;
   motor.feedback = true;
-  Vector8d g;
-  g << -9.0716e-3, 3.6000e-3, 2.0000e-3, -2.3008e-4, -6.4060e-2, 1.9892e-2, 2.7535e-3, 1.5554e-3;
+  const Vector8d g = testing_values::ReportGainVector();
   motor.gain_si = GainsToSi(g, model.normalization_kgm2());
   SimulationSetup setup;
   setup.t_end_s = 60.0;
@@ -201,8 +198,7 @@ TEST(Simulation, LinearResponseEqualsTheMatrixExponential) {
 
 TEST(Simulation, NonlinearClosedLoopAtConstantPitchMatchesTheLinearDesign) {
   const AntennaModel model(SystemParameters{}, ModelVariant::kReport1992);
-  Vector8d g;
-  g << -9.0716e-3, 3.6000e-3, 2.0000e-3, -2.3008e-4, -6.4060e-2, 1.9892e-2, 2.7535e-3, 1.5554e-3;
+  const Vector8d g = testing_values::ReportGainVector();
   ResponseJobInput in;
   in.initial_deviation = ReportTau2Deviation();
   in.gains_si = GainsToSi(g, model.normalization_kgm2());
@@ -222,8 +218,7 @@ TEST(Simulation, NonlinearClosedLoopAtConstantPitchMatchesTheLinearDesign) {
 
 TEST(Simulation, SaturationClipsTheMotorTorque) {
   const AntennaModel model(SystemParameters{}, ModelVariant::kReport1992);
-  Vector8d g;
-  g << -9.0716e-3, 3.6000e-3, 2.0000e-3, -2.3008e-4, -6.4060e-2, 1.9892e-2, 2.7535e-3, 1.5554e-3;
+  const Vector8d g = testing_values::ReportGainVector();
   ResponseJobInput in;
   in.initial_deviation = ReportTau2Deviation();
   in.gains_si = GainsToSi(g, model.normalization_kgm2());
