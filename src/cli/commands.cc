@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <sstream>
 
@@ -24,6 +25,20 @@ std::string Format(const char* fmt, double v) {
   return buf;
 }
 
+// Runs a command body and maps its exceptions to the exit codes: a bad
+// problem file is one line and exit 2, any other failure "WHAT: reason", 1.
+int Guarded(const std::string& what, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const ProblemError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << what << ": " << e.what() << "\n";
+    return kExitFailed;
+  }
+}
+
 std::string Pad(const std::string& s, size_t width) {
   return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
 }
@@ -31,7 +46,7 @@ std::string Pad(const std::string& s, size_t width) {
 }  // namespace
 
 int Run(const std::string& file, const std::string& out_dir, PlotChoice plots) {
-  try {
+  return Guarded(file + ": job failed", [&] {
     const Problem problem = LoadProblem(file);
     const JobOutput out = RunProblem(problem);
     const std::string dir =
@@ -48,18 +63,12 @@ int Run(const std::string& file, const std::string& out_dir, PlotChoice plots) {
       std::cout << "  plots: " << specs.size() << " diagrams as PNG and SVG in " << dir << "\n";
     }
     return kExitOk;
-  } catch (const ProblemError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << file << ": job failed: " << e.what() << "\n";
-    return kExitFailed;
-  }
+  });
 }
 
 int ReproduceReport(const std::string& problems_dir, const std::string& out_dir) {
   ReproductionReport report;
-  try {
+  const int status = Guarded("reproduce failed", [&] {
     report = Reproduce(problems_dir);
     if (!out_dir.empty()) {
       for (const JobOutput& out : report.outputs) {
@@ -67,13 +76,9 @@ int ReproduceReport(const std::string& problems_dir, const std::string& out_dir)
         WriteOutputFiles((std::filesystem::path(out_dir) / name).string(), out.files);
       }
     }
-  } catch (const ProblemError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "reproduce failed: " << e.what() << "\n";
-    return kExitFailed;
-  }
+    return kExitOk;
+  });
+  if (status != kExitOk) return status;
 
   std::ostringstream os;
   os << Pad("quantity", 68) << Pad("report", 12) << Pad("computed", 14) << Pad("rel.diff", 10)
@@ -120,7 +125,7 @@ int ReproduceReport(const std::string& problems_dir, const std::string& out_dir)
 }
 
 int CompareDesignsCommand(const std::string& problems_dir, const std::string& out_dir) {
-  try {
+  return Guarded("compare failed", [&] {
     const nlohmann::json rows = CompareDesigns(problems_dir);
     const std::string name = std::filesystem::path(problems_dir).filename().string();
     const std::string dir =
@@ -129,17 +134,11 @@ int CompareDesignsCommand(const std::string& problems_dir, const std::string& ou
     WriteOutputFiles(dir, files);
     std::cout << files.front().second << "\nwrote " << dir << "/designs.md and designs.json\n";
     return kExitOk;
-  } catch (const ProblemError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "compare failed: " << e.what() << "\n";
-    return kExitFailed;
-  }
+  });
 }
 
 int GoldenCommand(const std::string& golden_dir, const std::string& source_dir, bool update) {
-  try {
+  return Guarded("golden failed", [&] {
     int changed = 0;
     for (const GoldenComparison& c : CheckGolden(golden_dir, source_dir)) {
       std::cout << c.Table() << "\n";
@@ -153,18 +152,12 @@ int GoldenCommand(const std::string& golden_dir, const std::string& source_dir, 
     std::cout << changed << " golden file(s) differ" << (update ? " (non-fixed ones rewritten)" : "")
               << "\n";
     return changed == 0 || update ? kExitOk : kExitFailed;
-  } catch (const ProblemError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "golden failed: " << e.what() << "\n";
-    return kExitFailed;
-  }
+  });
 }
 
 int BenchCommand(const std::string& problem_filter, const std::string& method_filter, int repeats,
                  double max_solver_time_s, const std::string& out_dir) {
-  try {
+  return Guarded("bench failed", [&] {
     BenchmarkOptions o;
     o.problem_filter = problem_filter;
     o.method_filter = method_filter;
@@ -180,13 +173,7 @@ int BenchCommand(const std::string& problem_filter, const std::string& method_fi
     WriteOutputFiles(out_dir, BenchmarkFiles(rows, o));
     std::cout << "wrote " << out_dir << "/benchmarks.md and benchmarks.json\n";
     return kExitOk;
-  } catch (const ProblemError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "bench failed: " << e.what() << "\n";
-    return kExitFailed;
-  }
+  });
 }
 
 }  // namespace antenna::cli
