@@ -1,5 +1,6 @@
 # The model, linear analysis and jobs: everything but Ceres and the I/O.
 add_library(antenna_core STATIC
+  core/run_control.cc
   model/parameters.cc
   model/cantilever.cc
   model/kinetic_energy_coefficients.cc
@@ -42,17 +43,28 @@ target_link_libraries(antenna_solvers PUBLIC antenna_core PRIVATE NLopt::nlopt P
 target_compile_options(antenna_solvers PRIVATE -Wall -Wextra)
 
 # Problem files in, summaries out: the only code that touches files.
+# (and each job kind's reader, summary, tables and plots: jobs/*_kind.cc);
+# drivers/ run problems and write folders.
 add_library(antenna_io STATIC
   io/yaml_reader.cc
   io/problem.cc
-  io/summary_json.cc
+  io/problem_reading.cc
+  io/json_format.cc
   io/output_files.cc
+  io/output_folder.cc
+  io/cleanup.cc
   io/plots.cc
-  jobs/run_job.cc
-  jobs/reproduce.cc
-  jobs/compare_designs.cc
-  jobs/golden.cc
-  jobs/benchmark.cc
+  jobs/kind_support.cc
+  jobs/identify_kind.cc
+  jobs/modes_kind.cc
+  jobs/maneuver_kind.cc
+  jobs/response_kind.cc
+  jobs/design_kind.cc
+  drivers/run_job.cc
+  drivers/reproduce.cc
+  drivers/compare_designs.cc
+  drivers/golden.cc
+  drivers/benchmark.cc
 )
 target_link_libraries(antenna_io PUBLIC antenna_core antenna_identification antenna_solvers
   yaml-cpp nlohmann_json::nlohmann_json)
@@ -61,6 +73,9 @@ target_compile_options(antenna_io PRIVATE -Wall -Wextra -Wpedantic)
 add_executable(antenna cli/main.cc cli/commands.cc)
 target_link_libraries(antenna PRIVATE antenna_io CLI11::CLI11)
 target_compile_options(antenna PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(antenna PRIVATE ANTENNA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(antenna PRIVATE ANTENNA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ANTENNA_VERSION="${PROJECT_VERSION}")
+find_package(Threads REQUIRED)
+target_link_libraries(antenna_io PUBLIC Threads::Threads)
 # GCC 12 reports false -Wmaybe-uninitialized inside Boost.Odeint's steppers.
 set_source_files_properties(sim/integrator.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

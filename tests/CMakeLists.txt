@@ -7,6 +7,7 @@ add_executable(antenna_tests
   errata_effects_test.cc
   formulation_test.cc
   golden_test.cc
+  job_layer_test.cc
   linearization_test.cc
   mast_identification_test.cc
   problem_test.cc

@@ -99,7 +99,11 @@ DesignJobInput ReportDesign(const std::string& method, const std::string& solver
 TEST(DesignJob, MinPeakTorqueBeatsTheReportDesignAndMeetsItsConstraints) {
   const AntennaModel model(SystemParameters{}, ModelVariant::kReport1992);
   const DesignJobResult r = RunDesignJob(model, ReportDesign("min_peak_torque", "LN_COBYLA"));
-  ASSERT_TRUE(r.success) << r.message;
+  // COBYLA ends at its evaluation cap (3000; still so at 30000): an honest
+  // budget_exhausted, not a success, though the iterate is feasible.
+  EXPECT_EQ(r.termination, DesignTermination::kBudgetExhausted) << r.message;
+  EXPECT_FALSE(r.success);
+  ASSERT_TRUE(r.has_gains && r.verified);
   EXPECT_LT(r.constraint_violation, 1e-6);
   for (double beta : r.closed_loop.damping_ratios) EXPECT_GE(beta, 0.1 - 1e-6);
   // The report's design needs 29.3 Nm from this state.

@@ -2,12 +2,12 @@
 // Regenerate deliberately with `build/src/antenna golden --update` (it prints
 // the old and new vectors side by side).
 
-#include "jobs/golden.h"
+#include "drivers/golden.h"
 
 #include <gtest/gtest.h>
 
 #include "io/problem.h"
-#include "jobs/run_job.h"
+#include "drivers/run_job.h"
 
 namespace antenna {
 namespace {
@@ -43,9 +43,9 @@ TEST(Golden, TolerancesSeeAChangedCoefficientOrDefault) {
   Problem mass = base;
   mass.system.antenna.dish_mass_kg *= 1.0 + 1e-4;
   Problem steps = base;
-  steps.design.eigop.homotopy_steps = 20;
+  std::get<DesignJobInput>(steps.input).eigop.homotopy_steps = 20;
   Problem tolerance = base;
-  tolerance.design.eigop.tolerance = 1e-2;
+  std::get<DesignJobInput>(tolerance.input).eigop.tolerance = 1e-2;
   auto worst = [&](const Problem& p) {
     const Vector8d g = EigopGains(p);
     double w = 0.0;

@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "io/yaml_reader.h"
-#include "jobs/run_job.h"
+#include "drivers/run_job.h"
 
 namespace antenna {
 namespace {
@@ -66,7 +66,7 @@ TEST_F(ProblemFileTest, MissingKey) {
 
 TEST_F(ProblemFileTest, WrongType) {
   const std::string e = ErrorOf("kind: modes\nmodel:\n  mast:\n    length_m: long\n");
-  EXPECT_NE(e.find(":4: model.mast.length_m: expected a number, found 'long'"), std::string::npos)
+  EXPECT_NE(e.find(":4: model.mast.length_m: expected a finite number, found 'long'"), std::string::npos)
       << e;
   const std::string e2 = ErrorOf("kind: modes\nmodel:\n  mast: 3\n");
   EXPECT_NE(e2.find("model.mast: expected a map"), std::string::npos) << e2;
@@ -74,18 +74,18 @@ TEST_F(ProblemFileTest, WrongType) {
 
 TEST_F(ProblemFileTest, NonPositiveMass) {
   const std::string e = ErrorOf("kind: modes\nmodel:\n  antenna:\n    dish_mass_kg: -5\n");
-  EXPECT_NE(e.find(":4: model.antenna.dish_mass_kg: must be positive, got -5"), std::string::npos)
+  EXPECT_NE(e.find(":4: model.antenna.dish_mass_kg: must be in [0.01, 1e+07] kg, got -5"), std::string::npos)
       << e;
 }
 
 TEST_F(ProblemFileTest, NonPositiveLength) {
   const std::string e = ErrorOf("kind: modes\nmodel:\n  antenna:\n    boom_length_m: 0\n");
-  EXPECT_NE(e.find("model.antenna.boom_length_m: must be positive, got 0"), std::string::npos) << e;
+  EXPECT_NE(e.find("model.antenna.boom_length_m: must be in [0.01, 10000] m, got 0"), std::string::npos) << e;
 }
 
 TEST_F(ProblemFileTest, NegativeGimbalDamping) {
   const std::string e = ErrorOf("kind: modes\nmodel:\n  gimbal:\n    damping_Nms_per_rad: -1\n");
-  EXPECT_NE(e.find("model.gimbal.damping_Nms_per_rad: must be non-negative"), std::string::npos)
+  EXPECT_NE(e.find("model.gimbal.damping_Nms_per_rad: must be in [0, 1e+10] Nm s/rad"), std::string::npos)
       << e;
 }
 
@@ -93,7 +93,7 @@ TEST_F(ProblemFileTest, SingularMassMatrix) {
   const std::string e = ErrorOf(
       "kind: modes\nvariant: report-1992\nmodel:\n  antenna:\n    boom_length_m: 0.01\n"
       "    boom_mass_kg: 1.0e6\n");
-  EXPECT_NE(e.find(":4: model: mass matrix is not positive definite"), std::string::npos) << e;
+  EXPECT_NE(e.find(":3: model: mass matrix is not positive definite"), std::string::npos) << e;
 }
 
 TEST_F(ProblemFileTest, UnknownVariantAndKind) {
@@ -106,7 +106,7 @@ TEST_F(ProblemFileTest, UnknownVariantAndKind) {
 TEST_F(ProblemFileTest, SectionOfAnotherJobKindIsUnknown) {
   EXPECT_NE(ErrorOf("kind: modes\nidentify: {}\n").find("identify: unknown key"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("kind: identify\nvariant: consistent\n").find("variant: the identification"),
+  EXPECT_NE(ErrorOf("kind: identify\nvariant: consistent\n").find("variant: the identify job does not use the 4-DOF model"),
             std::string::npos);
 }
 
@@ -133,7 +133,7 @@ TEST_F(ProblemFileTest, IdentificationTargetsAreChecked) {
 TEST_F(ProblemFileTest, NegativeTolerance) {
   const std::string e = ErrorOf(
       "kind: maneuver\nmaneuver:\n  profile: {type: bang_bang}\nintegrator:\n  rtol: -1e-9\n");
-  EXPECT_NE(e.find(":5: integrator.rtol: must be positive, got -1e-09"), std::string::npos) << e;
+  EXPECT_NE(e.find(":5: integrator.rtol: must be in [1e-15, 1)"), std::string::npos) << e;
 }
 
 TEST_F(ProblemFileTest, SwitchTimesOutOfOrder) {
@@ -150,13 +150,13 @@ TEST_F(ProblemFileTest, SwitchTimesOutOfOrder) {
 
 TEST_F(ProblemFileTest, GainVectorOfTheWrongLength) {
   const std::string e = ErrorOf(
-      "kind: response\nresponse:\n  gains:\n    units: report\n    values: [1, 2, 3]\n");
-  EXPECT_NE(e.find(":5: response.gains.values: expected 8 gains"), std::string::npos) << e;
+      "kind: response\nresponse:\n  initial_state: [0, 0, 0, 0, 0, 0, 0.01, 0]\n  gains:\n    units: report\n    values: [1, 2, 3]\n");
+  EXPECT_NE(e.find(":6: response.gains.values: expected 8 numbers (gains"), std::string::npos) << e;
 }
 
 TEST_F(ProblemFileTest, NonPositiveHorizon) {
-  const std::string e = ErrorOf("kind: response\nresponse:\n  horizon_s: 0\n");
-  EXPECT_NE(e.find(":3: response.horizon_s: must be positive, got 0"), std::string::npos) << e;
+  const std::string e = ErrorOf("kind: response\nresponse:\n  initial_state: [0, 0, 0, 0, 0, 0, 0.01, 0]\n  horizon_s: 0\n");
+  EXPECT_NE(e.find(":4: response.horizon_s: must be in (0, 1e5] s"), std::string::npos) << e;
 }
 
 TEST_F(ProblemFileTest, InitialStateOfTheWrongLength) {
@@ -187,19 +187,19 @@ TEST_F(ProblemFileTest, TargetDampingRatioOutsideZeroOne) {
 TEST_F(ProblemFileTest, WrongLengthDesignVectors) {
   const std::string e = ErrorOf(
       "kind: design\ndesign:\n  method: eigop\n  initial_gains: [0, 0, 0.002]\n");
-  EXPECT_NE(e.find("design.initial_gains: expected 8 gains"), std::string::npos) << e;
+  EXPECT_NE(e.find("design.initial_gains: expected 8 numbers (gains"), std::string::npos) << e;
 }
 
 TEST_F(ProblemFileTest, InfeasibleTorqueBound) {
   const std::string e = ErrorOf(
       "kind: design\ndesign:\n  method: max_decay\n  max_torque_Nm: -30\n");
-  EXPECT_NE(e.find("design.max_torque_Nm: must be positive"), std::string::npos) << e;
+  EXPECT_NE(e.find("design.max_torque_Nm: must be in (0, 1e4] Nm"), std::string::npos) << e;
 }
 
 TEST_F(ProblemFileTest, DefaultsAreTheReportsSystem) {
   const Problem p = LoadProblem(Write("kind: modes\n"));
   EXPECT_EQ(p.variant, ModelVariant::kConsistent);
-  EXPECT_DOUBLE_EQ(p.pitch_angle_rad, M_PI / 2);
+  EXPECT_DOUBLE_EQ(std::get<ModesJobInput>(p.input).pitch_angle_rad, M_PI / 2);
   EXPECT_DOUBLE_EQ(p.system.mast.base_stiffness_Nm_per_rad, 1.867e6);
   EXPECT_DOUBLE_EQ(p.system.antenna.dish_stiffness_Nm_per_rad, 7.1442e4);
   EXPECT_EQ(p.name, "problem");

@@ -2,7 +2,7 @@
 // problems/report-1992 inside its tolerance (the same check `antenna
 // reproduce` makes), and the command-line contract around it.
 
-#include "jobs/reproduce.h"
+#include "drivers/reproduce.h"
 
 #include <gtest/gtest.h>
 
@@ -88,7 +88,7 @@ TEST_F(Cli, BadInputExitsWithCode2AndWritesNothing) {
   const fs::path out = dir_ / "out";
   EXPECT_EQ(Antenna("run " + (dir_ / "bad.yaml").string() + " --out " + out.string()), 2);
   const std::string err = Stderr();
-  EXPECT_NE(err.find("bad.yaml:4: model.mast.length_m: must be positive"), std::string::npos) << err;
+  EXPECT_NE(err.find("bad.yaml:4: model.mast.length_m: must be in [0.01, 10000] m, got -60"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_FALSE(fs::exists(out));
 }
@@ -109,7 +109,7 @@ TEST_F(Cli, ReproduceExitsZeroOnTheReportProblems) {
 
 TEST_F(Cli, MissingFileIsBadInput) {
   EXPECT_EQ(Antenna("run " + (dir_ / "nope.yaml").string()), 2);
-  EXPECT_NE(Stderr().find("cannot read the file"), std::string::npos);
+  EXPECT_NE(Stderr().find("cannot read the problem file: No such file or directory"), std::string::npos);
 }
 
 }  // namespace

@@ -48,7 +48,8 @@ TEST(Simulation, ManeuverEnergyBalancesTheMotorsWork) {
     const ManeuverJobResult r = RunManeuverJob(model, in);
     // T + V - W_motor = 0 exactly in theory; the integrator's error is the gap.
     EXPECT_LT(r.energy_balance_error, 1e-9) << ToString(v);
-    EXPECT_LT(r.relative_energy_drift_after_maneuver, 1e-8) << ToString(v);
+    ASSERT_TRUE(r.relative_energy_drift_after_maneuver.has_value());
+    EXPECT_LT(*r.relative_energy_drift_after_maneuver, 1e-8) << ToString(v);
   }
 }
 

@@ -7,7 +7,7 @@ design:
   method: min_peak_torque
   solver: LN_COBYLA
   min_damping_ratio: 0.1     # min_norm, min_peak_torque
-  max_torque_Nm: 30          # min_norm, max_decay
+  max_torque_Nm: 30          # the limit (min_norm, max_decay); the scale of s (min_peak_torque)
   horizon_s: 120             # torque samples on [0, T]
   samples: 2401              # 0.05 s apart; the re-check looks 10 times finer
   # initial_gains: the start; default the EIGOP 10 % design

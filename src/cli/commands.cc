@@ -6,15 +6,17 @@
 #include <iostream>
 #include <sstream>
 
+#include "io/cleanup.h"
 #include "io/output_files.h"
+#include "io/output_folder.h"
 #include "io/plots.h"
 #include "io/problem.h"
 #include "io/yaml_reader.h"
-#include "jobs/benchmark.h"
-#include "jobs/compare_designs.h"
-#include "jobs/golden.h"
-#include "jobs/reproduce.h"
-#include "jobs/run_job.h"
+#include "drivers/benchmark.h"
+#include "drivers/compare_designs.h"
+#include "drivers/golden.h"
+#include "drivers/reproduce.h"
+#include "drivers/run_job.h"
 
 namespace antenna::cli {
 namespace {
@@ -26,16 +28,20 @@ std::string Format(const char* fmt, double v) {
 }
 
 // Runs a command body and maps its exceptions to the exit codes: a bad
-// problem file is one line and exit 2, any other failure "WHAT: reason", 1.
+// problem file or folder is one line and exit 2, anything else is an
+// internal error "WHAT: internal error: reason", 1.
 int Guarded(const std::string& what, const std::function<int()>& body) {
   try {
     return body();
   } catch (const ProblemError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
+  } catch (const OutputFolderError& e) {
+    std::cerr << Printable(e.what(), 400) << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << what << ": " << e.what() << "\n";
-    return kExitFailed;
+    std::cerr << what << ": internal error: " << Printable(e.what(), 400) << "\n";
+    return kExitInternal;
   }
 }
 
@@ -45,35 +51,52 @@ std::string Pad(const std::string& s, size_t width) {
 
 }  // namespace
 
-int Run(const std::string& file, const std::string& out_dir, PlotChoice plots) {
-  return Guarded(file + ": job failed", [&] {
-    const Problem problem = LoadProblem(file);
-    const JobOutput out = RunProblem(problem);
-    const std::string dir =
-        out_dir.empty() ? (std::filesystem::path("results") / problem.name).string() : out_dir;
-    WriteOutputFiles(dir, out.files);
-    std::cout << problem.name << ": " << ToString(problem.kind) << " job done in "
-              << Format("%.3g", out.summary.value("wall_time_s", 0.0)) << " s, wrote " << dir
-              << "/summary.json\n";
-    const bool want_plots = plots == PlotChoice::kAlways ||
-                            (plots == PlotChoice::kAsProblemSays && problem.plots);
-    if (want_plots && !out.plot_csv.empty()) {
-      const std::vector<PlotSpec> specs = StandardPlots(ToString(problem.kind));
-      RenderPlots(dir, out.plot_csv, problem.name, specs);
-      std::cout << "  plots: " << specs.size() << " diagrams as PNG and SVG in " << dir << "\n";
+int Run(const RunArguments& args, CleanupRegistry* cleanup) {
+  return Guarded(Printable(args.file, 200), [&] {
+    if (args.out_dir && args.out_dir->empty()) {
+      throw OutputFolderError("--out: the output folder must not be empty");
+    }
+    if (!(args.time_limit_s >= 0.0 && args.time_limit_s <= 1e6)) {
+      throw OutputFolderError("--time-limit: must be in [0, 1e6] s");
+    }
+    const Problem problem = LoadProblem(args.file, args.overrides);
+    const std::string dir = args.out_dir ? *args.out_dir : (std::filesystem::path("results") / problem.name).string();
+    OutputFolder folder(dir, cleanup);  // claimed before the job runs: a busy folder fails at once
+    RunControl control;
+    control.set_time_limit_s(args.time_limit_s);
+    if (!args.quiet) {
+      const std::string name = problem.name;
+      control.set_progress([name](const std::string& line) { std::cerr << name << ": " << line << std::endl; });
+    }
+    const JobOutput out = RunProblem(problem, control);
+    const bool want_plots =
+        args.plots == PlotChoice::kAlways || (args.plots == PlotChoice::kAsProblemSays && problem.plots);
+    WriteJobOutput(out, problem.name, want_plots, &folder);
+    const std::string plots =
+        want_plots && !out.plots.empty() ? ", " + std::to_string(out.plots.size()) + " plots as PNG and SVG" : "";
+    if (!out.success) {
+      std::cerr << problem.name << ": " << problem.kind() << " job failed: " << out.failure << " (summary in "
+                << folder.dir() << "/summary.json)\n";
+      return kExitFailedResult;
+    }
+    if (!args.quiet) {
+      std::cout << problem.name << ": " << problem.kind() << " job done in "
+                << Format("%.3g", out.summary.value("wall_time_s", 0.0)) << " s, wrote " << folder.dir()
+                << "/summary.json" << plots << "\n";
     }
     return kExitOk;
   });
 }
 
-int ReproduceReport(const std::string& problems_dir, const std::string& out_dir) {
+int ReproduceReport(const std::string& problems_dir, const std::string& out_dir, CleanupRegistry* cleanup) {
   ReproductionReport report;
-  const int status = Guarded("reproduce failed", [&] {
+  const int status = Guarded("reproduce", [&] {
     report = Reproduce(problems_dir);
     if (!out_dir.empty()) {
       for (const JobOutput& out : report.outputs) {
         const std::string name = out.summary.value("problem", "problem");
-        WriteOutputFiles((std::filesystem::path(out_dir) / name).string(), out.files);
+        OutputFolder folder((std::filesystem::path(out_dir) / name).string(), cleanup);
+        WriteJobOutput(out, name, false, &folder);
       }
     }
     return kExitOk;
@@ -121,11 +144,11 @@ int ReproduceReport(const std::string& problems_dir, const std::string& out_dir)
   }
   os << (report.AllPassed() ? "REPRODUCED" : "NOT REPRODUCED") << "\n";
   std::cout << os.str();
-  return report.AllPassed() ? kExitOk : kExitFailed;
+  return report.AllPassed() ? kExitOk : kExitFailedResult;
 }
 
 int CompareDesignsCommand(const std::string& problems_dir, const std::string& out_dir) {
-  return Guarded("compare failed", [&] {
+  return Guarded("compare", [&] {
     const nlohmann::json rows = CompareDesigns(problems_dir);
     const std::string name = std::filesystem::path(problems_dir).filename().string();
     const std::string dir =
@@ -138,7 +161,7 @@ int CompareDesignsCommand(const std::string& problems_dir, const std::string& ou
 }
 
 int GoldenCommand(const std::string& golden_dir, const std::string& source_dir, bool update) {
-  return Guarded("golden failed", [&] {
+  return Guarded("golden", [&] {
     int changed = 0;
     for (const GoldenComparison& c : CheckGolden(golden_dir, source_dir)) {
       std::cout << c.Table() << "\n";
@@ -151,13 +174,13 @@ int GoldenCommand(const std::string& golden_dir, const std::string& source_dir, 
     }
     std::cout << changed << " golden file(s) differ" << (update ? " (non-fixed ones rewritten)" : "")
               << "\n";
-    return changed == 0 || update ? kExitOk : kExitFailed;
+    return changed == 0 || update ? kExitOk : kExitFailedResult;
   });
 }
 
 int BenchCommand(const std::string& problem_filter, const std::string& method_filter, int repeats,
                  double max_solver_time_s, const std::string& out_dir) {
-  return Guarded("bench failed", [&] {
+  return Guarded("bench", [&] {
     BenchmarkOptions o;
     o.problem_filter = problem_filter;
     o.method_filter = method_filter;

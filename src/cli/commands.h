@@ -2,26 +2,47 @@
 #define ANTENNA_CLI_COMMANDS_H_
 
 // The CLI's subcommands: each a thin layer over one library function, and the
-// only code that prints. Exit codes: 0 success, 1 a job or check failed,
-// 2 bad input.
+// only code that prints. Exit codes (README, --help), for every verb:
+//   0  the job ran and its result is valid
+//   1  internal error (a bug, or the system failed: disk full, gnuplot missing)
+//   2  bad input: problem file, option, folder; nothing was written
+//   3  the job ran and its result is a failure: the summary is written with
+//      success: false and a typed termination, one line on stderr says why
+//      (reproduce/golden: a number outside its tolerance)
 
+#include <optional>
 #include <string>
+#include <vector>
+
+namespace antenna {
+class CleanupRegistry;
+}
 
 namespace antenna::cli {
 
 constexpr int kExitOk = 0;
-constexpr int kExitFailed = 1;
+constexpr int kExitInternal = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitFailedResult = 3;
 
-/// `antenna run FILE [--out DIR] [--plots|--no-plots]`: RunProblem, then the
-/// files into DIR (default results/<problem name>), and the plots if the
-/// problem asks for them (plots: true) or `plots` is forced.
+/// `antenna run FILE [--out DIR] [--set K=V]... [--time-limit S] [--quiet]
+/// [--plots|--no-plots]`: LoadProblem, RunProblem, then the whole output
+/// folder DIR (default results/<problem name>) with the plots if the problem
+/// asks for them (plots: true) or `plots` is forced.
 enum class PlotChoice { kAsProblemSays, kAlways, kNever };
-int Run(const std::string& file, const std::string& out_dir, PlotChoice plots);
+struct RunArguments {
+  std::string file;
+  std::optional<std::string> out_dir;
+  std::vector<std::string> overrides;
+  PlotChoice plots = PlotChoice::kAsProblemSays;
+  double time_limit_s = 0.0;  ///< 0: none
+  bool quiet = false;
+};
+int Run(const RunArguments& args, CleanupRegistry* cleanup);
 
 /// `antenna reproduce [--problems DIR] [--out DIR]`: Reproduce, then the
 /// table; exit 1 if any checked row is outside its tolerance.
-int ReproduceReport(const std::string& problems_dir, const std::string& out_dir);
+int ReproduceReport(const std::string& problems_dir, const std::string& out_dir, CleanupRegistry* cleanup);
 
 /// `antenna compare DIR [--out DIR2]`: CompareDesigns, then designs.md and
 /// designs.json into DIR2 (default results/<last part of DIR>).

@@ -21,6 +21,11 @@ namespace antenna {
 using Vector8d = Eigen::Matrix<double, 8, 1>;
 using Matrix8d = Eigen::Matrix<double, 8, 8>;
 
+/// Bound on every gain in the report's units (5.37): 150 times the largest
+/// of the report's own design (0.064). SI gains typed as report units
+/// (m L^3 = 3.6e6 times larger) land far beyond it.
+inline constexpr double kMaxGainReportUnits = 10.0;
+
 /// The plant of a design: the linearized system and the gain normalisation.
 struct DesignPlant {
   LinearizedSystem system;

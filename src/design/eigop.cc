@@ -23,17 +23,28 @@ bool EigopOptions::IsValid(std::string* error) const {
     if (error) *error = what;
     return false;
   };
-  if (modes.empty()) return fail("at least one mode needs a target");
-  if (damping_ratios.size() != modes.size()) return fail("one damping ratio per mode");
-  for (int m : modes)
-    if (m < 0 || m > 3) return fail("modes are 1 to 4");
+  if (modes.empty()) return fail("modes: at least one mode needs a target");
+  if (damping_ratios.size() != modes.size()) return fail("damping_ratio: one damping ratio per mode");
+  for (size_t i = 0; i < modes.size(); ++i) {
+    if (modes[i] < 0 || modes[i] > 3) return fail("modes: modes are numbered 1 to 4");
+    for (size_t j = 0; j < i; ++j) {
+      if (modes[j] == modes[i]) return fail("modes: mode " + std::to_string(modes[i] + 1) + " is listed twice");
+    }
+  }
   for (double b : damping_ratios)
-    if (!(b > 0.0 && b < 1.0)) return fail("target damping ratios must be in (0, 1)");
-  if (homotopy_steps < 1) return fail("homotopy_steps must be at least 1");
-  if (max_inner_iterations < 1) return fail("max_inner_iterations must be at least 1");
-  if (!(tolerance > 0.0)) return fail("tolerance must be positive");
-  if (!(weights.array() > 0.0).all()) return fail("weights must be positive");
-  if (!initial_gains.allFinite()) return fail("initial gains must be finite");
+    if (!(b > 0.0 && b < 1.0)) return fail("damping_ratio: a target damping ratio must be in (0, 1)");
+  if (homotopy_steps < 1 || homotopy_steps > kMaxHomotopySteps) return fail("homotopy_steps: must be between 1 and 1000");
+  if (max_inner_iterations < 1 || max_inner_iterations > kMaxInnerIterations) {
+    return fail("max_inner_iterations: must be between 1 and 1000");
+  }
+  if (!(tolerance > 0.0 && tolerance <= 0.1)) return fail("tolerance: must be in (0, 0.1]");
+  if (!(weights.array() > 0.0).all() || !(weights.array() <= 1e12).all()) {
+    return fail("weights: each must be in (0, 1e12]");
+  }
+  if (!initial_gains.allFinite() || initial_gains.cwiseAbs().maxCoeff() > kMaxGainReportUnits) {
+    return fail("initial_gains: each must be finite with |g| <= 10 (report units)");
+  }
+  if (!(min_rcond > 0.0)) return fail("min_rcond: must be positive");
   return true;
 }
 

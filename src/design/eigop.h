@@ -39,6 +39,9 @@ struct EigopOptions {
   /// S W^-1 S^T with a reciprocal condition number below this is singular.
   double min_rcond = 1e-13;
 
+  static constexpr int kMaxHomotopySteps = 1000;    ///< bound on homotopy_steps
+  static constexpr int kMaxInnerIterations = 1000;  ///< bound on max_inner_iterations
+  /// Errors name the problem-file key (in `design:`) first.
   bool IsValid(std::string* error) const;
 };
 

@@ -23,17 +23,21 @@ bool FormulationOptions::IsValid(std::string* error) const {
     if (error) *error = what;
     return false;
   };
-  if (!(min_damping_ratio > 0.0 && min_damping_ratio < 1.0)) return fail("min_damping_ratio must be in (0, 1)");
-  if (!(max_torque_Nm > 0.0)) return fail("max_torque_Nm must be positive");
-  if (!(horizon_s > 0.0)) return fail("the horizon must be positive");
-  if (samples < 2) return fail("at least 2 torque samples");
-  if (!(weights.array() > 0.0).all()) return fail("weights must be positive");
-  if (!(gain_bound > 0.0)) return fail("gain_bound must be positive");
+  if (!(min_damping_ratio > 0.0 && min_damping_ratio < 1.0)) return fail("min_damping_ratio: must be in (0, 1)");
+  if (!(max_torque_Nm > 0.0 && max_torque_Nm <= 1e4)) return fail("max_torque_Nm: must be in (0, 1e4] Nm");
+  if (!(horizon_s > 0.0 && horizon_s <= kMaxHorizonS)) return fail("horizon_s: must be in (0, 10000] s");
+  if (samples < 2 || samples > kMaxSamples) return fail("samples: must be between 2 and 20001");
+  if (!(weights.array() > 0.0).all() || !(weights.array() <= 1e12).all()) return fail("weights: each must be in (0, 1e12]");
+  if (!reference_gains.allFinite() || reference_gains.cwiseAbs().maxCoeff() > kMaxGainReportUnits) {
+    return fail("reference_gains: each must be finite with |g| <= 10 (report units)");
+  }
+  if (!(gain_bound > 0.0 && gain_bound <= 1e3)) return fail("gain_bound: must be in (0, 1000]");
   for (int k = 0; k < 4; ++k) {
     if (!(omega_min_rad_s[k] >= 0.0) || !(omega_max_rad_s[k] > omega_min_rad_s[k])) {
-      return fail("each frequency window needs 0 <= omega_min < omega_max");
+      return fail("omega_windows_rad_s: each window needs 0 <= lo < hi");
     }
   }
+  if (!(torque_limit_factor > 0.0 && torque_limit_factor <= 1.0)) return fail("torque_limit_factor: must be in (0, 1]");
   return true;
 }
 

@@ -53,6 +53,9 @@ struct FormulationOptions {
   /// it when the re-check finds a peak between the samples.
   double torque_limit_factor = 1.0;
 
+  static constexpr double kMaxHorizonS = 1e4;  ///< bound on horizon_s
+  static constexpr int kMaxSamples = 20001;    ///< bound on samples
+  /// Errors name the problem-file key (in `design:`) first.
   bool IsValid(std::string* error) const;
 };
 
@@ -100,10 +103,18 @@ class GainFormulation {
   mutable int evaluations_ = 0;
 };
 
+/// How a solver run ended, in the solver's own terms mapped to three cases.
+enum class SolverEnding {
+  kConverged,        ///< its convergence criterion was met (NLopt SUCCESS/FTOL/XTOL/STOPVAL, Ipopt Solve_Succeeded/Acceptable)
+  kBudgetExhausted,  ///< evaluation, iteration or time cap
+  kFailed,           ///< any other ending (errors, infeasibility, roundoff)
+};
+
 /// Result of one solver run on a GainFormulation.
 struct OptimizationResult {
   std::string solver;
-  bool solver_success = false;  ///< what the solver said; re-checked by the caller
+  SolverEnding ending = SolverEnding::kFailed;
+  bool solver_success = false;  ///< ending == kConverged; re-checked by the caller
   std::string termination;      ///< the solver's own code
   std::vector<double> x;
   double objective = 0.0;
@@ -116,6 +127,11 @@ struct SolverOptions {
   double relative_tolerance = 1e-8;
   int max_evaluations = 3000;
   double max_time_s = 60.0;
+
+  static constexpr int kMaxEvaluations = 1000000;  ///< bound on max_evaluations
+  /// Errors name the problem-file key (in `design:`) first: solver,
+  /// solver_tolerance, max_evaluations, max_time_s.
+  bool IsValid(std::string* error) const;
 };
 
 /// NLopt by algorithm name (LD_SLSQP, LD_MMA, LN_COBYLA, AUGLAG = LD_AUGLAG

@@ -109,6 +109,10 @@ OptimizationResult SolveWithIpopt(const GainFormulation& f, const std::vector<do
   }
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
   r.solver_success = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  r.ending = r.solver_success ? SolverEnding::kConverged
+             : status == Ipopt::Maximum_Iterations_Exceeded || status == Ipopt::Maximum_CpuTime_Exceeded
+                 ? SolverEnding::kBudgetExhausted
+                 : SolverEnding::kFailed;
   r.termination = status == Ipopt::Solve_Succeeded ? "Solve_Succeeded"
                   : status == Ipopt::Solved_To_Acceptable_Level ? "Solved_To_Acceptable_Level"
                   : status == Ipopt::Maximum_Iterations_Exceeded ? "Maximum_Iterations_Exceeded"

@@ -66,6 +66,20 @@ bool IsKnownNloptAlgorithm(const std::string& name) {
   }
 }
 
+bool SolverOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& what) {
+    if (error) *error = what;
+    return false;
+  };
+  if (algorithm != "ipopt" && !IsKnownNloptAlgorithm(algorithm)) {
+    return fail("solver: unknown algorithm '" + algorithm + "' (LD_SLSQP, LD_MMA, LD_CCSAQ, LN_COBYLA, AUGLAG, ipopt)");
+  }
+  if (!(relative_tolerance >= 1e-15 && relative_tolerance <= 0.1)) return fail("solver_tolerance: must be in [1e-15, 0.1]");
+  if (max_evaluations < 1 || max_evaluations > kMaxEvaluations) return fail("max_evaluations: must be between 1 and 1000000");
+  if (!(max_time_s > 0.0 && max_time_s <= 1e5)) return fail("max_time_s: must be in (0, 1e5] s");
+  return true;
+}
+
 OptimizationResult SolveWithNlopt(const GainFormulation& f, const std::vector<double>& x0,
                                   const SolverOptions& options) {
   const nlopt_algorithm algorithm = Algorithm(options.algorithm);
@@ -100,7 +114,10 @@ OptimizationResult SolveWithNlopt(const GainFormulation& f, const std::vector<do
   double fmin = 0.0;
   const nlopt_result code = nlopt_optimize(opt, r.x.data(), &fmin);
   r.termination = ResultName(code);
-  r.solver_success = code > 0;
+  r.ending = code == NLOPT_MAXEVAL_REACHED || code == NLOPT_MAXTIME_REACHED ? SolverEnding::kBudgetExhausted
+             : code > 0                                                     ? SolverEnding::kConverged
+                                                                            : SolverEnding::kFailed;
+  r.solver_success = r.ending == SolverEnding::kConverged;
   r.objective = fmin;
   r.iterations = ctx.iterations;
   r.evaluations = f.evaluations();

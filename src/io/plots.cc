@@ -1,92 +1,43 @@
 #include "io/plots.h"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-#include "io/output_files.h"
+#include "io/cleanup.h"
+
+extern char** environ;
 
 namespace antenna {
-
-std::vector<PlotSpec> StandardPlots(const std::string& kind) {
-  const double urad = 1e6;
-  if (kind == "maneuver") {
-    // Columns of ManeuverCsv: 1 t, 2-5 th1..th4, 6-9 rates, 10 torque,
-    // 11 alpha, 12 alpha', 13 E, 14 TE', 15 Fx, 16 Fy, 17 M, 18 M1, 19 M2,
-    // 20-22 static th1, th2, th4.
-    return {
-        {"theta1", "Diagrams 3.1 / 3.32: Theta1, dynamic and static", "Theta1 [urad]",
-         {{2, urad, "dynamic"}, {20, urad, "static (G_FORCES)", true}}},
-        {"theta2", "Diagrams 3.2 / 3.33: Theta2, dynamic and static", "Theta2 [urad]",
-         {{3, urad, "dynamic"}, {21, urad, "static (G_FORCES)", true}}},
-        {"theta3", "Diagram 3.3: Theta3 and the rigid pitch angle alpha", "angle [rad]",
-         {{4, 1.0, "Theta3"}, {11, 1.0, "alpha (3.1)", true}}},
-        {"theta3_rate", "Diagram 3.4: angular velocity Theta3'", "Theta3' [rad/s]",
-         {{8, 1.0, "Theta3'"}, {12, 1.0, "alpha'", true}}},
-        {"theta4", "Diagrams 3.5 / 3.34: Theta4, dynamic and static", "Theta4 [urad]",
-         {{5, urad, "dynamic"}, {22, urad, "static (3.61)", true}}},
-        {"energy", "Diagram 3.6: vibrational energy TE' = T + V - I_A alpha'^2/2", "energy [J]",
-         {{14, 1.0, "TE'"}}},
-        {"gimbal_forces", "Figs. 3.26-3.28: rigid-body gimbal forces and torque",
-         "force [N], torque [Nm]",
-         {{15, 1.0, "F_x [N]"}, {16, 1.0, "F_y [N]"}, {17, 1.0, "M [Nm]", true}}},
-        {"mast_moments", "Figs. 3.30-3.31: static moments at the mast springs", "moment [Nm]",
-         {{18, 1.0, "M1 (base)"}, {19, 1.0, "M2 (joint)", true}}},
-    };
-  }
-  if (kind == "response") {
-    // Columns of ResponseCsv: 1 t, 2-5 th1, th2, th3 - alpha, th4, 6-9 rates,
-    // 10 torque, 11 energy, 12 dish angle.
-    return {
-        {"theta1", "Theta1", "Theta1 [urad]", {{2, urad, "Theta1"}}},
-        {"theta2", "Theta2", "Theta2 [urad]", {{3, urad, "Theta2"}}},
-        {"theta3", "Theta3 - alpha", "Theta3' [urad]", {{4, urad, "Theta3 - alpha"}}},
-        {"theta4", "Theta4", "Theta4 [urad]", {{5, urad, "Theta4"}}},
-        {"energy", "total energy T + V", "energy [J]", {{11, 1.0, "T + V"}}},
-        {"torque", "gimbal motor torque", "torque [Nm]", {{10, 1.0, "u"}}},
-        {"dish_angle", "dish vibration Theta2 + (Theta3 - alpha) + Theta4", "angle [urad]",
-         {{12, urad, "dish"}}},
-    };
-  }
-  if (kind == "design") {
-    // Columns of DesignCsv: 1 t, 2 dish (linear), 3 torque, 4 energy,
-    // 5 dish (nonlinear, clipped), 6 torque, 7 energy.
-    return {
-        {"dish_angle", "closed-loop dish vibration, linear and nonlinear (clipped)", "angle [urad]",
-         {{2, urad, "linear"}, {5, urad, "nonlinear, clipped", true}}},
-        {"torque", "gimbal motor torque", "torque [Nm]",
-         {{3, 1.0, "linear"}, {6, 1.0, "nonlinear, clipped", true}}},
-        {"energy", "total energy T + V", "energy [J]",
-         {{4, 1.0, "linear"}, {7, 1.0, "nonlinear, clipped", true}}},
-    };
-  }
-  return {};
-}
-
 namespace {
 
+// A gnuplot string literal: single quotes, '' for a quote.
 std::string Quote(const std::string& s) {
   std::string out = "'";
-  for (char c : s) out += (c == '\'') ? std::string("''") : std::string(1, c);
+  for (char c : s) {
+    if (c == '\'') {
+      out += "''";
+    } else if (static_cast<unsigned char>(c) >= 0x20) {
+      out += c;
+    }
+  }
   return out + "'";
 }
 
-}  // namespace
-
-void RenderPlots(const std::string& directory, const std::string& csv_name,
-                 const std::string& title_prefix, const std::vector<PlotSpec>& plots) {
-  namespace fs = std::filesystem;
-  const fs::path dir(directory);
-  const fs::path staging = dir / (".plots-" + std::to_string(::getpid()));
-  fs::create_directories(staging);
+std::string Script(const std::string& csv_name, const std::string& title_prefix, const std::vector<PlotSpec>& plots) {
   std::ostringstream gp;
   gp << "set datafile separator ','\nset grid\nset key outside bottom center horizontal\n"
      << "set xlabel 'time [s]'\nset format y '%g'\nset autoscale xfix\n";
-  const std::string data = Quote((dir / csv_name).string());
+  const std::string data = Quote(csv_name);
   for (const PlotSpec& p : plots) {
     std::ostringstream cmd;
     cmd << "plot ";
@@ -98,29 +49,93 @@ void RenderPlots(const std::string& directory, const std::string& csv_name,
     for (const char* ext : {"png", "svg"}) {
       gp << (std::string(ext) == "png" ? "set terminal pngcairo noenhanced size 1000,560 font 'sans,10'\n"
                                        : "set terminal svg noenhanced size 1000,560 font 'sans,10'\n");
-      gp << "set output " << Quote((staging / (p.stem + "." + ext)).string()) << "\n";
+      gp << "set output " << Quote(p.stem + "." + ext) << "\n";
       gp << "set title " << Quote(title_prefix + ": " + p.title) << "\n";
       gp << "set ylabel " << Quote(p.ylabel) << "\n" << cmd.str() << "\nunset output\n";
     }
   }
-  const fs::path script = staging / "plots.gp";
-  std::ofstream(script) << gp.str();
-  const std::string command =
-      "gnuplot " + Quote(script.string()) + " < /dev/null > " + Quote((staging / "gnuplot.log").string()) + " 2>&1";
-  const int status = std::system(command.c_str());
-  if (status != 0) {
-    std::string log;
-    std::ifstream in(staging / "gnuplot.log");
-    std::getline(in, log);
-    fs::remove_all(staging);
-    throw std::runtime_error("gnuplot failed (" + std::to_string(status) + "): " + log);
+  gp << "exit\n";
+  return gp.str();
+}
+
+}  // namespace
+
+void RenderPlots(const std::string& directory, const std::string& csv_name, const std::string& title_prefix,
+                 const std::vector<PlotSpec>& plots, CleanupRegistry* cleanup) {
+  const std::string script = Script(csv_name, title_prefix, plots);
+  const std::string log = "gnuplot.log";
+  int in[2];
+  if (::pipe2(in, O_CLOEXEC) != 0) throw std::runtime_error(std::string("gnuplot: pipe: ") + std::strerror(errno));
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, directory.c_str());
+  posix_spawn_file_actions_adddup2(&actions, in[0], 0);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t none, defaults;
+  sigemptyset(&none);
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGINT);
+  sigaddset(&defaults, SIGTERM);
+  sigaddset(&defaults, SIGHUP);
+  sigaddset(&defaults, SIGPIPE);
+  posix_spawnattr_setsigmask(&attr, &none);
+  posix_spawnattr_setsigdefault(&attr, &defaults);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  char arg0[] = "gnuplot";
+  char* argv[] = {arg0, nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, &attr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  ::close(in[0]);
+  if (spawned != 0) {
+    ::close(in[1]);
+    throw std::runtime_error(std::string("cannot start gnuplot: ") + std::strerror(spawned));
+  }
+  if (cleanup) cleanup->AddChild(pid);
+  // A broken pipe (gnuplot gone) shows as a write error, not as SIGPIPE.
+  sigset_t pipe_set, old_set;
+  sigemptyset(&pipe_set);
+  sigaddset(&pipe_set, SIGPIPE);
+  pthread_sigmask(SIG_BLOCK, &pipe_set, &old_set);
+  size_t off = 0;
+  while (off < script.size()) {
+    const ssize_t w = ::write(in[1], script.data() + off, script.size() - off);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) break;
+    off += static_cast<size_t>(w);
+  }
+  ::close(in[1]);
+  struct timespec zero {0, 0};
+  while (sigtimedwait(&pipe_set, nullptr, &zero) > 0) {
+  }
+  pthread_sigmask(SIG_SETMASK, &old_set, nullptr);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (cleanup) cleanup->RemoveChild(pid);
+  namespace fs = std::filesystem;
+  const fs::path log_path = fs::path(directory) / log;
+  std::string first;
+  {
+    std::ifstream log_in(log_path);
+    std::getline(log_in, first);
+  }
+  std::error_code ignored;
+  fs::remove(log_path, ignored);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw std::runtime_error("gnuplot failed (" + std::to_string(status) + "): " + first);
   }
   for (const PlotSpec& p : plots) {
     for (const char* ext : {".png", ".svg"}) {
-      fs::rename(staging / (p.stem + ext), dir / (p.stem + ext));
+      if (!fs::exists(fs::path(directory) / (p.stem + ext))) {
+        throw std::runtime_error("gnuplot did not write " + p.stem + ext + ": " + first);
+      }
     }
   }
-  fs::remove_all(staging);
 }
 
 }  // namespace antenna

@@ -2,12 +2,15 @@
 #define ANTENNA_IO_PLOTS_H_
 
 // Plots of a job's CSV time histories as PNG and SVG, drawn by gnuplot
-// (headless pngcairo and svg terminals), the report's diagrams.
+// (headless pngcairo and svg terminals). Each job kind brings its specs
+// (jobs/*_kind.cc); this draws them.
 
 #include <string>
 #include <vector>
 
 namespace antenna {
+
+class CleanupRegistry;
 
 struct PlotSeries {
   int column = 0;        ///< 1-based CSV column
@@ -23,15 +26,13 @@ struct PlotSpec {
   std::vector<PlotSeries> series;
 };
 
-/// The report's diagrams for each job kind ("maneuver", "response").
-std::vector<PlotSpec> StandardPlots(const std::string& job_kind);
-
-/// Writes STEM.png and STEM.svg into `directory` for each spec, from the CSV
-/// `csv_name` there (header line skipped). Renders into a temporary
-/// directory first and renames, so a failure leaves no partial plot.
-/// Throws std::runtime_error if gnuplot fails or is missing.
-void RenderPlots(const std::string& directory, const std::string& csv_name,
-                 const std::string& title_prefix, const std::vector<PlotSpec>& plots);
+/// Writes STEM.png and STEM.svg into `directory` (a job's staging folder)
+/// for each spec, from the CSV `csv_name` there. gnuplot is started without
+/// a shell (posix_spawnp, working directory `directory`, the script on its
+/// standard input), registered with `cleanup` while it runs. Throws
+/// std::runtime_error with gnuplot's first error line if it fails.
+void RenderPlots(const std::string& directory, const std::string& csv_name, const std::string& title_prefix,
+                 const std::vector<PlotSpec>& plots, CleanupRegistry* cleanup);
 
 }  // namespace antenna
 

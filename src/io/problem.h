@@ -1,23 +1,57 @@
 #ifndef ANTENNA_IO_PROBLEM_H_
 #define ANTENNA_IO_PROBLEM_H_
 
-// Problem files: one job per YAML file (README, design/architecture.md).
+// Problem files: one job per YAML file (README, design/inputs.md). A Problem
+// is the fields every job has plus the job's own input, a std::variant over
+// the registered job kinds (JobKinds below); RunProblem (drivers/run_job.h)
+// dispatches it with std::visit, so a kind without a Run does not compile.
 
+#include <memory>
+#include <type_traits>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include "jobs/identify_job.h"
-#include "jobs/design_job.h"
-#include "jobs/maneuver_job.h"
-#include "jobs/response_job.h"
-#include "linear/eigen_analysis.h"
+#include "jobs/design_kind.h"
+#include "jobs/identify_kind.h"
+#include "jobs/maneuver_kind.h"
+#include "jobs/modes_kind.h"
+#include "jobs/response_kind.h"
 #include "model/parameters.h"
 
 namespace antenna {
 
-enum class JobKind { kIdentify, kModes, kManeuver, kResponse, kDesign };
+class YamlMap;
 
-const char* ToString(JobKind kind);
+/// The registry: every job kind, once. Adding a kind is one entry here.
+template <class... Kinds>
+struct KindList {
+  using Input = std::variant<typename Kinds::Input...>;
+};
+using JobKinds = KindList<IdentifyKind, ModesKind, ManeuverKind, ResponseKind, DesignKind>;
+using JobInput = JobKinds::Input;
+
+/// The kind whose Input is `Input` (void if none).
+template <class Input, class List>
+struct KindForInput;
+template <class Input>
+struct KindForInput<Input, KindList<>> {
+  using type = void;
+};
+template <class Input, class First, class... Rest>
+struct KindForInput<Input, KindList<First, Rest...>> {
+  using type = std::conditional_t<std::is_same_v<Input, typename First::Input>, First,
+                                  typename KindForInput<Input, KindList<Rest...>>::type>;
+};
+
+/// Runs the kind that owns `Input`.
+template <class Input>
+JobOutcome RunKindOf(const struct Problem& problem, const Input& input, const RunControl& control) {
+  return KindForInput<Input, JobKinds>::type::Run(problem, input, control);
+}
+
+/// "identify, modes, ...": the `kind:` values, in registry order.
+std::vector<std::string> JobKindNames();
 
 /// A number the report prints, and where the job's summary has it.
 struct PublishedValue {
@@ -38,28 +72,38 @@ struct Problem {
   std::string file;
   std::string name;          ///< results go to results/<name>/
   std::string description;
-  JobKind kind = JobKind::kModes;
   ModelVariant variant = ModelVariant::kConsistent;
-  SystemParameters system;
-  int model_line = 1;        ///< where model errors are reported
-  double pitch_angle_rad = 0.0;
-  EigenAnalysisOptions eigen;
-  IdentifyJobInput identify;
-  ManeuverJobInput maneuver;
-  ResponseJobInput response;
-  DesignJobInput design;
-  /// response: the gains as given (units "report" or "si"), for the summary.
-  std::string gain_units;
-  Vector8d gains_as_given = Vector8d::Zero();
+  SystemParameters system;   ///< for kinds with kUsesModel
   /// Write PNG/SVG plots next to the tables (needs gnuplot).
   bool plots = false;
   std::vector<PublishedValue> published;
+  std::vector<std::string> overrides;  ///< the --set items, as given
+  JobInput input;
+  /// The parsed file, for errors found when the job runs (JobInputError).
+  std::shared_ptr<const YamlMap> source;
+
+  /// The `kind:` value of `input`.
+  std::string kind() const;
+  /// Throws the ProblemError for `key` at its line (or override).
+  [[noreturn]] void Fail(const std::string& key, const std::string& problem) const;
 };
 
+/// Bounds of the common fields.
+inline constexpr std::size_t kMaxNameLength = 200;
+inline constexpr std::size_t kMaxPublishedRows = 1000;
+
 /// Reads and validates a problem file. Throws ProblemError (one line naming
-/// file, line and key) on any unknown key, missing key, wrong type or
-/// physically impossible value.
-Problem LoadProblem(const std::string& file);
+/// file, line and key) on any unknown or duplicate key, missing key, wrong
+/// type, out-of-range or physically impossible value. `overrides` are
+/// "path.to.key=value" items applied before reading (antenna run --set).
+Problem LoadProblem(const std::string& file, const std::vector<std::string>& overrides = {});
+/// The same from a text (`file` names it in errors): the fuzz target's entry.
+Problem ParseProblem(const std::string& text, const std::string& file,
+                     const std::vector<std::string>& overrides = {});
+
+/// The *.yaml files of `directory`, sorted. A missing directory, a file
+/// instead of one, and a directory without problem files are ProblemErrors.
+std::vector<std::string> ProblemFilesIn(const std::string& directory);
 
 /// The unit of the last digit of a printed number ("0.4903" -> 1e-4,
 /// "-0.748E-2" -> 1e-5, "1.867e6" -> 1e3). Returns false if not a number.

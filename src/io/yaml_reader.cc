@@ -1,6 +1,13 @@
 #include "io/yaml_reader.h"
 
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <climits>
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
 #include <sstream>
 
 namespace antenna {
@@ -8,27 +15,161 @@ namespace antenna {
 void ThrowProblemError(const std::string& file, int line, const std::string& key,
                        const std::string& problem) {
   std::ostringstream os;
-  os << file << ":" << line << ": " << (key.empty() ? "" : key + ": ") << problem;
+  os << Printable(file, 200);
+  if (line > 0) os << ":" << line;
+  os << ": " << (key.empty() ? "" : key + ": ") << problem;
   throw ProblemError(os.str());
 }
 
 namespace {
 
+// Length of the UTF-8 sequence at s[i], or 0 if it is not valid UTF-8
+// (overlong forms, surrogates and code points above U+10FFFF are invalid).
+std::size_t Utf8Length(const std::string& s, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(i);
+  if (c < 0x80) return 1;
+  std::size_t n = 0;
+  unsigned cp = 0;
+  if (c >= 0xC2 && c <= 0xDF) { n = 2; cp = c & 0x1F; }
+  else if (c >= 0xE0 && c <= 0xEF) { n = 3; cp = c & 0x0F; }
+  else if (c >= 0xF0 && c <= 0xF4) { n = 4; cp = c & 0x07; }
+  else return 0;
+  if (i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((b(i + k) & 0xC0) != 0x80) return 0;
+    cp = (cp << 6) | (b(i + k) & 0x3F);
+  }
+  if ((n == 3 && (cp < 0x800 || (cp >= 0xD800 && cp <= 0xDFFF))) || (n == 4 && (cp < 0x10000 || cp > 0x10FFFF))) {
+    return 0;
+  }
+  return n;
+}
+
+// The first offset where `text` is not valid UTF-8 or holds a control
+// character other than tab and line breaks (C1 controls included); npos if
+// none. `*what` says which.
+std::size_t FirstBadByte(const std::string& text, std::string* what) {
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') {
+      *what = c == 0 ? "a NUL byte" : "a control character";
+      return i;
+    }
+    if (c == 0x7F) {
+      *what = "a control character";
+      return i;
+    }
+    const std::size_t n = Utf8Length(text, i);
+    if (n == 0) {
+      *what = "a byte that is not UTF-8";
+      return i;
+    }
+    if (n == 2 && c == 0xC2 && static_cast<unsigned char>(text[i + 1]) < 0xA0) {
+      *what = "a control character";
+      return i;
+    }
+    i += n;
+  }
+  return std::string::npos;
+}
+
+int LineAt(const std::string& text, std::size_t offset) {
+  int line = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i)
+    if (text[i] == '\n') ++line;
+  return line;
+}
+
+void CheckText(const std::string& text, const std::string& file, const std::string& where) {
+  std::string what;
+  const std::size_t bad = FirstBadByte(text, &what);
+  if (bad == std::string::npos) return;
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(text[bad]));
+  if (where.empty()) {
+    ThrowProblemError(file, LineAt(text, bad), "",
+                      "the file holds " + what + " (" + hex + "); problem files are UTF-8 text");
+  }
+  ThrowProblemError(file, 0, "", where + ": holds " + what + " (" + hex + ")");
+}
+
 std::string Describe(const YAML::Node& n) {
-  if (n.IsNull()) return "nothing";
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (!n.IsDefined() || n.IsNull()) return "nothing";
+  if (n.IsScalar()) return "'" + Printable(n.Scalar()) + "'";
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a map";
   return "an undefined value";
 }
 
+// Every map of the tree: keys are plain scalars and none appears twice.
+// Counts nodes so that aliases cannot expand without bound.
+void CheckKeys(const YAML::Node& node, const std::string& file, const std::string& path,
+               long* budget, int depth) {
+  if (--*budget < 0) ThrowProblemError(file, node.Mark().line + 1, path, "too many YAML nodes (aliases expanding?)");
+  if (depth > 64) ThrowProblemError(file, node.Mark().line + 1, path, "nested more than 64 levels deep");
+  if (node.IsMap()) {
+    std::map<std::string, int> first_line;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const int line = it->first.Mark().line + 1;
+      if (!it->first.IsScalar()) {
+        ThrowProblemError(file, line, path, "a key must be a plain name, found " + Describe(it->first));
+      }
+      const std::string key = it->first.Scalar();
+      const std::string key_path = path.empty() ? key : path + "." + key;
+      const auto [pos, inserted] = first_line.emplace(key, line);
+      if (!inserted) {
+        ThrowProblemError(file, line, key_path,
+                          "duplicate key (first at line " + std::to_string(pos->second) + ")");
+      }
+      CheckKeys(it->second, file, key_path, budget, depth + 1);
+    }
+  } else if (node.IsSequence()) {
+    int i = 0;
+    for (const YAML::Node& e : node) {
+      CheckKeys(e, file, path + "[" + std::to_string(i++) + "]", budget, depth + 1);
+    }
+  }
+}
+
+bool IsKeyName(const std::string& s) {
+  if (s.empty() || s.size() > 64) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
 }  // namespace
 
-YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string key_path)
-    : node_(node), file_(std::move(file)), key_path_(std::move(key_path)) {
+std::string Printable(const std::string& text, std::size_t max_chars) {
+  std::string out;
+  std::size_t chars = 0;
+  for (std::size_t i = 0; i < text.size();) {
+    if (chars == max_chars) return out + "...";
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const std::size_t n = Utf8Length(text, i);
+    if (c >= 0x20 && c < 0x7F) {
+      out += static_cast<char>(c);
+      ++i;
+    } else if (n > 1 && !(n == 2 && c == 0xC2 && static_cast<unsigned char>(text[i + 1]) < 0xA0)) {
+      out.append(text, i, n);
+      i += n;
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02X", c);
+      out += hex;
+      ++i;
+    }
+    ++chars;
+  }
+  return out;
+}
+
+YamlMap::YamlMap(const YAML::Node& node, std::shared_ptr<const YamlOrigin> origin,
+                 std::string key_path)
+    : node_(node), origin_(std::move(origin)), key_path_(std::move(key_path)) {
   if (!node_.IsMap()) {
-    ThrowProblemError(file_, line(), key_path_,
-                      "expected a map of keys, found " + Describe(node_));
+    ThrowProblemError(file(), line(), key_path_, "expected a map of keys, found " + Describe(node_));
   }
 }
 
@@ -44,15 +185,54 @@ std::string YamlMap::KeyPath(const std::string& key) const {
   return key_path_.empty() ? key : key_path_ + "." + key;
 }
 
-int YamlMap::LineOf(const std::string& key) const {
-  for (auto it = node_.begin(); it != node_.end(); ++it) {
-    if (it->first.Scalar() == key) return it->first.Mark().line + 1;
+int YamlMap::LineOf(const std::string& dotted) const {
+  YAML::Node current = node_;
+  int line = this->line();
+  std::size_t start = 0;
+  while (start <= dotted.size()) {
+    const std::size_t dot = dotted.find('.', start);
+    const std::string key = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!current.IsMap()) return line;
+    bool found = false;
+    for (auto it = current.begin(); it != current.end(); ++it) {
+      if (it->first.IsScalar() && it->first.Scalar() == key) {
+        line = it->first.Mark().line + 1;
+        YAML::Node next = it->second;
+        current.reset(next);
+        found = true;
+        break;
+      }
+    }
+    if (!found || dot == std::string::npos) return line;
+    start = dot + 1;
   }
-  return line();
+  return line;
 }
 
 void YamlMap::Fail(const std::string& key, const std::string& problem) const {
-  ThrowProblemError(file_, LineOf(key), KeyPath(key), problem);
+  const std::string path = KeyPath(key);
+  for (const auto& [overridden, text] : origin_->overrides) {
+    if (path == overridden || path.rfind(overridden + ".", 0) == 0 ||
+        path.rfind(overridden + "[", 0) == 0) {
+      ThrowProblemError(file(), 0, "", "--set " + Printable(text, 80) + ": " + path + ": " + problem);
+    }
+  }
+  ThrowProblemError(file(), LineOf(key), path, problem);
+}
+
+void YamlMap::FailValidation(const std::string& message) const {
+  const std::size_t colon = message.find(": ");
+  if (colon != std::string::npos) {
+    const std::string key = message.substr(0, colon);
+    bool plain = !key.empty();
+    for (char c : key) {
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '[' || c == ']')) {
+        plain = false;
+      }
+    }
+    if (plain) Fail(key, message.substr(colon + 2));
+  }
+  ThrowProblemError(file(), line(), key_path_, message);
 }
 
 YAML::Node YamlMap::Get(const std::string& key) {
@@ -66,7 +246,7 @@ double YamlMap::Number(const std::string& key) {
   const YAML::Node n = Get(key);
   double v = 0.0;
   if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
-    Fail(key, "expected a number, found " + Describe(n));
+    Fail(key, "expected a finite number, found " + Describe(n));
   }
   return v;
 }
@@ -76,35 +256,19 @@ double YamlMap::Number(const std::string& key, double fallback) {
   return Has(key) ? Number(key) : fallback;
 }
 
-double YamlMap::Positive(const std::string& key, double fallback) {
-  const double v = Number(key, fallback);
-  if (!(v > 0.0)) {
-    std::ostringstream os;
-    os << "must be positive, got " << v;
-    Fail(key, os.str());
-  }
-  return v;
-}
-
-double YamlMap::NonNegative(const std::string& key, double fallback) {
-  const double v = Number(key, fallback);
-  if (!(v >= 0.0)) {
-    std::ostringstream os;
-    os << "must be non-negative, got " << v;
-    Fail(key, os.str());
-  }
-  return v;
-}
-
 int YamlMap::Integer(const std::string& key, int fallback) {
   used_.insert(key);
   if (!Has(key)) return fallback;
   const YAML::Node n = Get(key);
-  int v = 0;
-  if (!n.IsScalar() || !YAML::convert<int>::decode(n, v)) {
+  double v = 0.0;
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v) ||
+      v != std::floor(v)) {
     Fail(key, "expected a whole number, found " + Describe(n));
   }
-  return v;
+  if (std::abs(v) > static_cast<double>(INT_MAX)) {
+    Fail(key, "the number " + Printable(n.Scalar()) + " is out of range");
+  }
+  return static_cast<int>(v);
 }
 
 bool YamlMap::Boolean(const std::string& key, bool fallback) {
@@ -141,27 +305,40 @@ std::string YamlMap::Choice(const std::string& key, const std::vector<std::strin
     if (v == c) return v;
   std::string list;
   for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
-  Fail(key, "'" + v + "' is not one of: " + list);
+  Fail(key, "'" + Printable(v) + "' is not one of: " + list);
 }
 
 std::vector<double> YamlMap::Numbers(const std::string& key) {
   const YAML::Node n = Get(key);
   if (!n.IsSequence()) Fail(key, "expected a list of numbers, found " + Describe(n));
+  if (n.size() > kMaxListLength) {
+    Fail(key, "more than " + std::to_string(kMaxListLength) + " numbers");
+  }
   std::vector<double> out;
   for (const YAML::Node& e : n) {
     double v = 0.0;
     if (!e.IsScalar() || !YAML::convert<double>::decode(e, v) || !std::isfinite(v)) {
-      Fail(key, "expected a list of numbers, found the element " + Describe(e));
+      Fail(key, "expected a list of finite numbers, found the element " + Describe(e));
     }
     out.push_back(v);
   }
   return out;
 }
 
+std::vector<double> YamlMap::Numbers(const std::string& key, std::size_t count,
+                                     const std::string& what) {
+  std::vector<double> v = Numbers(key);
+  if (v.size() != count) {
+    Fail(key, "expected " + std::to_string(count) + " numbers (" + what + "), got " +
+                  std::to_string(v.size()));
+  }
+  return v;
+}
+
 YamlMap YamlMap::Map(const std::string& key) {
   const YAML::Node n = Get(key);
   if (!n.IsMap()) Fail(key, "expected a map of keys, found " + Describe(n));
-  return YamlMap(n, file_, KeyPath(key));
+  return YamlMap(n, origin_, KeyPath(key));
 }
 
 std::optional<YamlMap> YamlMap::OptionalMap(const std::string& key) {
@@ -173,15 +350,15 @@ std::optional<YamlMap> YamlMap::OptionalMap(const std::string& key) {
 std::vector<YamlMap> YamlMap::MapList(const std::string& key) {
   const YAML::Node n = Get(key);
   if (!n.IsSequence()) Fail(key, "expected a list, found " + Describe(n));
+  if (n.size() > kMaxListLength) Fail(key, "more than " + std::to_string(kMaxListLength) + " entries");
   std::vector<YamlMap> out;
   int i = 0;
   for (const YAML::Node& e : n) {
     const std::string path = KeyPath(key) + "[" + std::to_string(i++) + "]";
     if (!e.IsMap()) {
-      ThrowProblemError(file_, e.Mark().line + 1, path,
-                        "expected a map of keys, found " + Describe(e));
+      ThrowProblemError(file(), e.Mark().line + 1, path, "expected a map of keys, found " + Describe(e));
     }
-    out.emplace_back(e, file_, path);
+    out.emplace_back(e, origin_, path);
   }
   return out;
 }
@@ -189,22 +366,102 @@ std::vector<YamlMap> YamlMap::MapList(const std::string& key) {
 void YamlMap::RejectUnknownKeys() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.Scalar();
-    if (!used_.count(key)) {
-      ThrowProblemError(file_, it->first.Mark().line + 1, KeyPath(key), "unknown key");
-    }
+    if (!used_.count(key)) Fail(key, "unknown key");
   }
 }
 
-YamlMap LoadYamlMap(const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    ThrowProblemError(file, 0, "", "cannot read the file");
-  } catch (const YAML::ParserException& e) {
-    ThrowProblemError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+void YamlMap::Reject(const std::string& key, const std::string& why) const {
+  if (Has(key)) Fail(key, why);
+}
+
+YamlMap ParseYamlMap(const std::string& text, const std::string& file,
+                     const std::vector<std::string>& overrides) {
+  if (text.size() > kMaxProblemFileBytes) {
+    ThrowProblemError(file, 0, "", "larger than " + std::to_string(kMaxProblemFileBytes) + " bytes");
   }
-  return YamlMap(root, file, "");
+  CheckText(text, file, "");
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    ThrowProblemError(file, e.mark.line + 1, "", "YAML syntax error: " + Printable(e.msg, 120));
+  } catch (const YAML::Exception& e) {
+    ThrowProblemError(file, e.mark.line + 1, "", "YAML error: " + Printable(e.msg, 120));
+  }
+  if (documents.empty()) ThrowProblemError(file, 0, "", "the file is empty; expected a map of keys");
+  if (documents.size() > 1) {
+    ThrowProblemError(file, documents[1].Mark().line + 1, "",
+                      "a second YAML document; a problem file holds one");
+  }
+  YAML::Node root = documents.front();
+  long budget = 1000000;
+  CheckKeys(root, file, "", &budget, 0);
+  auto origin = std::make_shared<YamlOrigin>();
+  origin->file = file;
+  if (root.IsMap()) {
+    for (const std::string& item : overrides) {
+      const std::string shown = "--set " + Printable(item, 80);
+      CheckText(item, file, shown);
+      const std::size_t eq = item.find('=');
+      if (eq == std::string::npos) ThrowProblemError(file, 0, "", shown + ": expected path.to.key=value");
+      const std::string path = item.substr(0, eq), value_text = item.substr(eq + 1);
+      std::vector<std::string> keys;
+      for (std::size_t start = 0;;) {
+        const std::size_t dot = path.find('.', start);
+        keys.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+        if (dot == std::string::npos) break;
+        start = dot + 1;
+      }
+      for (const std::string& k : keys) {
+        if (!IsKeyName(k)) ThrowProblemError(file, 0, "", shown + ": '" + Printable(k) + "' is not a key name");
+      }
+      YAML::Node value;
+      try {
+        value = YAML::Load(value_text);
+      } catch (const YAML::Exception& e) {
+        ThrowProblemError(file, 0, "", shown + ": YAML syntax error in the value: " + Printable(e.msg, 120));
+      }
+      long value_budget = 100000;
+      CheckKeys(value, file, path, &value_budget, 0);
+      YAML::Node current = root;
+      for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+        YAML::Node next = current[keys[i]];
+        if (!next.IsDefined() || next.IsNull()) {
+          current[keys[i]] = YAML::Node(YAML::NodeType::Map);
+          next = current[keys[i]];
+        } else if (!next.IsMap()) {
+          ThrowProblemError(file, 0, "", shown + ": " + keys[i] + " is not a map");
+        }
+        current.reset(next);
+      }
+      current[keys.back()] = value;
+      origin->overrides.emplace_back(path, item);
+    }
+  }
+  return YamlMap(root, origin, "");
+}
+
+YamlMap LoadYamlMap(const std::string& file, const std::vector<std::string>& overrides) {
+  struct stat st {};
+  if (::stat(file.c_str(), &st) != 0) {
+    ThrowProblemError(file, 0, "", std::string("cannot read the problem file: ") + std::strerror(errno));
+  }
+  if (S_ISDIR(st.st_mode)) ThrowProblemError(file, 0, "", "is a directory, expected a problem file");
+  if (!S_ISREG(st.st_mode)) ThrowProblemError(file, 0, "", "is not a regular file");
+  if (static_cast<std::size_t>(st.st_size) > kMaxProblemFileBytes) {
+    ThrowProblemError(file, 0, "", "larger than " + std::to_string(kMaxProblemFileBytes) + " bytes");
+  }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) ThrowProblemError(file, 0, "", std::string("cannot read the problem file: ") + std::strerror(errno));
+  std::string text;
+  char buffer[65536];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxProblemFileBytes) {
+      ThrowProblemError(file, 0, "", "larger than " + std::to_string(kMaxProblemFileBytes) + " bytes");
+    }
+  }
+  return ParseYamlMap(text, file, overrides);
 }
 
 }  // namespace antenna

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
+#include "core/run_control.h"
 #include "design/closed_loop.h"
 #include "design/eigop.h"
 #include "design/formulation.h"
@@ -16,6 +18,37 @@
 #include "model/antenna_model.h"
 
 namespace antenna {
+
+/// How a design job ended. Only kConverged is a success: the solver's own
+/// criterion was met, the re-check passed and the verification finished
+/// inside the limits.
+enum class DesignTermination {
+  kConverged,
+  kBudgetExhausted,     ///< evaluation, iteration or time cap of the solver
+  kNoProgress,          ///< the solver returned its start
+  kSolverFailed,        ///< the solver (or EIGOP) ended in an error
+  kRecheckFailed,       ///< the re-check on the fine grid finds a violation
+  kStartFailed,         ///< no start: the EIGOP start or the own maneuver failed
+  kVerificationFailed,  ///< a verification run did not complete, or exceeded u_max
+  kTimeLimit,           ///< antenna run --time-limit
+};
+inline constexpr EnumNames<DesignTermination, 8> kDesignTerminationNames{{{
+    {DesignTermination::kConverged, "converged"},
+    {DesignTermination::kBudgetExhausted, "budget_exhausted"},
+    {DesignTermination::kNoProgress, "no_progress"},
+    {DesignTermination::kSolverFailed, "solver_failed"},
+    {DesignTermination::kRecheckFailed, "recheck_failed"},
+    {DesignTermination::kStartFailed, "start_failed"},
+    {DesignTermination::kVerificationFailed, "verification_failed"},
+    {DesignTermination::kTimeLimit, "time_limit"},
+}}};
+inline const char* ToString(DesignTermination t) { return kDesignTerminationNames.Name(t); }
+
+/// The design methods (problem file: design.method).
+inline const std::vector<std::string>& DesignMethodNames() {
+  static const std::vector<std::string> names = {"eigop", "min_norm", "max_decay", "min_peak_torque"};
+  return names;
+}
 
 struct DesignVerificationInput {
   State initial_deviation{};  ///< post-maneuver state, th3 - alpha
@@ -37,6 +70,12 @@ struct DesignJobInput {
   /// Start of an optimization; unset: the EIGOP design with `eigop`.
   std::optional<Vector8d> initial_gains;
   DesignVerificationInput verification;
+  /// Set by the job runner: the time limit and progress (not from YAML).
+  const RunControl* control = nullptr;
+
+  /// Errors name the problem-file key (design.*, verification.*,
+  /// integrator.*) first.
+  bool IsValid(std::string* error) const;
 };
 
 /// Closed-loop figures of merit of one gain vector.
@@ -53,8 +92,14 @@ ClosedLoopReport AnalyzeClosedLoop(const DesignPlant& plant, const Vector8d& gai
 struct DesignJobResult {
   ModelVariant variant = ModelVariant::kConsistent;
   std::string method, solver;
-  bool success = false;
-  std::string termination, message;
+  DesignTermination termination = DesignTermination::kSolverFailed;
+  bool success = false;  ///< termination == kConverged
+  std::string message;
+  /// False when no gain vector came out (start_failed): the gains, the
+  /// closed loop and the verification are then absent from the summary.
+  bool has_gains = false;
+  /// The verification ran (has_gains, and the post-maneuver state exists).
+  bool verified = false;
   int iterations = 0, evaluations = 0;
   double design_wall_time_s = 0.0;
   Vector8d gains_report = Vector8d::Zero();

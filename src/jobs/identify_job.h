@@ -5,6 +5,7 @@
 // double-pendulum identification of section 2.3.
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "model/cantilever.h"
@@ -21,6 +22,9 @@ struct IdentifyJobInput {
   /// The fixed mast data (m, M0, L0). Unset: derived from `data` (2.1-2.12).
   std::optional<MastModelData> mast;
   MastIdentificationOptions options;
+
+  /// Errors name the key below the problem file's `identify:` section.
+  bool IsValid(std::string* error) const;
 };
 
 struct IdentifyJobResult {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
+#include <string>
 #include <stdexcept>
 
 namespace antenna {
@@ -19,6 +21,56 @@ TorqueProfile MakeProfile(const ProfileSpec& spec, double inertia) {
   return {};
 }
 
+bool ManeuverJobInput::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& what) {
+    if (error) *error = what;
+    return false;
+  };
+  const ProfileSpec& p = profile;
+  double end_s = 0.0;
+  switch (p.type) {
+    case ProfileSpec::Type::kBangBang:
+      if (!(p.torque_Nm > 0.0 && p.torque_Nm <= kMaxTorqueNm)) return fail("maneuver.profile.torque_Nm: must be in (0, 1e4] Nm");
+      if (!(p.angle_rad > 0.0 && p.angle_rad <= 2.0 * std::numbers::pi)) {
+        return fail("maneuver.profile.angle_deg: must be in (0, 360] deg");
+      }
+      break;
+    case ProfileSpec::Type::kBangCoastBang:
+      if (!(p.torque_Nm > 0.0 && p.torque_Nm <= kMaxTorqueNm)) return fail("maneuver.profile.torque_Nm: must be in (0, 1e4] Nm");
+      if (!(p.switch_off_s > 0.0)) return fail("maneuver.profile.switch_off_s: must be positive");
+      if (!(p.switch_on_s > p.switch_off_s)) {
+        return fail("maneuver.profile.switch_on_s: switch times out of order: switch_on_s must follow switch_off_s");
+      }
+      end_s = p.switch_on_s + p.switch_off_s;
+      break;
+    case ProfileSpec::Type::kPiecewise: {
+      const TorqueProfile& w = p.piecewise;
+      if (w.torques_Nm.empty()) return fail("maneuver.profile.segments: needs at least one segment");
+      if (w.switch_times_s.size() != w.torques_Nm.size() + 1) return fail("maneuver.profile.segments: one until_s per segment");
+      for (std::size_t i = 0; i < w.torques_Nm.size(); ++i) {
+        const std::string at = "maneuver.profile.segments[" + std::to_string(i) + "]";
+        if (!(w.switch_times_s[i + 1] > w.switch_times_s[i])) {
+          return fail(at + ".until_s: switch times out of order: each until_s must exceed the previous");
+        }
+        if (!(std::abs(w.torques_Nm[i]) <= kMaxTorqueNm)) return fail(at + ".torque_Nm: must be in [-1e4, 1e4] Nm");
+      }
+      end_s = w.switch_times_s.back();
+      break;
+    }
+  }
+  if (!(free_time_s >= 0.0 && free_time_s <= kMaxSimulatedTimeS)) return fail("maneuver.free_time_s: must be in [0, 1e5] s");
+  if (end_s > kMaxSimulatedTimeS) return fail("maneuver.profile: the profile may last at most 1e5 s");
+  if (output_points < 2 || output_points > kMaxOutputPoints) return fail("maneuver.output_points: must be between 2 and 100000");
+  for (double v : initial_state) {
+    if (!(std::abs(v) <= kMaxInitialStateMagnitude)) {
+      return fail("maneuver.initial_state: each entry must be in [-10, 10] rad or rad/s");
+    }
+  }
+  std::string inner;
+  if (!integrator.IsValid(&inner)) return fail("integrator." + inner);
+  return true;
+}
+
 ManeuverJobResult RunManeuverJob(const AntennaModel& model, const ManeuverJobInput& input) {
   const auto start = std::chrono::steady_clock::now();
   ManeuverJobResult r;
@@ -26,6 +78,7 @@ ManeuverJobResult RunManeuverJob(const AntennaModel& model, const ManeuverJobInp
   r.rigid_inertia_kgm2 = model.RigidAntennaInertia();
   r.profile = MakeProfile(input.profile, r.rigid_inertia_kgm2);
   std::string error;
+  if (!input.IsValid(&error)) throw std::invalid_argument(error);
   if (!r.profile.IsValid(&error)) throw std::invalid_argument(error);
   if (r.profile.switch_times_s.size() < 2) throw std::invalid_argument("the maneuver needs a torque profile");
   const std::vector<double>& sw = r.profile.switch_times_s;
@@ -62,6 +115,15 @@ ManeuverJobResult RunManeuverJob(const AntennaModel& model, const ManeuverJobInp
       r.at_tau2 = traj.x[i];
       r.energy_at_tau2_J = r.simulation.energy_J[i];
     }
+    ManeuverPeaks& pk = r.peaks;
+    pk.theta1_rad = std::max(pk.theta1_rad, std::abs(traj.x[i][0]));
+    pk.theta2_rad = std::max(pk.theta2_rad, std::abs(traj.x[i][1]));
+    pk.theta3_minus_alpha_rad =
+        std::max(pk.theta3_minus_alpha_rad, std::abs(traj.x[i][2] - r.rigid_pitch.back().angle_rad));
+    pk.theta4_rad = std::max(pk.theta4_rad, std::abs(traj.x[i][3]));
+    pk.vibrational_energy_J = std::max(pk.vibrational_energy_J, r.vibrational_energy_J.back());
+    pk.static_base_moment_Nm = std::max(pk.static_base_moment_Nm, std::abs(r.loads.back().base_moment_Nm));
+    pk.static_theta4_rad = std::max(pk.static_theta4_rad, std::abs(r.loads.back().theta4_static_rad));
     if (i > 0) {
       // The torque is constant between two output times (switch times are
       // output times): W += u(t_{i-1}) b^T (q_i - q_{i-1}).
@@ -73,13 +135,13 @@ ManeuverJobResult RunManeuverJob(const AntennaModel& model, const ManeuverJobInp
     worst_balance = std::max(worst_balance, std::abs(r.simulation.energy_J[i] - e0 - work));
   }
   r.energy_balance_error = max_energy > 0 ? worst_balance / max_energy : 0.0;
-  if (r.energy_at_tau2_J > 0.0) {
+  if (r.energy_at_tau2_J && *r.energy_at_tau2_J > 0.0 && !traj.t.empty() && traj.t.back() > r.tau2_s) {
+    double drift = 0.0;
     for (size_t i = 0; i < traj.t.size(); ++i) {
       if (traj.t[i] <= r.tau2_s) continue;
-      r.relative_energy_drift_after_maneuver =
-          std::max(r.relative_energy_drift_after_maneuver,
-                   std::abs(r.simulation.energy_J[i] - r.energy_at_tau2_J) / r.energy_at_tau2_J);
+      drift = std::max(drift, std::abs(r.simulation.energy_J[i] - *r.energy_at_tau2_J) / *r.energy_at_tau2_J);
     }
+    r.relative_energy_drift_after_maneuver = drift;
   }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

@@ -4,6 +4,7 @@
 // Job "maneuver": the nonlinear pitch maneuver (program IVP, section 3.5),
 // its energy, and the rigid-body loads of G_FORCES (section 3.6).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,12 +27,29 @@ struct ProfileSpec {
 
 TorqueProfile MakeProfile(const ProfileSpec& spec, double rigid_inertia_kgm2);
 
+/// Bounds of the time-history jobs (maneuver, response, verification).
+inline constexpr int kMaxOutputPoints = 100000;   ///< output_points
+inline constexpr double kMaxSimulatedTimeS = 1e5;  ///< simulated time [s]
+inline constexpr double kMaxTorqueNm = 1e4;        ///< any motor torque [Nm]
+inline constexpr double kMaxInitialStateMagnitude = 10.0;  ///< |x_i| [rad, rad/s]
+
 struct ManeuverJobInput {
   ProfileSpec profile;
   double free_time_s = 70.0;  ///< simulated after the last switch
   int output_points = 301;
   State initial_state{};
   IntegratorOptions integrator;
+
+  /// Errors name the problem-file key (maneuver.*, integrator.*) first.
+  bool IsValid(std::string* error) const;
+};
+
+/// Largest deviations over the run (for the summary).
+struct ManeuverPeaks {
+  double theta1_rad = 0.0, theta2_rad = 0.0, theta3_minus_alpha_rad = 0.0, theta4_rad = 0.0;
+  double vibrational_energy_J = 0.0;
+  double static_base_moment_Nm = 0.0;  ///< max |M1| of G_FORCES
+  double static_theta4_rad = 0.0;      ///< max |Theta4| of (3.61)
 };
 
 struct ManeuverJobResult {
@@ -39,14 +57,17 @@ struct ManeuverJobResult {
   TorqueProfile profile;
   double rigid_inertia_kgm2 = 0.0;
   double tau1_s = 0.0, tau2_s = 0.0;  ///< first interior and last switch times
-  State at_tau1{}, at_tau2{};
+  /// The states at tau1 and tau2; unset if the integration stopped before.
+  std::optional<State> at_tau1, at_tau2;
   SimulationResult simulation;
   std::vector<RigidPitch> rigid_pitch;  ///< alpha(t), alpha'(t) of (3.1) on the grid
   std::vector<double> vibrational_energy_J;  ///< TE' = T + V - 1/2 I_A alpha'^2
   std::vector<GimbalLoads> loads;            ///< G_FORCES on the grid
-  double energy_at_tau2_J = 0.0;
-  /// max |E(t) - E(tau2)| / E(tau2) for t > tau2 (no torque, no damping).
-  double relative_energy_drift_after_maneuver = 0.0;
+  std::optional<double> energy_at_tau2_J;
+  /// max |E(t) - E(tau2)| / E(tau2) for t > tau2 (no torque, no damping);
+  /// unset unless the run went past tau2.
+  std::optional<double> relative_energy_drift_after_maneuver;
+  ManeuverPeaks peaks;
   /// Energy balance: max |T + V - W_motor| / max(T + V) over the run, with
   /// the motor's work W = sum over segments of u b^T dq (exact for constant u).
   double energy_balance_error = 0.0;

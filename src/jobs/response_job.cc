@@ -2,6 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "jobs/modes_job.h"
+#include "jobs/maneuver_job.h"
 
 #include "linear/linearization.h"
 
@@ -19,7 +24,51 @@ double SettlingTime(const std::vector<double>& t, const std::vector<double>& y, 
   return t.front();
 }
 
+bool ResponseJobInput::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& what) {
+    if (error) *error = what;
+    return false;
+  };
+  if (!(std::abs(pitch_angle_rad) <= kMaxPitchAngleDeg * std::numbers::pi / 180.0)) {
+    return fail("response.pitch_angle_deg: must be in [-360, 360] deg");
+  }
+  for (double v : initial_deviation) {
+    if (!(std::abs(v) <= kMaxInitialStateMagnitude)) {
+      return fail("response.initial_state: each entry must be in [-10, 10] rad or rad/s");
+    }
+  }
+  if (!(horizon_s > 0.0 && horizon_s <= kMaxSimulatedTimeS)) return fail("response.horizon_s: must be in (0, 1e5] s");
+  if (output_points < 2 || output_points > kMaxOutputPoints) return fail("response.output_points: must be between 2 and 100000");
+  if (!(saturation_Nm > 0.0)) return fail("response.saturation_Nm: must be positive");
+  if (std::isfinite(saturation_Nm) && saturation_Nm > kMaxTorqueNm) return fail("response.saturation_Nm: must be at most 1e4 Nm");
+  if (gains_si && !gains_si->allFinite()) return fail("response.gains.values: must be finite");
+  std::string inner;
+  if (!integrator.IsValid(&inner)) return fail("integrator." + inner);
+  return true;
+}
+
+bool GainsInSi(const AntennaModel& model, const Vector8d& gains, GainUnits units, Vector8d* si,
+               std::string* error) {
+  const double n = model.normalization_kgm2();
+  const Vector8d report = units == GainUnits::kReport ? gains : Vector8d(gains / n);
+  if (!gains.allFinite() || report.cwiseAbs().maxCoeff() > kMaxGainReportUnits) {
+    if (error) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "a gain is %.3g in report units, above the bound %g (SI gains are m L^3 = %.4g "
+                    "times larger: check units)",
+                    report.cwiseAbs().maxCoeff(), kMaxGainReportUnits, n);
+      *error = buf;
+    }
+    return false;
+  }
+  *si = n * report;
+  return true;
+}
+
 ResponseJobResult RunResponseJob(const AntennaModel& model, const ResponseJobInput& in) {
+  std::string error;
+  if (!in.IsValid(&error)) throw std::invalid_argument(error);
   const auto start = std::chrono::steady_clock::now();
   ResponseJobResult r;
   r.variant = model.variant();
@@ -52,7 +101,7 @@ ResponseJobResult RunResponseJob(const AntennaModel& model, const ResponseJobInp
     r.peak_torque_Nm = std::max(r.peak_torque_Nm, std::abs(r.simulation.torque_Nm[i]));
     r.peak_dish_angle_rad = std::max(r.peak_dish_angle_rad, std::abs(r.dish_angle_rad.back()));
   }
-  r.settling_time_s = SettlingTime(traj.t, r.dish_angle_rad, 0.01);
+  r.settling_time_s = traj.completed() && !traj.t.empty() ? SettlingTime(traj.t, r.dish_angle_rad, 0.01) : -1.0;
   r.final_energy_J = r.simulation.energy_J.empty() ? 0.0 : r.simulation.energy_J.back();
   r.saturated = r.simulation.saturated;
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -6,12 +6,22 @@
 // nonlinear plant, with optional motor saturation.
 
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "core/enum_names.h"
+#include "design/closed_loop.h"
 #include "model/antenna_model.h"
 #include "sim/simulation.h"
 
 namespace antenna {
+
+/// Gains as a problem file gives them: the report's units (5.37) or SI.
+enum class GainUnits { kReport, kSi };
+inline constexpr EnumNames<GainUnits, 2> kGainUnitNames{{{
+    {GainUnits::kReport, "report"},
+    {GainUnits::kSi, "si"},
+}}};
 
 struct ResponseJobInput {
   enum class Plant { kLinear, kNonlinear } plant = Plant::kLinear;
@@ -20,9 +30,22 @@ struct ResponseJobInput {
   double horizon_s = 120.0;
   int output_points = 1201;
   std::optional<Vector8d> gains_si;  ///< u = -k . z; unset: open loop
+  /// As a problem file gives them (response.gains); the kind converts them
+  /// to gains_si with GainsInSi before the job runs.
+  std::optional<Vector8d> gains;
+  GainUnits gain_units = GainUnits::kSi;
   double saturation_Nm = std::numeric_limits<double>::infinity();
   IntegratorOptions integrator;
+
+  /// Errors name the problem-file key (response.*, integrator.*) first.
+  /// The gains' bound depends on the model: CheckGains.
+  bool IsValid(std::string* error) const;
 };
+
+/// The gains in SI for `model`; false (with the reason) if any exceeds
+/// kMaxGainReportUnits in report units, e.g. SI gains labelled report.
+bool GainsInSi(const AntennaModel& model, const Vector8d& gains, GainUnits units, Vector8d* si,
+               std::string* error);
 
 struct ResponseJobResult {
   ModelVariant variant = ModelVariant::kConsistent;
@@ -33,8 +56,9 @@ struct ResponseJobResult {
   double peak_torque_Nm = 0.0;
   double peak_dish_angle_rad = 0.0;
   /// Time after which |dish angle| stays below 1 % of its peak; negative if
-  /// it never settles within the horizon.
+  /// it never settles within the horizon (or the run did not complete).
   double settling_time_s = -1.0;
+  bool completed() const { return simulation.integration.completed(); }
   double final_energy_J = 0.0;
   bool saturated = false;
   double wall_time_s = 0.0;

@@ -100,15 +100,20 @@ bool MastIdentificationOptions::IsValid(std::string* error) const {
     if (error) *error = what;
     return false;
   };
-  if (initial_length_ratios.empty() || initial_stiffnesses_Nm_per_rad.empty())
-    return fail("identification starts must not be empty");
+  if (initial_length_ratios.empty()) return fail("length_ratios: must not be empty");
+  if (initial_stiffnesses_Nm_per_rad.empty()) return fail("stiffnesses_Nm_per_rad: must not be empty");
+  if (initial_length_ratios.size() * initial_stiffnesses_Nm_per_rad.size() > kMaxStarts) {
+    return fail("length_ratios: at most 10000 starts (length ratios x stiffnesses)");
+  }
   for (double r : initial_length_ratios)
-    if (!(r > 0.0)) return fail("initial length ratios must be positive");
+    if (!(r >= 1e-3 && r <= 1e3)) return fail("length_ratios: each must be in [1e-3, 1e3]");
   for (double s : initial_stiffnesses_Nm_per_rad)
-    if (!(s > 0.0)) return fail("initial stiffnesses must be positive");
-  if (max_iterations < 1) return fail("max_iterations must be at least 1");
-  if (!(root_residual_tolerance > 0.0)) return fail("root_residual_tolerance must be positive");
-  if (!(distinct_relative_tolerance > 0.0)) return fail("distinct_relative_tolerance must be positive");
+    if (!(s >= 1.0 && s <= 1e12)) return fail("stiffnesses_Nm_per_rad: each must be in [1, 1e12] Nm/rad");
+  if (max_iterations < 1 || max_iterations > kMaxIterations) {
+    return fail("max_iterations: must be between 1 and 10000");
+  }
+  if (!(root_residual_tolerance > 0.0)) return fail("root_residual_tolerance: must be positive");
+  if (!(distinct_relative_tolerance > 0.0)) return fail("distinct_relative_tolerance: must be positive");
   return true;
 }
 

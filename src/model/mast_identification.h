@@ -49,6 +49,9 @@ struct MastIdentificationOptions {
   /// the tip. Used to choose among several roots; unset: most starts wins.
   std::function<double(double)> reference_mode1_shape;
 
+  static constexpr std::size_t kMaxStarts = 10000;  ///< bound on the start grid
+  static constexpr int kMaxIterations = 10000;      ///< bound on max_iterations
+  /// Errors name the problem-file key (identify.starts) first.
   bool IsValid(std::string* error) const;
 };
 

@@ -3,39 +3,21 @@
 #include <algorithm>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
+#include <cstdio>
 
 namespace antenna {
 
 namespace odeint = boost::numeric::odeint;
-
-const char* ToString(IntegratorMethod method) {
-  switch (method) {
-    case IntegratorMethod::kDopri5: return "runge_kutta_dopri5";
-    case IntegratorMethod::kFehlberg78: return "runge_kutta_fehlberg78";
-    case IntegratorMethod::kBulirschStoer: return "bulirsch_stoer";
-    case IntegratorMethod::kBulirschStoerDense: return "bulirsch_stoer_dense_out";
-  }
-  return "unknown";
-}
-
-const char* ToString(IntegrationTermination t) {
-  switch (t) {
-    case IntegrationTermination::kCompleted: return "completed";
-    case IntegrationTermination::kMaxSteps: return "max_steps";
-    case IntegrationTermination::kFailed: return "failed";
-  }
-  return "unknown";
-}
 
 bool IntegratorOptions::IsValid(std::string* error) const {
   auto fail = [error](const char* what) {
     if (error) *error = what;
     return false;
   };
-  if (!(relative_tolerance > 0.0 && relative_tolerance < 1.0)) return fail("rtol must be in (0, 1)");
-  if (!(absolute_tolerance > 0.0)) return fail("atol must be positive");
-  if (max_steps < 1) return fail("max_steps must be at least 1");
-  if (!(initial_step_s > 0.0)) return fail("initial_step_s must be positive");
+  if (!(relative_tolerance >= 1e-15 && relative_tolerance < 1.0)) return fail("rtol: must be in [1e-15, 1)");
+  if (!(absolute_tolerance >= 1e-300 && absolute_tolerance < 1.0)) return fail("atol: must be in [1e-300, 1)");
+  if (max_steps < 1 || max_steps > kMaxMaxSteps) return fail("max_steps: must be between 1 and 10000000");
+  if (!(initial_step_s > 0.0 && initial_step_s <= 1e3)) return fail("initial_step_s: must be in (0, 1000] s");
   return true;
 }
 
@@ -62,6 +44,10 @@ std::vector<double> OutputTimes(double t0, double t_end, int points,
 
 namespace {
 
+struct Diverged {
+  double t;
+};
+
 template <class Stepper>
 size_t IntegrateSegment(Stepper stepper, const OdeSystem& counted, State& x,
                         std::vector<double>::const_iterator begin,
@@ -69,6 +55,9 @@ size_t IntegrateSegment(Stepper stepper, const OdeSystem& counted, State& x,
                         IntegrationResult* out, bool skip_first) {
   bool first = true;
   auto observer = [&](const State& state, double t) {
+    for (double v : state) {
+      if (!(std::abs(v) <= kDivergenceBound)) throw Diverged{t};
+    }
     if (first && skip_first) {
       first = false;
       return;
@@ -92,8 +81,16 @@ IntegrationResult Integrate(const OdeSystem& system, const State& x0,
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
   if (times.size() < 2) throw std::invalid_argument("Integrate: need at least two output times");
   long rhs = 0;
+  const RunControl* control = options.control;
+  const double t_first = times.front(), span_all = times.back() - times.front();
+  const RunControl::Clock::time_point started = RunControl::Clock::now();
   const OdeSystem counted = [&](const State& x, State& dxdt, double t) {
-    ++rhs;
+    if (control && (++rhs & 1023) == 0) {
+      if (control->TimeUp()) throw TimeLimitReached{};
+      control->Report("integrating", t - t_first, span_all, "s", started);
+    } else if (!control) {
+      ++rhs;
+    }
     system(x, dxdt, t);
   };
   // Segment ends: the breakpoints strictly inside, and the last time.
@@ -148,6 +145,16 @@ IntegrationResult Integrate(const OdeSystem& system, const State& x0,
       x = out.x.back();
       seg_begin = seg_end - 1;
     }
+  } catch (const Diverged& d) {
+    out.termination = IntegrationTermination::kDiverged;
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "the state left the finite range (|x_i| > %g or not finite) at t = %.6g s",
+                  kDivergenceBound, d.t);
+    out.message = buf;
+  } catch (const TimeLimitReached&) {
+    out.termination = IntegrationTermination::kTimeLimit;
+    out.message = "the time limit was reached";
   } catch (const odeint::no_progress_error& e) {
     out.termination = IntegrationTermination::kMaxSteps;
     out.message = std::string("more than max_steps steps between two output times: ") + e.what();

@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
+#include "core/run_control.h"
+
 namespace antenna {
 
 /// The state (th1..th4, th1'..th4') [rad, rad/s].
@@ -21,7 +24,15 @@ enum class IntegratorMethod {
   kBulirschStoerDense,  ///< bulirsch_stoer_dense_out: interpolates the output times
 };
 
-const char* ToString(IntegratorMethod method);
+/// The problem files' names: bulirsch_stoer_dense, bulirsch_stoer, dopri5,
+/// fehlberg78.
+inline constexpr EnumNames<IntegratorMethod, 4> kIntegratorMethodNames{{{
+    {IntegratorMethod::kBulirschStoerDense, "bulirsch_stoer_dense"},
+    {IntegratorMethod::kBulirschStoer, "bulirsch_stoer"},
+    {IntegratorMethod::kDopri5, "dopri5"},
+    {IntegratorMethod::kFehlberg78, "fehlberg78"},
+}}};
+inline const char* ToString(IntegratorMethod method) { return kIntegratorMethodNames.Name(method); }
 
 /// Defaults: Bulirsch-Stoer with dense output at rtol 1e-11, atol 1e-13 keeps
 /// the energy of the free system constant to about 1e-9 over 70 s
@@ -37,7 +48,12 @@ struct IntegratorOptions {
   /// max_step_checker); more is reported as kMaxSteps, not as success.
   int max_steps = 100000;
   double initial_step_s = 1e-3;
+  /// Set by the job runner, not by a problem file: the time limit and the
+  /// progress line. Null: no limit, no progress.
+  const RunControl* control = nullptr;
 
+  static constexpr int kMaxMaxSteps = 10000000;  ///< bound on max_steps
+  /// Errors name the problem-file key first ("rtol: must be in (0, 1)").
   bool IsValid(std::string* error) const;
 };
 
@@ -46,8 +62,21 @@ struct IntegrationStats {
   long rhs_evaluations = 0;
 };
 
-enum class IntegrationTermination { kCompleted, kMaxSteps, kFailed };
-const char* ToString(IntegrationTermination termination);
+/// How an integration ended. kDiverged: an output state was not finite or
+/// beyond kDivergenceBound (the run keeps the outputs before it).
+enum class IntegrationTermination { kCompleted, kMaxSteps, kDiverged, kFailed, kTimeLimit };
+inline constexpr EnumNames<IntegrationTermination, 5> kIntegrationTerminationNames{{{
+    {IntegrationTermination::kCompleted, "completed"},
+    {IntegrationTermination::kMaxSteps, "max_steps"},
+    {IntegrationTermination::kDiverged, "diverged"},
+    {IntegrationTermination::kFailed, "failed"},
+    {IntegrationTermination::kTimeLimit, "time_limit"},
+}}};
+inline const char* ToString(IntegrationTermination t) { return kIntegrationTerminationNames.Name(t); }
+
+/// |x_i| above this [rad, rad/s] is divergence: 10^6 rad is 160,000 turns,
+/// no motion of this structure.
+inline constexpr double kDivergenceBound = 1e6;
 
 struct IntegrationResult {
   std::vector<double> t;
@@ -55,6 +84,7 @@ struct IntegrationResult {
   IntegrationStats stats;
   IntegrationTermination termination = IntegrationTermination::kCompleted;
   std::string message;  ///< why it stopped, if not completed
+  bool completed() const { return termination == IntegrationTermination::kCompleted; }
 };
 
 using OdeSystem = std::function<void(const State& x, State& dxdt, double t)>;

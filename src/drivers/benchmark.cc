@@ -1,4 +1,4 @@
-#include "jobs/benchmark.h"
+#include "drivers/benchmark.h"
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "jobs/run_job.h"
+#include "drivers/run_job.h"
 
 namespace antenna {
 
@@ -31,10 +31,7 @@ std::vector<BenchmarkVariant> EnumerateBenchmarkVariants(const BenchmarkOptions&
   static const char* kSolvers[] = {"LD_SLSQP", "LD_MMA", "LD_CCSAQ", "LN_COBYLA", "AUGLAG", "ipopt"};
   std::vector<BenchmarkVariant> out;
   for (const std::string& dir : o.problem_dirs) {
-    std::vector<std::string> files;
-    for (const auto& e : fs::directory_iterator(dir))
-      if (e.path().extension() == ".yaml") files.push_back(e.path().string());
-    std::sort(files.begin(), files.end());
+    const std::vector<std::string> files = ProblemFilesIn(dir);
     for (const std::string& file : files) {
       const Problem p = LoadProblem(file);
       if (!o.problem_filter.empty() && p.name.find(o.problem_filter) == std::string::npos) continue;
@@ -44,23 +41,24 @@ std::vector<BenchmarkVariant> EnumerateBenchmarkVariants(const BenchmarkOptions&
         if (!o.method_filter.empty() && label.find(o.method_filter) == std::string::npos) return;
         out.push_back({p.name, kind, method, solver, p, std::move(apply)});
       };
-      if (p.kind == JobKind::kManeuver) {
+      if (std::holds_alternative<ManeuverJobInput>(p.input)) {
         for (auto [name, m] : {std::pair{"bulirsch_stoer_dense", IntegratorMethod::kBulirschStoerDense},
                                std::pair{"bulirsch_stoer", IntegratorMethod::kBulirschStoer},
                                std::pair{"dopri5", IntegratorMethod::kDopri5},
                                std::pair{"fehlberg78", IntegratorMethod::kFehlberg78}}) {
           add("maneuver", "integration", name, [m, o](Problem* q) {
-            q->maneuver.integrator.method = m;
-            q->maneuver.integrator.relative_tolerance = o.maneuver_rtol;
-            q->maneuver.integrator.absolute_tolerance = o.maneuver_atol;
+            auto& integrator = std::get<ManeuverJobInput>(q->input).integrator;
+            integrator.method = m;
+            integrator.relative_tolerance = o.maneuver_rtol;
+            integrator.absolute_tolerance = o.maneuver_atol;
           });
         }
-      } else if (p.kind == JobKind::kDesign) {
-        const std::string method = p.design.method;
+      } else if (std::holds_alternative<DesignJobInput>(p.input)) {
+        const std::string method = std::get<DesignJobInput>(p.input).method;
         if (method == "eigop") {
           for (int n1 : {3, 5, 10, 20, 30}) {
             add("design", "eigop N1=" + std::to_string(n1), "bodden-junkins",
-                [n1](Problem* q) { q->design.eigop.homotopy_steps = n1; });
+                [n1](Problem* q) { std::get<DesignJobInput>(q->input).eigop.homotopy_steps = n1; });
           }
         }
         // The optimization formulations on this problem's plant and state:
@@ -68,9 +66,10 @@ std::vector<BenchmarkVariant> EnumerateBenchmarkVariants(const BenchmarkOptions&
         const std::string formulation = method == "eigop" ? "min_norm" : method;
         for (const char* solver : kSolvers) {
           add("design", formulation, solver, [formulation, solver, o](Problem* q) {
-            q->design.method = formulation;
-            q->design.solver.algorithm = solver;
-            q->design.solver.max_time_s = o.max_solver_time_s;
+            DesignJobInput& d = std::get<DesignJobInput>(q->input);
+            d.method = formulation;
+            d.solver.algorithm = solver;
+            d.solver.max_time_s = o.max_solver_time_s;
           });
         }
       }

@@ -1,4 +1,4 @@
-#include "jobs/compare_designs.h"
+#include "drivers/compare_designs.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -7,22 +7,23 @@
 
 #include "io/problem.h"
 #include "io/yaml_reader.h"
-#include "jobs/run_job.h"
+#include "drivers/run_job.h"
 
 namespace antenna {
 
 nlohmann::json CompareDesigns(const std::string& directory) {
-  namespace fs = std::filesystem;
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(directory))
-    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
+  const std::vector<std::string> files = ProblemFilesIn(directory);
   nlohmann::json rows = nlohmann::json::array();
   for (const std::string& file : files) {
     const Problem p = LoadProblem(file);
-    if (p.kind != JobKind::kDesign) continue;
+    if (!std::holds_alternative<DesignJobInput>(p.input)) continue;
     const JobOutput out = RunProblem(p);
     const nlohmann::json& s = out.summary;
+    if (!s.contains("gains")) {  // no design came out
+      rows.push_back({{"problem", p.name}, {"method", s["method"]}, {"solver", s["solver"]}, {"success", false},
+                      {"termination", s["termination"]}});
+      continue;
+    }
     rows.push_back({{"problem", p.name},
                     {"method", s["method"]},
                     {"solver", s["solver"]},
@@ -32,8 +33,8 @@ nlohmann::json CompareDesigns(const std::string& directory) {
                     {"slowest_decay_rate_per_s", s["closed_loop"]["slowest_decay_rate_per_s"]},
                     {"min_damping_ratio", *std::min_element(s["closed_loop"]["damping_ratios"].begin(),
                                                             s["closed_loop"]["damping_ratios"].end())},
-                    {"peak_torque_Nm", s["peak_torque_Nm"]},
-                    {"settling_time_s", s["settling_time_s"]},
+                    {"peak_torque_Nm", s.value("peak_torque_Nm", 0.0)},
+                    {"settling_time_s", s.contains("settling_time_s") ? s["settling_time_s"] : nlohmann::json()},
                     {"constraint_violation", s["constraint_violation"]},
                     {"iterations", s["iterations"]},
                     {"evaluations", s["evaluations"]},
@@ -60,6 +61,12 @@ OutputFiles DesignComparisonFiles(const nlohmann::json& rows, const std::string&
         "| settling [s] | violation | iterations | design time [s] | gains (report units) |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
+    if (!r.contains("gains_report_units")) {
+      md << "| " << r["problem"].get<std::string>() << " | " << r["method"].get<std::string>() << " | "
+         << r["solver"].get<std::string>() << " | no (" << r["termination"].get<std::string>()
+         << ") | | | | | | | | no design |\n";
+      continue;
+    }
     std::string gains;
     for (const auto& g : r["gains_report_units"]) gains += (gains.empty() ? "" : ", ") + F("%.4e", g.get<double>());
     md << "| " << r["problem"].get<std::string>() << " | " << r["method"].get<std::string>() << " | "
@@ -67,7 +74,7 @@ OutputFiles DesignComparisonFiles(const nlohmann::json& rows, const std::string&
        << F("%.4f", r["slowest_decay_rate_per_s"].get<double>()) << " | "
        << F("%.3f", r["min_damping_ratio"].get<double>()) << " | "
        << F("%.2f", r["peak_torque_Nm"].get<double>()) << " | "
-       << (r["settling_time_s"].is_null() ? std::string("> horizon")
+       << (!r.contains("settling_time_s") || r["settling_time_s"].is_null() ? std::string("> horizon")
                                           : F("%.1f", r["settling_time_s"].get<double>()))
        << " | " << F("%.1e", r["constraint_violation"].get<double>()) << " | "
        << r["iterations"].get<int>() << " | " << F("%.3f", r["design_wall_time_s"].get<double>())

@@ -1,4 +1,4 @@
-#include "jobs/reproduce.h"
+#include "drivers/reproduce.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,17 +9,7 @@
 namespace antenna {
 
 ReproductionReport Reproduce(const std::string& directory) {
-  namespace fs = std::filesystem;
-  std::vector<std::string> files;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(directory, ec)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".yaml") {
-      files.push_back(entry.path().string());
-    }
-  }
-  if (ec) ThrowProblemError(directory, 0, "", "cannot read the directory: " + ec.message());
-  if (files.empty()) ThrowProblemError(directory, 0, "", "no .yaml problem files");
-  std::sort(files.begin(), files.end());
+  const std::vector<std::string> files = ProblemFilesIn(directory);
 
   ReproductionReport report;
   for (const std::string& file : files) {
@@ -29,6 +19,20 @@ ReproductionReport Reproduce(const std::string& directory) {
       continue;
     }
     JobOutput out = RunProblem(problem);
+    if (!out.success) {  // a failed job reproduces nothing
+      ReproductionRow row;
+      row.problem = problem.name;
+      row.quantity = "the job's result (" + out.summary.value("termination", std::string()) + ")";
+      row.printed = "success";
+      row.checked = true;
+      row.passed = false;
+      row.why = out.failure;
+      ++report.failures;
+      report.rows.push_back(row);
+      report.problems.push_back(file);
+      report.outputs.push_back(std::move(out));
+      continue;
+    }
     for (const PublishedValue& v : problem.published) {
       const nlohmann::json::json_pointer pointer(v.path);
       if (!out.summary.contains(pointer) || !out.summary.at(pointer).is_number()) {

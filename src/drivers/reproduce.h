@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "jobs/run_job.h"
+#include "drivers/run_job.h"
 
 namespace antenna {
 

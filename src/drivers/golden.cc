@@ -1,4 +1,4 @@
-#include "jobs/golden.h"
+#include "drivers/golden.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,8 @@
 #include <stdexcept>
 
 #include "io/problem.h"
-#include "jobs/run_job.h"
+#include "io/yaml_reader.h"
+#include "drivers/run_job.h"
 
 namespace antenna {
 namespace {
@@ -41,9 +42,12 @@ std::string GoldenComparison::Table() const {
 std::vector<GoldenComparison> CheckGolden(const std::string& golden_dir,
                                           const std::string& source_dir) {
   namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(golden_dir, ec)) ThrowProblemError(golden_dir, 0, "", "no such directory of golden files");
   std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(golden_dir))
+  for (const auto& e : fs::directory_iterator(golden_dir, ec))
     if (e.path().extension() == ".json") files.push_back(e.path().string());
+  if (files.empty()) ThrowProblemError(golden_dir, 0, "", "no .json golden files");
   std::sort(files.begin(), files.end());
   std::vector<GoldenComparison> out;
   for (const std::string& file : files) {
@@ -55,6 +59,10 @@ std::vector<GoldenComparison> CheckGolden(const std::string& golden_dir,
     c.optimized_build_only = g.value("optimized_build_only", false);
     const Problem problem = LoadProblem((fs::path(source_dir) / c.problem).string());
     const nlohmann::json summary = RunProblem(problem).summary;
+    if (!summary.contains("gains")) {
+      throw std::runtime_error(c.problem + ": the design produced no gains (" +
+                               summary.value("termination", std::string("?")) + ")");
+    }
     c.updated = g;
     const std::vector<double> gains = summary.at("gains").at("report_units").get<std::vector<double>>();
     const std::vector<double> golden_gains = g.at("gains_report_units").get<std::vector<double>>();

@@ -1,0 +1,55 @@
+#ifndef ANTENNA_CORE_RUN_CONTROL_H_
+#define ANTENNA_CORE_RUN_CONTROL_H_
+
+// What a running job asks of its caller: may it go on (the wall-clock limit
+// of `antenna run --time-limit`), and where to say how far it is (the
+// progress line on stderr). A job never prints; it reports here.
+
+#include <chrono>
+#include <functional>
+#include <string>
+
+namespace antenna {
+
+class RunControl {
+ public:
+  using Clock = std::chrono::steady_clock;
+  /// Receives one progress line (no newline), at most once a second.
+  using ProgressSink = std::function<void(const std::string& line)>;
+
+  /// No limit and no progress reporting.
+  RunControl();
+
+  /// Jobs stop with termination `time_limit` once `seconds` have passed
+  /// since construction (0: no limit).
+  void set_time_limit_s(double seconds);
+  double time_limit_s() const { return time_limit_s_; }
+  /// Progress lines start after `quiet_s` seconds (default 2 s).
+  void set_progress(ProgressSink sink, double quiet_s = 2.0);
+
+  /// True once the time limit has passed.
+  bool TimeUp() const;
+  /// Seconds left before the limit (infinity without one).
+  double RemainingS() const;
+  double ElapsedS() const;
+
+  /// "what: done / total unit (P %), about S s left" on the sink, throttled;
+  /// the time left is estimated from the time since `phase_start`.
+  void Report(const std::string& what, double done, double total, const char* unit,
+              Clock::time_point phase_start) const;
+
+ private:
+  Clock::time_point start_;
+  double time_limit_s_ = 0.0;
+  ProgressSink sink_;
+  double quiet_s_ = 2.0;
+  mutable Clock::time_point last_report_;
+};
+
+/// Thrown inside a computation when RunControl::TimeUp(); the job turns it
+/// into its termination `time_limit` (never seen by a user as an error).
+struct TimeLimitReached {};
+
+}  // namespace antenna
+
+#endif  // ANTENNA_CORE_RUN_CONTROL_H_

@@ -1,0 +1,50 @@
+#ifndef ANTENNA_IO_CLEANUP_H_
+#define ANTENNA_IO_CLEANUP_H_
+
+// What must not outlive an interrupted run: staging folders and child
+// processes (gnuplot). The CLI owns one CleanupRegistry and a thread that
+// waits for SIGINT, SIGTERM and SIGHUP; on a signal it takes the registry's
+// lock (so no commit is half done), kills the children, removes the
+// folders and exits. Code that creates such things registers them here.
+
+#include <sys/types.h>
+
+#include <mutex>
+#include <set>
+#include <string>
+
+namespace antenna {
+
+class CleanupRegistry {
+ public:
+  void AddPath(const std::string& path);
+  void RemovePath(const std::string& path);
+  void AddChild(pid_t pid);
+  void RemoveChild(pid_t pid);
+
+  /// Held while a folder is swapped into place: a signal waits for it.
+  std::mutex& commit_mutex() { return commit_mutex_; }
+  /// True once CleanUp ran: nothing may be committed after it.
+  bool stopped() const { return stopped_; }
+
+  /// Kills the children (SIGTERM, then SIGKILL), removes the paths. Called
+  /// by the signal thread with commit_mutex held.
+  void CleanUp();
+
+ private:
+  std::mutex mutex_;
+  std::mutex commit_mutex_;
+  std::set<std::string> paths_;
+  std::set<pid_t> children_;
+  bool stopped_ = false;
+};
+
+/// Blocks SIGINT, SIGTERM and SIGHUP in the calling thread (call it in main
+/// before any other thread starts, so every thread inherits the mask) and
+/// starts the thread that waits for them and runs `registry.CleanUp()`, then
+/// exits with 128 + the signal number.
+void StartSignalCleanup(CleanupRegistry* registry);
+
+}  // namespace antenna
+
+#endif  // ANTENNA_IO_CLEANUP_H_

@@ -1,0 +1,234 @@
+#include "jobs/design_kind.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "io/json_format.h"
+#include "io/problem.h"
+#include "io/problem_reading.h"
+#include "jobs/kind_support.h"
+
+namespace antenna {
+namespace {
+
+using nlohmann::json;
+
+// Which design methods read each key of `design:` (method and
+// pitch_angle_deg are read by all). A key of another method is an error,
+// never silently applied.
+struct KeyUse {
+  const char* key;
+  std::vector<std::string> methods;
+};
+const std::vector<KeyUse>& DesignKeys() {
+  static const std::vector<KeyUse> keys = {
+      {"modes", {"eigop"}},
+      {"damping_ratio", {"eigop"}},
+      {"target_frequencies", {"eigop"}},
+      {"homotopy_steps", {"eigop"}},
+      {"max_inner_iterations", {"eigop"}},
+      {"tolerance", {"eigop"}},
+      {"weights", {"eigop", "min_norm"}},
+      {"initial_gains", {"eigop", "min_norm", "max_decay", "min_peak_torque"}},
+      {"eigop_start", {"min_norm", "max_decay", "min_peak_torque"}},
+      {"solver", {"min_norm", "max_decay", "min_peak_torque"}},
+      {"solver_tolerance", {"min_norm", "max_decay", "min_peak_torque"}},
+      {"max_evaluations", {"min_norm", "max_decay", "min_peak_torque"}},
+      {"max_time_s", {"min_norm", "max_decay", "min_peak_torque"}},
+      {"max_torque_Nm", {"min_norm", "max_decay", "min_peak_torque"}},
+      {"horizon_s", {"min_norm", "max_decay", "min_peak_torque"}},
+      {"samples", {"min_norm", "max_decay", "min_peak_torque"}},
+      {"gain_bound", {"min_norm", "max_decay", "min_peak_torque"}},
+      {"min_damping_ratio", {"min_norm", "min_peak_torque"}},
+      {"omega_windows_rad_s", {"min_norm", "min_peak_torque"}},
+      {"reference_gains", {"min_norm"}},
+  };
+  return keys;
+}
+
+void RejectKeysOfOtherMethods(const YamlMap& m, const std::string& method) {
+  for (const KeyUse& use : DesignKeys()) {
+    if (!m.Has(use.key) || std::find(use.methods.begin(), use.methods.end(), method) != use.methods.end()) continue;
+    std::string list;
+    for (const std::string& other : use.methods) list += (list.empty() ? "" : ", ") + other;
+    m.Fail(use.key, "not used by method " + method + " (a key of: " + list + ")");
+  }
+}
+
+// The EIGOP keys, in `design:` (method eigop) or `design.eigop_start:`.
+void ReadEigop(YamlMap& m, EigopOptions* e) {
+  if (m.Has("modes")) {
+    e->modes.clear();
+    for (double v : m.Numbers("modes")) {
+      if (v != std::floor(v) || v < 1 || v > 4) m.Fail("modes", "modes are numbered 1 to 4");
+      e->modes.push_back(static_cast<int>(v) - 1);
+    }
+  }
+  e->damping_ratios.assign(e->modes.size(), m.Number("damping_ratio", 0.1));
+  e->target_frequencies = m.Boolean("target_frequencies", e->target_frequencies);
+  e->homotopy_steps = m.Integer("homotopy_steps", e->homotopy_steps);
+  e->max_inner_iterations = m.Integer("max_inner_iterations", e->max_inner_iterations);
+  e->tolerance = m.Number("tolerance", e->tolerance);
+  if (m.Has("weights")) e->weights = ReadGains(m, "weights");
+  if (m.Has("initial_gains")) e->initial_gains = ReadGains(m, "initial_gains");
+}
+
+json Verification(const ResponseJobResult& r) {
+  json j = {{"peak_torque_Nm", r.peak_torque_Nm},
+            {"peak_dish_angle_rad", r.peak_dish_angle_rad},
+            {"saturated", r.saturated},
+            {"termination", ToString(r.simulation.integration.termination)}};
+  if (!r.simulation.energy_J.empty()) j["final_energy_J"] = r.simulation.energy_J.back();
+  if (r.settling_time_s >= 0) j["settling_time_s"] = r.settling_time_s;
+  return j;
+}
+
+json Summary(const DesignJobResult& r) {
+  json j;
+  j["variant"] = ToString(r.variant);
+  j["method"] = r.method;
+  j["solver"] = r.solver;
+  j["message"] = r.message;
+  j["iterations"] = r.iterations;
+  j["evaluations"] = r.evaluations;
+  j["design_wall_time_s"] = r.design_wall_time_s;
+  if (!r.solver_termination.empty()) j["solver_termination"] = r.solver_termination;
+  if (!r.has_gains) return j;  // no design: nothing else to say
+  j["gains"]["report_units"] = VectorJson(r.gains_report);
+  j["gains"]["si"] = VectorJson(r.gains_si);
+  json eig = json::array();
+  for (const auto& l : r.closed_loop.eigenvalues) eig.push_back(ComplexJson(l));
+  j["closed_loop"]["eigenvalues"] = eig;
+  j["closed_loop"]["damping_ratios"] = r.closed_loop.damping_ratios;
+  j["closed_loop"]["omega_rad_s"] = r.closed_loop.omega_rad_s;
+  j["closed_loop"]["slowest_decay_rate_per_s"] = r.closed_loop.slowest_decay_rate_per_s;
+  j["closed_loop"]["stable"] = r.closed_loop.stable;
+  j["constraint_violation"] = r.constraint_violation;
+  if (r.verified) {
+    j["peak_torque_Nm"] = r.linear.peak_torque_Nm;
+    if (r.linear.settling_time_s >= 0) j["settling_time_s"] = r.linear.settling_time_s;
+    j["verification"]["linear"] = Verification(r.linear);
+    j["verification"]["nonlinear_clipped"] = Verification(r.nonlinear);
+  }
+  if (r.method == "eigop") {
+    json steps = json::array();
+    for (const EigopStep& s : r.eigop.history) {
+      steps.push_back({{"alpha", s.alpha}, {"iterations", s.iterations}, {"error", s.error},
+                       {"gains", VectorJson(s.gains)}});
+    }
+    j["eigop"]["history"] = steps;
+    j["eigop"]["target"] = r.eigop.target;
+    j["eigop"]["achieved"] = r.eigop.achieved;
+  }
+  return j;
+}
+
+std::string DesignCsv(const DesignJobResult& r) {
+  std::ostringstream os;
+  os << "t_s,dish_angle_linear_rad,torque_linear_Nm,energy_linear_J,"
+        "dish_angle_nonlinear_rad,torque_nonlinear_Nm,energy_nonlinear_J\n";
+  if (!r.verified) return os.str();
+  const auto& a = r.linear;
+  const auto& b = r.nonlinear;
+  const size_t n = std::min(a.dish_angle_rad.size(), b.dish_angle_rad.size());
+  for (size_t i = 0; i < n; ++i) {
+    os << CsvNumber(a.simulation.integration.t[i]) << "," << CsvNumber(a.dish_angle_rad[i]) << ","
+       << CsvNumber(a.simulation.torque_Nm[i]) << "," << CsvNumber(a.simulation.energy_J[i]) << ","
+       << CsvNumber(b.dish_angle_rad[i]) << "," << CsvNumber(b.simulation.torque_Nm[i]) << ","
+       << CsvNumber(b.simulation.energy_J[i]) << "\n";
+  }
+  return os.str();
+}
+
+std::vector<PlotSpec> Plots() {
+  const double urad = 1e6;
+  // Columns of DesignCsv: 1 t, 2 dish (linear), 3 torque, 4 energy,
+  // 5 dish (nonlinear, clipped), 6 torque, 7 energy.
+  return {
+      {"dish_angle", "closed-loop dish vibration, linear and nonlinear (clipped)", "angle [urad]",
+       {{2, urad, "linear"}, {5, urad, "nonlinear, clipped", true}}},
+      {"torque", "gimbal motor torque", "torque [Nm]", {{3, 1.0, "linear"}, {6, 1.0, "nonlinear, clipped", true}}},
+      {"energy", "total energy T + V", "energy [J]", {{4, 1.0, "linear"}, {7, 1.0, "nonlinear, clipped", true}}},
+  };
+}
+
+}  // namespace
+
+DesignKind::Input DesignKind::Read(YamlMap& top) {
+  Input in;
+  in.verification.integrator = ReadIntegrator(top);
+  YamlMap m = top.Map("design");
+  in.method = m.Choice("method", DesignMethodNames());
+  RejectKeysOfOtherMethods(m, in.method);
+  in.pitch_angle_rad = ReadAngleDeg(m, "pitch_angle_deg", 90.0);
+  if (in.method == "eigop") {
+    ReadEigop(m, &in.eigop);
+  } else {
+    if (auto start = m.OptionalMap("eigop_start")) {
+      ReadEigop(*start, &in.eigop);
+      start->RejectUnknownKeys();
+      Validate(in.eigop, *start);
+    }
+    in.solver.algorithm = m.String("solver", in.solver.algorithm);
+    in.solver.relative_tolerance = m.Number("solver_tolerance", in.solver.relative_tolerance);
+    in.solver.max_evaluations = m.Integer("max_evaluations", in.solver.max_evaluations);
+    in.solver.max_time_s = m.Number("max_time_s", in.solver.max_time_s);
+    FormulationOptions& f = in.formulation;
+    f.min_damping_ratio = m.Number("min_damping_ratio", f.min_damping_ratio);
+    f.max_torque_Nm = m.Number("max_torque_Nm", f.max_torque_Nm);
+    f.horizon_s = m.Number("horizon_s", f.horizon_s);
+    f.samples = m.Integer("samples", f.samples);
+    if (m.Has("reference_gains")) f.reference_gains = ReadGains(m, "reference_gains");
+    f.gain_bound = m.Number("gain_bound", f.gain_bound);
+    if (m.Has("weights")) f.weights = ReadGains(m, "weights");
+    // omega_windows_rad_s: [lo1, hi1, ..., lo4, hi4]; 0 and 1e9 (or more) mean no bound.
+    if (m.Has("omega_windows_rad_s")) {
+      const std::vector<double> flat =
+          m.Numbers("omega_windows_rad_s", 8, "lo1, hi1, ..., lo4, hi4 in rad/s; 0 and 1e9 for none");
+      for (int k = 0; k < 4; ++k) {
+        f.omega_min_rad_s[k] = flat[2 * k];
+        f.omega_max_rad_s[k] = flat[2 * k + 1] >= 1e9 ? FormulationOptions::kNoLimit : flat[2 * k + 1];
+      }
+    }
+    if (m.Has("initial_gains")) in.initial_gains = ReadGains(m, "initial_gains");
+  }
+  m.RejectUnknownKeys();
+  if (auto v = top.OptionalMap("verification")) {
+    DesignVerificationInput& ver = in.verification;
+    if (v->Has("initial_state")) {
+      if (v->HasScalar("initial_state")) {
+        if (v->String("initial_state") != "own_maneuver") v->Fail("initial_state", "expected 8 numbers or own_maneuver");
+        ver.from_own_maneuver = true;
+      } else {
+        ver.initial_deviation = ReadState(*v, "initial_state");
+      }
+    }
+    ver.horizon_s = v->Number("horizon_s", ver.horizon_s);
+    ver.output_points = v->Integer("output_points", ver.output_points);
+    ver.saturation_Nm = v->Number("saturation_Nm", ver.saturation_Nm);
+    v->RejectUnknownKeys();
+  }
+  Validate(in, top);
+  return in;
+}
+
+JobOutcome DesignKind::Run(const Problem& problem, const Input& input, const RunControl& control) {
+  const AntennaModel model = MakeModel(problem, input.pitch_angle_rad);
+  Input in = input;
+  in.control = &control;
+  const DesignJobResult r = RunDesignJob(model, in);
+  JobOutcome out;
+  out.summary = Summary(r);
+  out.tables.emplace_back("closed_loop.csv", DesignCsv(r));
+  if (r.verified) {
+    out.plot_csv = "closed_loop.csv";
+    out.plots = Plots();
+  }
+  out.success = r.success;
+  out.termination = ToString(r.termination);
+  if (!r.success) out.failure = "the design ended with " + out.termination + ": " + r.message;
+  return out;
+}
+
+}  // namespace antenna
