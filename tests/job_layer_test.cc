@@ -152,7 +152,7 @@ TEST_F(JobLayer, SiGainsLabelledReportAreRejectedAtTheirLine) {
 
 TEST_F(JobLayer, RunTimeInputErrorsNameTheirOwnKey) {
   ExpectBadInput("run " + kReport + "/eigop-10pct.yaml --set design.modes=[]",
-                 "design.modes: design.modes: at least one mode needs a target");
+                 "eigop-10pct.yaml: --set design.modes=[]: design.modes: at least one mode needs a target");
   ExpectBadInput("run " + Problem("kind: modes\nmodel:\n  antenna: {dish_mass_kg: 1.0e-300}\n"),
                  ":3: model.antenna.dish_mass_kg: must be in [0.01, 1e+07] kg, got 1e-300");
 }
@@ -198,7 +198,7 @@ TEST_F(JobLayer, CommandLine) {
 }
 
 TEST_F(JobLayer, OverridesAreValidatedLikeTheFile) {
-  const fs::path out = dir_ / "out";
+  const fs::path out = dir_ / "good";
   EXPECT_EQ(Antenna("run " + kReport + "/modes-free.yaml --set modes.pitch_angle_deg=45 --out " + out.string()), 0);
   const nlohmann::json s = Summary(out);
   EXPECT_NEAR(s["pitch_angle_rad"].get<double>(), 0.7853981633974483, 1e-15);
