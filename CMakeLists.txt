@@ -16,6 +16,11 @@ endif()
 option(ANTENNA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ANTENNA_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" OFF)
 option(ANTENNA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ANTENNA_FUZZ "Build the libFuzzer target over the problem loader (clang; implies ANTENNA_SANITIZE)" OFF)
+if(ANTENNA_FUZZ)
+  set(ANTENNA_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 if(ANTENNA_SANITIZE)
   # Eigen switches to its own aligned allocator under AddressSanitizer, while
@@ -35,6 +40,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.70 REQUIRED)
 
 add_subdirectory(src)
+
+if(ANTENNA_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(ANTENNA_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libboost-dev libsundials-dev gnuplot-nox
+  clang libclang-rt-dev python3
 )
 
 missing=()

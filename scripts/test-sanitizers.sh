@@ -1,12 +1,26 @@
 #!/usr/bin/env bash
-# The test suite in a Debug build with AddressSanitizer and
-# UndefinedBehaviorSanitizer (build-asan/). Not part of .ci/run: see README.
+# The test suite with AddressSanitizer and UndefinedBehaviorSanitizer
+# (build-asan/). Two modes:
+#   scripts/test-sanitizers.sh          the full suite, Debug (-O0): tens of minutes
+#   scripts/test-sanitizers.sh --fast   the fast tests at -O1 (what .ci/run runs):
+#                                       all but the long design/simulation tests
 set -euo pipefail
 cd "$(dirname "$0")/.."
+MODE="${1:-full}"
 bash scripts/setup.sh
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DANTENNA_SANITIZE=ON > build-asan.log 2>&1 || { cat build-asan.log; exit 1; }
+FLAGS=()
+FILTER=()
+if [[ "$MODE" == "--fast" ]]; then
+  FLAGS=(-DCMAKE_CXX_FLAGS_DEBUG="-O1 -g")
+  # The long runs (designs with NLopt, the golden designs, the kill test):
+  # covered by the Release run; here the loader, the jobs' short paths, the
+  # CLI and the kernels.
+  FILTER=(-E "Golden\\.|KillTest\\.|DesignJob\\.|Benchmark|Reproduce\\.ConsistentProblemsRun")
+fi
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DANTENNA_SANITIZE=ON "${FLAGS[@]}" > build-asan.log 2>&1 \
+  || { cat build-asan.log; exit 1; }
 cmake --build build-asan -j"$(nproc)" >> build-asan.log 2>&1 || { tail -50 build-asan.log; exit 1; }
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cd build-asan
-ctest --output-on-failure -j"$(nproc)" --timeout 1800
+ctest --output-on-failure -j"$(nproc)" --timeout 1800 "${FILTER[@]}"

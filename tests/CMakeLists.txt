@@ -20,3 +20,10 @@ target_compile_definitions(antenna_tests PRIVATE
   ANTENNA_CLI="$<TARGET_FILE:antenna>")
 add_dependencies(antenna_tests antenna)
 gtest_discover_tests(antenna_tests DISCOVERY_TIMEOUT 60)
+
+# 50 kills of a maneuver job with plots at random moments: the output folder
+# is always whole (scripts/kill-test.sh).
+add_test(NAME KillTest.OutputFolderIsAlwaysWhole
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/kill-test.sh 50)
+set_tests_properties(KillTest.OutputFolderIsAlwaysWhole PROPERTIES
+  ENVIRONMENT "ANTENNA=$<TARGET_FILE:antenna>" TIMEOUT 300)

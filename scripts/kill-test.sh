@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Kills a maneuver job with plots at random moments and checks that the
+# output folder is always whole: either the previous complete folder or the
+# new complete one, never a mix, never a partial one; after SIGTERM also no
+# staging folder and no gnuplot left. Usage: scripts/kill-test.sh [KILLS]
+# (default 50; ANTENNA=path/to/antenna, default build/src/antenna).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+KILLS="${1:-50}"
+ANTENNA="${ANTENNA:-build/src/antenna}"
+PROBLEM=problems/report-1992/pitch-maneuver.yaml
+WORK="$(mktemp -d)"
+trap 'rm -rf "$WORK"' EXIT
+OUT="$WORK/out"
+
+check_folder() {  # the folder is one job's complete output
+  python3 - "$OUT" <<'PY'
+import json, os, sys
+out = sys.argv[1]
+s = json.load(open(os.path.join(out, "summary.json")))
+points = int(s["overrides"][0].split("=")[1])
+rows = sum(1 for _ in open(os.path.join(out, "maneuver.csv"))) - 1
+# the output grid: `points` uniform times plus the switch times inside
+assert points <= rows <= points + 2, (points, rows)
+stems = ["theta1", "theta2", "theta3", "theta3_rate", "theta4", "energy", "gimbal_forces", "mast_moments"]
+names = set(os.listdir(out))
+expected = {"summary.json", "maneuver.csv"} | {f"{t}.{e}" for t in stems for e in ("png", "svg")}
+assert names == expected, names ^ expected
+PY
+}
+
+# A complete folder to start from, and the time of a whole run.
+start=$(date +%s%N)
+"$ANTENNA" run "$PROBLEM" --plots --quiet --out "$OUT" --set maneuver.output_points=301
+full_ms=$(( ($(date +%s%N) - start) / 1000000 ))
+check_folder
+echo "kill-test: a whole run takes ${full_ms} ms; ${KILLS} kills at random delays in [0, $((full_ms * 12 / 10))] ms"
+
+kept=0 replaced=0
+for i in $(seq 1 "$KILLS"); do
+  points=$((301 + i))
+  signal=TERM; if (( i % 2 == 0 )); then signal=KILL; fi
+  "$ANTENNA" run "$PROBLEM" --plots --quiet --out "$OUT" --set maneuver.output_points=$points &
+  pid=$!
+  delay_ms=$(( RANDOM * full_ms * 12 / 10 / 32768 ))
+  sleep "$(awk -v ms="$delay_ms" 'BEGIN { printf "%.3f", ms / 1000 }')"
+  kill -s "$signal" "$pid" 2>/dev/null || true
+  wait "$pid" 2>/dev/null || true
+  if ! check_folder; then echo "kill-test: FAILED after kill $i (SIG$signal at ${delay_ms} ms)"; exit 1; fi
+  now=$(python3 -c "import json;print(json.load(open('$OUT/summary.json'))['overrides'][0])")
+  if [[ "$now" == "maneuver.output_points=$points" ]]; then replaced=$((replaced + 1)); else kept=$((kept + 1)); fi
+  if [[ "$signal" == TERM ]]; then
+    if ls -a "$WORK" | grep -q staging; then echo "kill-test: FAILED: staging folder left after SIGTERM"; exit 1; fi
+    sleep 0.05
+    for g in $(pgrep -x gnuplot || true); do
+      if readlink "/proc/$g/cwd" 2>/dev/null | grep -q "$WORK"; then
+        echo "kill-test: FAILED: gnuplot $g still running after SIGTERM"; exit 1
+      fi
+    done
+  fi
+done
+echo "kill-test: ${KILLS} kills, folder always whole (${kept} times the previous one, ${replaced} times the new one)"

@@ -1,0 +1,17 @@
+# The least peak motor torque that still gives every mode 10 % damping, from the report's post-maneuver state.
+name: report-1992/min-peak-torque-10pct
+kind: design
+variant: report-1992
+plots: true
+design:
+  method: min_peak_torque
+  solver: LN_COBYLA
+  min_damping_ratio: 0.1     # min_norm, min_peak_torque
+  max_torque_Nm: 30          # the limit (min_norm, max_decay); the scale of s (min_peak_torque)
+  horizon_s: 120             # torque samples on [0, T]
+  samples: 2401              # 0.05 s apart; the re-check looks 10 times finer
+  # initial_gains: the start; default the EIGOP 10 % design
+verification:
+  initial_state: [2.053e-4, 4.311e-4, -1.7963e-3, 9.252e-4, -6.438e-6, -1.157e-4, -6.173e-3, 9.496e-3]
+  horizon_s: 120
+  saturation_Nm: 30

@@ -1,0 +1,45 @@
+# Section 3.5: the open-loop pitch maneuver 0 -> 90 deg with +-30 Nm, then
+# 70 s free (program IVP), on the report-1992 model.
+name: report-1992/pitch-maneuver
+kind: maneuver
+variant: report-1992
+plots: true
+description: >
+  Bang-bang maneuver of the antenna from 0 to 90 deg (3.1, 3.45-3.47) and 70 s
+  of free vibration; nonlinear equations of motion (3.23) from the model's T, V, Q.
+maneuver:
+  profile: {type: bang_bang, torque_Nm: 30, angle_deg: 90}
+  free_time_s: 70
+  output_points: 2161
+# integrator: the defaults (bulirsch_stoer_dense, rtol 1e-11, atol 1e-13)
+published:
+  - {quantity: "3.5: antenna inertia I_A [kg m^2]", path: /rigid_inertia_kgm2, printed: "102143.4"}
+  - quantity: "3.5: tau1 [s]"
+    path: /tau1_s
+    printed: "73.135"
+    tolerance_rel: 1.0e-4
+    why: "sqrt(2 I_A alpha1 / M0) = 73.1315 s; the report's 73.135 is that rounded up in its last digit (its listings' TIME0)"
+  - {quantity: "3.5: tau2 [s] (the text's 142.263 is a typo)", path: /tau2_s, printed: "146.263"}
+  - {quantity: "3.5 table: Theta1 at tau1 [rad]", path: /state_at/tau1/0, printed: "-1.555E-4", tolerance_rel: 0.02, why: "the report integrated in single precision with a loose absolute tolerance; the slow mast angles agree with an accurate integration to about 1 % (errata)"}
+  - {quantity: "3.5 table: Theta2 at tau1 [rad]", path: /state_at/tau1/1, printed: "-2.811E-4", tolerance_rel: 0.02, why: "as Theta1"}
+  - {quantity: "3.5 table: Theta3 at tau1 [rad]", path: /state_at/tau1/2, printed: "0.7862", tolerance_rel: 0.02, why: "as Theta1"}
+  - {quantity: "3.5 table: Theta1 at tau2 [rad]", path: /state_at/tau2/0, printed: "2.053E-4", tolerance_rel: 0.02, why: "as Theta1"}
+  - {quantity: "3.5 table: Theta2 at tau2 [rad]", path: /state_at/tau2/1, printed: "4.311E-4", tolerance_rel: 0.02, why: "as Theta1"}
+  - {quantity: "3.5 table: Theta3 at tau2 [rad]", path: /state_at/tau2/2, printed: "1.5690", tolerance_rel: 0.02, why: "as Theta1"}
+  - {quantity: "3.5 table: Theta4 at tau1 [rad]", path: /state_at/tau1/3, printed: "-6.458E-4", check: false, why: "fast antenna mode at an instant: not reproducible from a single-precision run (errata)"}
+  - {quantity: "3.5 table: Theta1' at tau1 [rad/s]", path: /state_at/tau1/4, printed: "-1.199E-5", check: false, why: "rate: fast-mode content (errata)"}
+  - {quantity: "3.5 table: Theta2' at tau1 [rad/s]", path: /state_at/tau1/5, printed: "-3.428E-5", check: false, why: "rate: fast-mode content (errata)"}
+  - {quantity: "3.5 table: Theta3' at tau1 [rad/s]", path: /state_at/tau1/6, printed: "1.973E-2", check: false, why: "rate: fast-mode content (errata)"}
+  - {quantity: "3.5 table: Theta4' at tau1 [rad/s]", path: /state_at/tau1/7, printed: "2.696E-3", check: false, why: "rate: fast-mode content (errata)"}
+  - {quantity: "3.5 table: Theta4 at tau2 [rad]", path: /state_at/tau2/3, printed: "9.252E-4", check: false, why: "fast antenna mode at an instant (errata)"}
+  - {quantity: "3.5 table: Theta1' at tau2 [rad/s]", path: /state_at/tau2/4, printed: "-6.438E-6", check: false, why: "rate: fast-mode content (errata)"}
+  - {quantity: "3.5 table: Theta2' at tau2 [rad/s]", path: /state_at/tau2/5, printed: "-1.157E-4", check: false, why: "rate: fast-mode content (errata)"}
+  - {quantity: "3.5 table: Theta3' at tau2 [rad/s]", path: /state_at/tau2/6, printed: "-6.173E-3", check: false, why: "rate: fast-mode content (errata)"}
+  - {quantity: "3.5 table: Theta4' at tau2 [rad/s]", path: /state_at/tau2/7, printed: "9.496E-3", check: false, why: "rate: fast-mode content (errata)"}
+  - {quantity: "3.5 table: vibrational energy at tau1 [J]", path: /energy/vibrational_at_tau1_J, printed: "5.127E-2", check: false, why: "depends on the fast mode's phase; here T + V - 1/2 I_A alpha'^2"}
+  - {quantity: "3.5 table: energy at tau2 [J]", path: /energy/at_tau2_J, printed: "1.526E-1", check: false, why: "depends on the fast mode's amplitude (errata)"}
+  - quantity: "3.6: static Theta4 during the maneuver [rad]"
+    path: /static/theta4_static_rad
+    printed: "179.4E-6"
+    check: false
+    why: "(3.61) with the report's data gives 283.7 urad, and the simulated Theta4 oscillates about that value (mean -283.9 urad during acceleration); the printed 179.4 is a slip"

@@ -1,0 +1,3 @@
+kind: modes
+---
+kind: maneuver
