@@ -46,7 +46,7 @@ std::vector<BenchmarkVariant> EnumerateBenchmarkVariants(const BenchmarkOptions&
                                std::pair{"bulirsch_stoer", IntegratorMethod::kBulirschStoer},
                                std::pair{"dopri5", IntegratorMethod::kDopri5},
                                std::pair{"fehlberg78", IntegratorMethod::kFehlberg78}}) {
-          add("maneuver", "integration", name, [m, o](Problem* q) {
+          add("maneuver", "integration", name, [m = m, o](Problem* q) {
             auto& integrator = std::get<ManeuverJobInput>(q->input).integrator;
             integrator.method = m;
             integrator.relative_tolerance = o.maneuver_rtol;

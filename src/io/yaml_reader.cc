@@ -380,18 +380,41 @@ YamlMap ParseYamlMap(const std::string& text, const std::string& file,
     ThrowProblemError(file, 0, "", "larger than " + std::to_string(kMaxProblemFileBytes) + " bytes");
   }
   CheckText(text, file, "");
+  // One document. yaml-cpp 0.7's LoadAll loops forever on some malformed
+  // texts (found by the fuzz target), so the first document is parsed with
+  // Load and a second one is found by its marker: a line starting "---" or
+  // "..." (always a document marker at column 0) after content.
+  {
+    bool content = false, ended = false;
+    int line_number = 0;
+    for (std::size_t start = 0; start < text.size();) {
+      std::size_t end = text.find('\n', start);
+      if (end == std::string::npos) end = text.size();
+      const std::string line = text.substr(start, end - start);
+      ++line_number;
+      start = end + 1;
+      const bool marker = (line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) &&
+                          (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+      if (marker) {
+        if (content && line.rfind("---", 0) == 0) {
+          ThrowProblemError(file, line_number, "", "a second YAML document; a problem file holds one");
+        }
+        if (line.rfind("...", 0) == 0) ended = content;
+        continue;
+      }
+      const std::size_t first = line.find_first_not_of(" \t\r");
+      if (first == std::string::npos || line[first] == '#' || (line[0] == '%' && !content)) continue;
+      if (ended) ThrowProblemError(file, line_number, "", "a second YAML document; a problem file holds one");
+      content = true;
+    }
+  }
   std::vector<YAML::Node> documents;
   try {
-    documents = YAML::LoadAll(text);
+    documents.push_back(YAML::Load(text));
   } catch (const YAML::ParserException& e) {
     ThrowProblemError(file, e.mark.line + 1, "", "YAML syntax error: " + Printable(e.msg, 120));
   } catch (const YAML::Exception& e) {
     ThrowProblemError(file, e.mark.line + 1, "", "YAML error: " + Printable(e.msg, 120));
-  }
-  if (documents.empty()) ThrowProblemError(file, 0, "", "the file is empty; expected a map of keys");
-  if (documents.size() > 1) {
-    ThrowProblemError(file, documents[1].Mark().line + 1, "",
-                      "a second YAML document; a problem file holds one");
   }
   YAML::Node root = documents.front();
   long budget = 1000000;

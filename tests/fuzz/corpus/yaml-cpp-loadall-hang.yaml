@@ -1,0 +1,2 @@
+,
+-k$d: maneuvez`
