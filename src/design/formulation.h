@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "core/run_control.h"
 #include "design/closed_loop.h"
 
 namespace antenna {
@@ -127,6 +128,9 @@ struct SolverOptions {
   double relative_tolerance = 1e-8;
   int max_evaluations = 3000;
   double max_time_s = 60.0;
+  /// Set by the design job, not from YAML: progress and the time limit
+  /// (NLopt is stopped when it passes). Null: neither.
+  const RunControl* control = nullptr;
 
   static constexpr int kMaxEvaluations = 1000000;  ///< bound on max_evaluations
   /// Errors name the problem-file key (in `design:`) first: solver,

@@ -12,12 +12,20 @@ namespace {
 struct Context {
   const GainFormulation* f;
   int iterations = 0;
+  const SolverOptions* options = nullptr;
+  nlopt_opt opt = nullptr;
+  RunControl::Clock::time_point started = RunControl::Clock::now();
 };
 
 double ObjectiveThunk(unsigned n, const double* x, double* grad, void* data) {
   auto* ctx = static_cast<Context*>(data);
   ++ctx->iterations;
   (void)n;
+  if (const RunControl* control = ctx->options->control) {
+    if (control->TimeUp()) nlopt_force_stop(ctx->opt);
+    control->Report("optimizing (" + ctx->options->algorithm + ")", ctx->iterations, ctx->options->max_evaluations,
+                    "evaluations", ctx->started);
+  }
   return ctx->f->Objective(x, grad);
 }
 
@@ -94,6 +102,8 @@ OptimizationResult SolveWithNlopt(const GainFormulation& f, const std::vector<do
     nlopt_set_local_optimizer(opt, local);
   }
   Context ctx{&f};
+  ctx.options = &options;
+  ctx.opt = opt;
   const std::vector<double> lb = f.LowerBounds(), ub = f.UpperBounds();
   nlopt_set_lower_bounds(opt, lb.data());
   nlopt_set_upper_bounds(opt, ub.data());

@@ -154,6 +154,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
       start_gains = r.eigop.gains;
     }
     SolverOptions solver = in.solver;
+    solver.control = in.control;
     if (in.control) solver.max_time_s = std::min(solver.max_time_s, std::max(1e-3, in.control->RemainingS()));
     // Solve; if the re-check finds the torque above u_max between the
     // samples, lower the sampled limit by the overshoot and solve again from
