@@ -29,4 +29,12 @@ AntennaModel MakeModel(const Problem& problem, double pitch_angle_rad) {
   }
 }
 
+void SetIntegrationEnding(const IntegrationResult& integration, const std::string& what, JobOutcome* out) {
+  out->termination = ToString(integration.termination);
+  if (!integration.completed()) {
+    out->success = false;
+    out->failure = what + " ended with " + out->termination + ": " + integration.message;
+  }
+}
+
 }  // namespace antenna

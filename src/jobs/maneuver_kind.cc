@@ -141,12 +141,7 @@ JobOutcome ManeuverKind::Run(const Problem& problem, const Input& input, const R
   out.tables.emplace_back("maneuver.csv", ManeuverCsv(r));
   out.plot_csv = "maneuver.csv";
   out.plots = Plots();
-  const IntegrationResult& traj = r.simulation.integration;
-  out.termination = ToString(traj.termination);
-  if (!traj.completed()) {
-    out.success = false;
-    out.failure = "the maneuver simulation ended with " + out.termination + ": " + traj.message;
-  }
+  SetIntegrationEnding(r.simulation.integration, "the maneuver simulation", &out);
   return out;
 }
 

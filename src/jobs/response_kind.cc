@@ -114,12 +114,7 @@ JobOutcome ResponseKind::Run(const Problem& problem, const Input& input, const R
   out.tables.emplace_back("response.csv", ResponseCsv(r));
   out.plot_csv = "response.csv";
   out.plots = Plots();
-  const IntegrationResult& traj = r.simulation.integration;
-  out.termination = ToString(traj.termination);
-  if (!traj.completed()) {
-    out.success = false;
-    out.failure = "the response simulation ended with " + out.termination + ": " + traj.message;
-  }
+  SetIntegrationEnding(r.simulation.integration, "the response simulation", &out);
   return out;
 }
 
