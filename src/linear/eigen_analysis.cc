@@ -85,8 +85,14 @@ ModalAnalysis AnalyzeModes(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   const Eigen::MatrixXcd a_c = a.cast<std::complex<double>>();
   const Eigen::PartialPivLU<Eigen::MatrixXcd> v_lu(out.right);
   Eigen::MatrixXcd w(n2, n2);  // columns: left eigenvectors of A^-1 B
-  if (v_lu.rcond() > options.min_eigenvector_rcond) {
-    w = v_lu.inverse().transpose();
+  // The reciprocal L1 condition number 1 / (|V|_1 |V^-1|_1), computed
+  // exactly (V is 8x8): Eigen 3.4.0's complex rcond() estimator reads past
+  // its buffer (AddressSanitizer, -O1). A singular V gives NaN: not above.
+  const Eigen::MatrixXcd v_inverse = v_lu.inverse();
+  const double rcond = 1.0 / (out.right.cwiseAbs().colwise().sum().maxCoeff() *
+                              v_inverse.cwiseAbs().colwise().sum().maxCoeff());
+  if (rcond > options.min_eigenvector_rcond) {
+    w = v_inverse.transpose();
   } else {
     Eigen::EigenSolver<Eigen::MatrixXd> left_solver(s.transpose());
     const Eigen::VectorXcd mu = left_solver.eigenvalues();
