@@ -23,11 +23,15 @@ if(ANTENNA_FUZZ)
 endif()
 
 if(ANTENNA_SANITIZE)
-  # Eigen switches to its own aligned allocator under AddressSanitizer, while
-  # the uninstrumented libceres.a carries inline Eigen allocation code that
-  # uses malloc: mixing the two frees memory the wrong way. Without explicit
-  # alignment every translation unit agrees on plain malloc.
-  add_compile_definitions(EIGEN_MAX_ALIGN_BYTES=0)
+  # Under AddressSanitizer Eigen stops trusting malloc's alignment and
+  # switches to its handmade aligned allocator (an offset byte before each
+  # block), while the uninstrumented libceres.a carries copies of Eigen's
+  # inline allocation code that use plain malloc; a block allocated by one
+  # and freed by the other is a heap-buffer-overflow (seen at -O1, where
+  # the inlining differs from -O0). glibc's malloc, and ASan's, return
+  # 16-byte-aligned blocks on x86-64, so every translation unit can agree on
+  # plain malloc; Eigen asserts the alignment in this Debug build.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()

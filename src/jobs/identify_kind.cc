@@ -55,8 +55,7 @@ json Summary(const IdentifyJobResult& r) {
                                     {"omega2_rad_s", r.targets.omega2_rad_s},
                                     {"crossover_x_over_L", r.targets.crossover_x_over_L}};
   const MastIdentificationSummary& s = r.identification;
-  j["identification"]["termination"] =
-      s.termination == IdentificationTermination::kConverged ? "converged" : "no_root";
+  j["identification"]["termination"] = ToString(s.termination);
   j["identification"]["message"] = s.message;
   j["identification"]["starts"] = s.starts;
   j["identification"]["converged_starts"] = s.converged_starts;
@@ -151,12 +150,10 @@ JobOutcome IdentifyKind::Run(const Problem&, const Input& input, const RunContro
   out.summary = Summary(r);
   out.tables.emplace_back("roots.csv", RootsCsv(r));
   out.tables.emplace_back("cantilever.csv", TipCasesCsv(r));
+  out.termination = ToString(r.identification.termination);
   if (r.identification.termination != IdentificationTermination::kConverged) {
     out.success = false;
-    out.termination = "no_root";
     out.failure = "the mast identification found no root: " + r.identification.message;
-  } else {
-    out.termination = "converged";
   }
   return out;
 }

@@ -17,6 +17,8 @@
 
 #include <Eigen/Core>
 
+#include "core/enum_names.h"
+
 namespace antenna {
 
 /// The fixed part of the mast model (everything but lambda1, lambda2, R).
@@ -78,6 +80,11 @@ enum class IdentificationTermination {
   kConverged,      ///< at least one root found
   kNoRoot,         ///< no start reached the residual tolerance
 };
+inline constexpr EnumNames<IdentificationTermination, 2> kIdentificationTerminationNames{{{
+    {IdentificationTermination::kConverged, "converged"},
+    {IdentificationTermination::kNoRoot, "no_root"},
+}}};
+inline const char* ToString(IdentificationTermination t) { return kIdentificationTerminationNames.Name(t); }
 
 struct MastIdentificationSummary {
   IdentificationTermination termination = IdentificationTermination::kNoRoot;
