@@ -2,7 +2,8 @@
 # Kills a maneuver job with plots at random moments and checks that the
 # output folder is always whole: either the previous complete folder or the
 # new complete one, never a mix, never a partial one; after SIGTERM also no
-# staging folder and no gnuplot left. Usage: scripts/kill-test.sh [KILLS]
+# staging folder of that run and no gnuplot left; and at the end, after one
+# more complete run, no staging folder at all. Usage: scripts/kill-test.sh [KILLS]
 # (default 50; ANTENNA=path/to/antenna, default build/src/antenna).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,7 +41,7 @@ kept=0 replaced=0
 for i in $(seq 1 "$KILLS"); do
   points=$((301 + i))
   signal=TERM; if (( i % 2 == 0 )); then signal=KILL; fi
-  "$ANTENNA" run "$PROBLEM" --plots --quiet --out "$OUT" --set maneuver.output_points=$points &
+  "$ANTENNA" run "$PROBLEM" --plots --quiet --out "$OUT" --set maneuver.output_points=$points 2> "$WORK/stderr" &
   pid=$!
   delay_ms=$(( RANDOM * full_ms * 12 / 10 / 32768 ))
   sleep "$(awk -v ms="$delay_ms" 'BEGIN { printf "%.3f", ms / 1000 }')"
@@ -50,13 +51,24 @@ for i in $(seq 1 "$KILLS"); do
   now=$(python3 -c "import json;print(json.load(open('$OUT/summary.json'))['overrides'][0])")
   if [[ "$now" == "maneuver.output_points=$points" ]]; then replaced=$((replaced + 1)); else kept=$((kept + 1)); fi
   if [[ "$signal" == TERM ]]; then
-    if ls -a "$WORK" | grep -q staging; then echo "kill-test: FAILED: staging folder left after SIGTERM"; exit 1; fi
-    sleep 0.05
-    for g in $(pgrep -x gnuplot || true); do
-      if readlink "/proc/$g/cwd" 2>/dev/null | grep -q "$WORK"; then
-        echo "kill-test: FAILED: gnuplot $g still running after SIGTERM"; exit 1
-      fi
-    done
+    # This run's staging folder must be gone (one left by an earlier SIGKILL
+    # is removed by the next run that claims the folder).
+    if [[ -e "$WORK/.out.staging-$pid" ]]; then
+      echo "kill-test: FAILED: staging folder left after SIGTERM at ${delay_ms} ms:"
+      ls -la "$WORK/.out.staging-$pid" || true
+      cat "$WORK/stderr"
+      exit 1
+    fi
   fi
+  # No gnuplot outlives its antenna, whatever the signal (it dies with it).
+  sleep 0.05
+  for g in $(pgrep -x gnuplot || true); do
+    if readlink "/proc/$g/cwd" 2>/dev/null | grep -q "$WORK"; then
+      echo "kill-test: FAILED: gnuplot $g still running after SIG$signal"; exit 1
+    fi
+  done
 done
+"$ANTENNA" run "$PROBLEM" --plots --quiet --out "$OUT" --set maneuver.output_points=301
+check_folder
+if ls -a "$WORK" | grep -q staging; then echo "kill-test: FAILED: a staging folder survived a complete run"; exit 1; fi
 echo "kill-test: ${KILLS} kills, folder always whole (${kept} times the previous one, ${replaced} times the new one)"

@@ -15,6 +15,7 @@ add_library(antenna_core STATIC
   design/closed_loop.cc
   design/eigop.cc
   design/closed_loop_response.cc
+  design/torque_peaks.cc
   design/formulation.cc
   jobs/modes_job.cc
   jobs/maneuver_job.cc

@@ -13,6 +13,7 @@ add_executable(antenna_tests
   problem_test.cc
   reproduce_test.cc
   simulation_test.cc
+  torque_peaks_test.cc
 )
 target_link_libraries(antenna_tests PRIVATE antenna_io GTest::gtest_main)
 target_compile_definitions(antenna_tests PRIVATE

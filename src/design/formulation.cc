@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "design/closed_loop_response.h"
+#include "design/torque_peaks.h"
 
 namespace antenna {
 
@@ -38,6 +39,7 @@ bool FormulationOptions::IsValid(std::string* error) const {
     }
   }
   if (!(torque_limit_factor > 0.0 && torque_limit_factor <= 1.0)) return fail("torque_limit_factor: must be in (0, 1]");
+  if (max_peaks < 1 || max_peaks > 1000) return fail("max_peaks: must be between 1 and 1000");
   return true;
 }
 
@@ -51,7 +53,8 @@ GainFormulation::GainFormulation(const DesignPlant& plant, const FormulationOpti
 constexpr int kDecayConstraints = 8;
 
 int GainFormulation::num_constraints() const {
-  const int torque = 2 * options_.samples;
+  const int torque =
+      options_.torque_constraint == TorqueConstraint::kSampled ? 2 * options_.samples : options_.max_peaks;
   // Damping rows (4) and frequency-window rows (2 x 4), or decay rows.
   return options_.kind == FormulationKind::kMaxDecay ? kDecayConstraints + torque : 12 + torque;
 }
@@ -85,8 +88,9 @@ std::vector<double> GainFormulation::StartingPoint(const Vector8d& gains) const 
     const ModalAnalysis a = AnalyzeModes(plant_.A(), plant_.ClosedLoopB(gains));
     const double w_max = a.eigenvalues.imag().cwiseAbs().maxCoeff();
     const double h = options_.horizon_s / (options_.samples - 1);
-    torque_margin_ = (w_max * h < 2.0 ? std::cos(0.5 * w_max * h) : 0.5) *
-                     options_.torque_limit_factor;
+    torque_margin_ = options_.torque_constraint == TorqueConstraint::kLocalReduction
+                         ? options_.torque_limit_factor
+                         : (w_max * h < 2.0 ? std::cos(0.5 * w_max * h) : 0.5) * options_.torque_limit_factor;
   }
   if (options_.kind == FormulationKind::kMinNorm) {
     const Vector8d d = gains - options_.reference_gains;
@@ -100,10 +104,20 @@ std::vector<double> GainFormulation::StartingPoint(const Vector8d& gains) const 
     x[8] = (-a.eigenvalues.real()).minCoeff();
   } else {
     x.push_back(0.0);
-    const TorqueSamples u = ClosedLoopTorque(plant_, gains, options_.initial_deviation,
-                                             options_.horizon_s, options_.samples, false);
     double peak = 0.0;
-    for (double v : u.torque_Nm) peak = std::max(peak, std::abs(v));
+    if (options_.torque_constraint == TorqueConstraint::kLocalReduction) {
+      TorquePeakOptions o;
+      o.coarse_samples = options_.samples;
+      o.max_peaks = 1;
+      o.with_gradient = false;
+      const std::vector<TorquePeak> peaks =
+          ClosedLoopTorquePeaks(plant_, gains, options_.initial_deviation, options_.horizon_s, o);
+      if (!peaks.empty()) peak = std::abs(peaks.front().torque_Nm);
+    } else {
+      const TorqueSamples u = ClosedLoopTorque(plant_, gains, options_.initial_deviation,
+                                               options_.horizon_s, options_.samples, false);
+      for (double v : u.torque_Nm) peak = std::max(peak, std::abs(v));
+    }
     x[8] = peak / (options_.max_torque_Nm * torque_margin_);
   }
   return x;
@@ -210,13 +224,35 @@ void GainFormulation::Evaluate(const double* x, bool gradient) const {
       }
     }
   }
+  const double scale = 1.0 / options_.max_torque_Nm;
+  const bool epigraph = options_.kind == FormulationKind::kMinPeakTorque;
+  const double bound = (epigraph ? x[8] : 1.0) * torque_margin_;
+  if (options_.torque_constraint == TorqueConstraint::kLocalReduction) {
+    // One row per peak: |u(t_k*)| / u_max - (1 or s) <= 0; the gradient at
+    // the refined peak is exact (envelope theorem); unused rows are -1.
+    TorquePeakOptions o;
+    o.coarse_samples = options_.samples;
+    o.max_peaks = options_.max_peaks;
+    o.with_gradient = gradient;
+    const std::vector<TorquePeak> peaks =
+        ClosedLoopTorquePeaks(plant_, g, options_.initial_deviation, options_.horizon_s, o);
+    for (int k = 0; k < options_.max_peaks; ++k, ++row) {
+      if (k >= static_cast<int>(peaks.size())) {
+        c_[row] = -1.0;
+        continue;
+      }
+      const double sign = peaks[k].torque_Nm >= 0.0 ? 1.0 : -1.0;
+      c_[row] = std::min(1e3, scale * sign * peaks[k].torque_Nm - bound);
+      if (gradient) {
+        for (int j = 0; j < 8; ++j) jac_[row * n + j] = scale * sign * peaks[k].gradient(j) * variable_scale_(j);
+        if (epigraph) jac_[row * n + 8] = -torque_margin_;
+      }
+    }
+    return;
+  }
   // Torque samples: (+-u_i - U) / u_max <= 0 with U = u_max or s.
   const TorqueSamples u = ClosedLoopTorque(plant_, g, options_.initial_deviation,
                                            options_.horizon_s, options_.samples, gradient);
-  const double scale = 1.0 / options_.max_torque_Nm;
-  const bool epigraph = options_.kind == FormulationKind::kMinPeakTorque;
-  // In units of u_max: +-u_i / u_max - (1 or s) <= 0.
-  const double bound = (epigraph ? x[8] : 1.0) * torque_margin_;
   for (int i = 0; i < options_.samples; ++i) {
     for (int sign : {1, -1}) {
       c_[row] = std::min(1e3, scale * sign * u.torque_Nm[i] - bound);

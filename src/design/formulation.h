@@ -23,12 +23,27 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/run_control.h"
 #include "design/closed_loop.h"
 
 namespace antenna {
 
 enum class FormulationKind { kMinNorm, kMaxDecay, kMinPeakTorque };
+
+/// How |u(t)| <= U on [0, T] becomes constraint rows.
+enum class TorqueConstraint {
+  /// Local reduction (design/torque_peaks.h): one row per local maximum of
+  /// |u(t)|, refined to the exact peak time, at most max_peaks rows.
+  kLocalReduction,
+  /// One row per sample and sign (2 x samples rows), the limit lowered by
+  /// cos(w_max h / 2) so that it also holds between the samples.
+  kSampled,
+};
+inline constexpr EnumNames<TorqueConstraint, 2> kTorqueConstraintNames{{{
+    {TorqueConstraint::kLocalReduction, "local_reduction"},
+    {TorqueConstraint::kSampled, "sampled"},
+}}};
 const char* ToString(FormulationKind kind);
 
 struct FormulationOptions {
@@ -53,6 +68,9 @@ struct FormulationOptions {
   /// Extra factor on the sampled torque limit (<= 1); the design job lowers
   /// it when the re-check finds a peak between the samples.
   double torque_limit_factor = 1.0;
+  TorqueConstraint torque_constraint = TorqueConstraint::kSampled;
+  /// Local reduction: at most this many peak rows (the largest |u| first).
+  int max_peaks = 40;
 
   static constexpr double kMaxHorizonS = 1e4;  ///< bound on horizon_s
   static constexpr int kMaxSamples = 20001;    ///< bound on samples

@@ -1,6 +1,7 @@
 #include "io/cleanup.h"
 
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,9 +12,12 @@
 
 namespace antenna {
 
-void CleanupRegistry::AddPath(const std::string& path) {
+bool CleanupRegistry::MakeDirectory(const std::string& path) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (stopped_) return false;
+  if (::mkdir(path.c_str(), 0755) != 0) return false;
   paths_.insert(path);
+  return true;
 }
 
 void CleanupRegistry::RemovePath(const std::string& path) {
@@ -21,9 +25,12 @@ void CleanupRegistry::RemovePath(const std::string& path) {
   paths_.erase(path);
 }
 
-void CleanupRegistry::AddChild(pid_t pid) {
+pid_t CleanupRegistry::SpawnChild(const std::function<pid_t()>& spawn) {
   std::lock_guard<std::mutex> lock(mutex_);
-  children_.insert(pid);
+  if (stopped_) return -1;
+  const pid_t pid = spawn();
+  if (pid > 0) children_.insert(pid);
+  return pid;
 }
 
 void CleanupRegistry::RemoveChild(pid_t pid) {
@@ -31,27 +38,27 @@ void CleanupRegistry::RemoveChild(pid_t pid) {
   children_.erase(pid);
 }
 
-void CleanupRegistry::CleanUp() {
-  std::lock_guard<std::mutex> lock(mutex_);
+void CleanupRegistry::CleanUpAndExit(int signal_number) {
+  mutex_.lock();  // held until _exit: nothing is created after the cleanup
   stopped_ = true;
   for (pid_t pid : children_) ::kill(pid, SIGTERM);
   for (pid_t pid : children_) {
-    // Up to 1 s for each child to go, then SIGKILL.
+    // Up to 1 s for each child to go (it may also be reaped by the thread
+    // that started it: waitpid then fails), then SIGKILL.
     for (int i = 0; i < 100; ++i) {
       if (::waitpid(pid, nullptr, WNOHANG) != 0) break;
       ::usleep(10000);
-      if (i == 99) {
-        ::kill(pid, SIGKILL);
-        ::waitpid(pid, nullptr, 0);
-      }
+      if (i == 99) ::kill(pid, SIGKILL);
     }
   }
-  children_.clear();
   for (const std::string& path : paths_) {
     std::error_code ignored;
     std::filesystem::remove_all(path, ignored);
   }
-  paths_.clear();
+  const char* name = signal_number == SIGINT ? "SIGINT" : signal_number == SIGTERM ? "SIGTERM" : "SIGHUP";
+  std::fprintf(stderr, "antenna: stopped by %s; no partial output was left\n", name);
+  std::fflush(stderr);
+  ::_exit(128 + signal_number);
 }
 
 void StartSignalCleanup(CleanupRegistry* registry) {
@@ -64,12 +71,8 @@ void StartSignalCleanup(CleanupRegistry* registry) {
   std::thread([registry, set] {
     int signal_number = 0;
     if (sigwait(&set, &signal_number) != 0) return;
-    std::lock_guard<std::mutex> commit(registry->commit_mutex());
-    registry->CleanUp();
-    const char* name = signal_number == SIGINT ? "SIGINT" : signal_number == SIGTERM ? "SIGTERM" : "SIGHUP";
-    std::fprintf(stderr, "antenna: stopped by %s; no partial output was left\n", name);
-    std::fflush(stderr);
-    ::_exit(128 + signal_number);
+    registry->commit_mutex().lock();  // a commit in progress finishes first
+    registry->CleanUpAndExit(signal_number);
   }).detach();
 }
 

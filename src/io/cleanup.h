@@ -9,6 +9,7 @@
 
 #include <sys/types.h>
 
+#include <functional>
 #include <mutex>
 #include <set>
 #include <string>
@@ -17,9 +18,14 @@ namespace antenna {
 
 class CleanupRegistry {
  public:
-  void AddPath(const std::string& path);
+  /// Creates the folder and registers it, atomically with respect to a
+  /// signal: false (nothing created) once the cleanup has run.
+  bool MakeDirectory(const std::string& path);
   void RemovePath(const std::string& path);
-  void AddChild(pid_t pid);
+  /// Runs `spawn` (which returns the child's pid, or -1) and registers the
+  /// child, atomically with respect to a signal; -1 without running it once
+  /// the cleanup has run.
+  pid_t SpawnChild(const std::function<pid_t()>& spawn);
   void RemoveChild(pid_t pid);
 
   /// Held while a folder is swapped into place: a signal waits for it.
@@ -27,9 +33,11 @@ class CleanupRegistry {
   /// True once CleanUp ran: nothing may be committed after it.
   bool stopped() const { return stopped_; }
 
-  /// Kills the children (SIGTERM, then SIGKILL), removes the paths. Called
+  /// Kills the children (SIGTERM, then SIGKILL), removes the paths, prints
+  /// one line and exits with 128 + `signal_number`, all under the
+  /// registry's lock, so no other thread creates anything after it. Called
   /// by the signal thread with commit_mutex held.
-  void CleanUp();
+  [[noreturn]] void CleanUpAndExit(int signal_number);
 
  private:
   std::mutex mutex_;
@@ -41,7 +49,7 @@ class CleanupRegistry {
 
 /// Blocks SIGINT, SIGTERM and SIGHUP in the calling thread (call it in main
 /// before any other thread starts, so every thread inherits the mask) and
-/// starts the thread that waits for them and runs `registry.CleanUp()`, then
+/// starts the thread that waits for them and runs `registry.CleanUpAndExit()`:
 /// exits with 128 + the signal number.
 void StartSignalCleanup(CleanupRegistry* registry);
 

@@ -100,10 +100,11 @@ OutputFolder::~OutputFolder() {
 const std::string& OutputFolder::staging() {
   if (staging_.empty()) {
     const std::string path = (fs::path(parent_) / ("." + base_ + ".staging-" + std::to_string(::getpid()))).string();
-    cleanup_->AddPath(path);
     std::error_code ec;
     fs::remove_all(path, ec);
-    if (::mkdir(path.c_str(), 0755) != 0) throw std::runtime_error(Errno("cannot create " + path));
+    if (!cleanup_->MakeDirectory(path)) {
+      throw std::runtime_error(cleanup_->stopped() ? "stopped by a signal" : Errno("cannot create " + path));
+    }
     staging_ = path;
   }
   return staging_;

@@ -2,11 +2,12 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,8 +15,6 @@
 #include <stdexcept>
 
 #include "io/cleanup.h"
-
-extern char** environ;
 
 namespace antenna {
 namespace {
@@ -60,42 +59,68 @@ std::string Script(const std::string& csv_name, const std::string& title_prefix,
 
 }  // namespace
 
+// The gnuplot executable on PATH ("" if none).
+std::string FindOnPath(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  for (std::size_t start = 0; start <= dirs.size();) {
+    std::size_t end = dirs.find(':', start);
+    if (end == std::string::npos) end = dirs.size();
+    const std::string dir = dirs.substr(start, end - start);
+    const std::string candidate = (dir.empty() ? std::string(".") : dir) + "/" + name;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+    start = end + 1;
+  }
+  return "";
+}
+
 void RenderPlots(const std::string& directory, const std::string& csv_name, const std::string& title_prefix,
                  const std::vector<PlotSpec>& plots, CleanupRegistry* cleanup) {
   const std::string script = Script(csv_name, title_prefix, plots);
   const std::string log = "gnuplot.log";
+  const std::string exe = FindOnPath("gnuplot");
+  if (exe.empty()) throw std::runtime_error("cannot start gnuplot: not found on PATH");
   int in[2];
   if (::pipe2(in, O_CLOEXEC) != 0) throw std::runtime_error(std::string("gnuplot: pipe: ") + std::strerror(errno));
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addchdir_np(&actions, directory.c_str());
-  posix_spawn_file_actions_adddup2(&actions, in[0], 0);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  sigset_t none, defaults;
-  sigemptyset(&none);
-  sigemptyset(&defaults);
-  sigaddset(&defaults, SIGINT);
-  sigaddset(&defaults, SIGTERM);
-  sigaddset(&defaults, SIGHUP);
-  sigaddset(&defaults, SIGPIPE);
-  posix_spawnattr_setsigmask(&attr, &none);
-  posix_spawnattr_setsigdefault(&attr, &defaults);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  const std::string log_path_text = directory + "/" + log;
+  const int log_fd = ::open(log_path_text.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (log_fd < 0) {
+    ::close(in[0]);
+    ::close(in[1]);
+    throw std::runtime_error("cannot write " + log_path_text + ": " + std::strerror(errno));
+  }
+  // fork + execv, no shell. The child dies with this process
+  // (PR_SET_PDEATHSIG), so not even SIGKILL leaves a gnuplot writing into
+  // an orphaned staging folder; only async-signal-safe calls before execv.
+  const pid_t parent = ::getpid();
   char arg0[] = "gnuplot";
   char* argv[] = {arg0, nullptr};
-  pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, &attr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
+  const auto spawn = [&]() -> pid_t {
+    const pid_t child = ::fork();
+    if (child == 0) {
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != parent) ::_exit(127);
+      sigset_t none;
+      sigemptyset(&none);
+      ::pthread_sigmask(SIG_SETMASK, &none, nullptr);
+      ::signal(SIGPIPE, SIG_DFL);
+      if (::dup2(in[0], 0) < 0 || ::dup2(log_fd, 1) < 0 || ::dup2(log_fd, 2) < 0 ||
+          ::chdir(directory.c_str()) != 0) {
+        ::_exit(127);
+      }
+      ::execv(exe.c_str(), argv);
+      ::_exit(127);
+    }
+    return child;
+  };
+  const pid_t pid = cleanup ? cleanup->SpawnChild(spawn) : spawn();
   ::close(in[0]);
-  if (spawned != 0) {
+  ::close(log_fd);
+  if (pid < 0) {
     ::close(in[1]);
-    throw std::runtime_error(std::string("cannot start gnuplot: ") + std::strerror(spawned));
+    throw std::runtime_error(cleanup && cleanup->stopped() ? std::string("stopped by a signal")
+                                                           : std::string("cannot start gnuplot: fork failed"));
   }
-  if (cleanup) cleanup->AddChild(pid);
   // A broken pipe (gnuplot gone) shows as a write error, not as SIGPIPE.
   sigset_t pipe_set, old_set;
   sigemptyset(&pipe_set);
@@ -126,6 +151,9 @@ void RenderPlots(const std::string& directory, const std::string& csv_name, cons
   }
   std::error_code ignored;
   fs::remove(log_path, ignored);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
+    throw std::runtime_error("cannot start gnuplot (" + exe + "): " + first);
+  }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     throw std::runtime_error("gnuplot failed (" + std::to_string(status) + "): " + first);
   }

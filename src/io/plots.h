@@ -28,8 +28,9 @@ struct PlotSpec {
 
 /// Writes STEM.png and STEM.svg into `directory` (a job's staging folder)
 /// for each spec, from the CSV `csv_name` there. gnuplot is started without
-/// a shell (posix_spawnp, working directory `directory`, the script on its
-/// standard input), registered with `cleanup` while it runs. Throws
+/// a shell (fork and execv of the gnuplot on PATH, working directory
+/// `directory`, the script on its standard input, dying with this process),
+/// registered with `cleanup` while it runs. Throws
 /// std::runtime_error with gnuplot's first error line if it fails.
 void RenderPlots(const std::string& directory, const std::string& csv_name, const std::string& title_prefix,
                  const std::vector<PlotSpec>& plots, CleanupRegistry* cleanup);

@@ -40,6 +40,8 @@ const std::vector<KeyUse>& DesignKeys() {
       {"horizon_s", {"min_norm", "max_decay", "min_peak_torque"}},
       {"samples", {"min_norm", "max_decay", "min_peak_torque"}},
       {"gain_bound", {"min_norm", "max_decay", "min_peak_torque"}},
+      {"torque_constraint", {"min_norm", "max_decay", "min_peak_torque"}},
+      {"max_peaks", {"min_norm", "max_decay", "min_peak_torque"}},
       {"min_damping_ratio", {"min_norm", "min_peak_torque"}},
       {"omega_windows_rad_s", {"min_norm", "min_peak_torque"}},
       {"reference_gains", {"min_norm"}},
@@ -181,6 +183,13 @@ DesignKind::Input DesignKind::Read(YamlMap& top) {
     f.samples = m.Integer("samples", f.samples);
     if (m.Has("reference_gains")) f.reference_gains = ReadGains(m, "reference_gains");
     f.gain_bound = m.Number("gain_bound", f.gain_bound);
+    {
+      std::vector<std::string> names;
+      for (const auto& entry : kTorqueConstraintNames.entries) names.emplace_back(entry.second);
+      f.torque_constraint = *kTorqueConstraintNames.Parse(
+          m.Choice("torque_constraint", names, kTorqueConstraintNames.Name(f.torque_constraint)));
+    }
+    f.max_peaks = m.Integer("max_peaks", f.max_peaks);
     if (m.Has("weights")) f.weights = ReadGains(m, "weights");
     // omega_windows_rad_s: [lo1, hi1, ..., lo4, hi4]; 0 and 1e9 (or more) mean no bound.
     if (m.Has("omega_windows_rad_s")) {

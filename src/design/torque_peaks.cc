@@ -1,0 +1,131 @@
+#include "design/torque_peaks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/LU>
+#include <unsupported/Eigen/MatrixFunctions>
+
+namespace antenna {
+
+bool TorquePeakOptions::IsValid(std::string* error) const {
+  auto fail = [error](const char* what) {
+    if (error) *error = what;
+    return false;
+  };
+  if (coarse_samples < 3 || coarse_samples > 1000001) return fail("coarse_samples: must be between 3 and 1000001");
+  if (max_peaks < 1 || max_peaks > 10000) return fail("max_peaks: must be between 1 and 10000");
+  if (max_newton_iterations < 1 || max_newton_iterations > 1000) {
+    return fail("max_newton_iterations: must be between 1 and 1000");
+  }
+  if (!(time_tolerance_s > 0.0)) return fail("time_tolerance_s: must be positive");
+  return true;
+}
+
+std::vector<TorquePeak> ClosedLoopTorquePeaks(const DesignPlant& plant, const Vector8d& g, const Vector8d& z0,
+                                              double horizon, const TorquePeakOptions& o) {
+  std::string error;
+  if (!o.IsValid(&error)) throw std::invalid_argument(error);
+  if (!(horizon > 0.0) || !std::isfinite(horizon)) throw std::invalid_argument("horizon_s: must be positive");
+  const double n = plant.normalization_kgm2;
+  const int m = o.coarse_samples;
+  const double h = horizon / (m - 1);
+  const Matrix8d a_cl = plant.ClosedLoopMatrix(g);
+  const Matrix8d phi = (a_cl * h).exp();
+  // c^T z = u, c1^T z = u', c2^T z = u''.
+  const Eigen::Matrix<double, 1, 8> c = -n * g.transpose();
+  const Eigen::Matrix<double, 1, 8> c1 = c * a_cl, c2 = c1 * a_cl;
+  const Vector8d d = plant.A().partialPivLu().solve(plant.InputColumn());
+
+  std::vector<Vector8d> z(m);
+  std::vector<double> u(m);
+  z[0] = z0;
+  for (int i = 0; i < m; ++i) {
+    if (i > 0) z[i] = phi * z[i - 1];
+    u[i] = c * z[i];
+  }
+  // Candidates: local maxima of |u| on the grid, the ends included.
+  std::vector<int> candidates;
+  for (int i = 0; i < m; ++i) {
+    const double here = std::abs(u[i]);
+    const bool left = i == 0 || here >= std::abs(u[i - 1]);
+    const bool right = i == m - 1 || here > std::abs(u[i + 1]);
+    if (left && right && here > 0.0) candidates.push_back(i);
+  }
+  std::sort(candidates.begin(), candidates.end(), [&](int a, int b) { return std::abs(u[a]) > std::abs(u[b]); });
+  if (static_cast<int>(candidates.size()) > o.max_peaks) candidates.resize(o.max_peaks);
+
+  std::vector<TorquePeak> peaks;
+  for (int i : candidates) {
+    TorquePeak p;
+    Vector8d zp = z[i];
+    p.t_s = h * i;
+    // An end is a peak of its own unless the slope points into the interval
+    // (then the interior maximum next to it is found from its neighbour).
+    const double slope = c1 * z[i];
+    const bool stationary_inside =
+        (i > 0 && i < m - 1) || (i == 0 && slope * u[i] > 0.0) || (i == m - 1 && slope * u[i] < 0.0);
+    if (stationary_inside) {
+      // u' changes sign in [t_lo, t_hi]: safeguarded Newton from the grid point.
+      const int lo_index = std::max(i - 1, 0), hi_index = std::min(i + 1, m - 1);
+      const double t_lo = h * lo_index, t_hi = h * hi_index;
+      auto state_at = [&](double t) -> Vector8d {
+        const double dt = t - h * lo_index;
+        return (a_cl * dt).exp() * z[lo_index];
+      };
+      double lo = t_lo, hi = t_hi;
+      double f_lo = c1 * z[lo_index], f_hi = c1 * z[hi_index];
+      double t = p.t_s;
+      if (f_lo * f_hi <= 0.0) {
+        for (int k = 0; k < o.max_newton_iterations; ++k) {
+          const Vector8d zt = state_at(t);
+          const double f = c1 * zt, df = c2 * zt;
+          if ((f < 0.0) == (f_lo < 0.0)) {
+            lo = t;
+            f_lo = f;
+          } else {
+            hi = t;
+          }
+          double next = df != 0.0 ? t - f / df : 0.5 * (lo + hi);
+          if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+          const bool done = std::abs(next - t) <= o.time_tolerance_s || hi - lo <= o.time_tolerance_s;
+          t = next;
+          if (done) break;
+        }
+        zp = state_at(t);
+        p.t_s = t;
+        (void)f_hi;
+      }
+    } else {
+      p.at_end = true;
+    }
+    p.torque_Nm = c * zp;
+    if (o.with_gradient) {
+      // du/dg = -N z^T - N g^T W, W = dz/dg (8 x 8), W' = A_cl W - N d z^T,
+      // W(0) = 0, so W(t) = int_0^t exp(A_cl (t - s)) Q exp(A_cl^T s) ds with
+      // Q = -N d z0^T: the upper-right block of exp([[A_cl, Q], [0, A_cl^T]] t)
+      // (Van Loan), one 16 x 16 exponential per peak.
+      Eigen::Matrix<double, 16, 16> block = Eigen::Matrix<double, 16, 16>::Zero();
+      block.topLeftCorner<8, 8>() = a_cl;
+      block.topRightCorner<8, 8>() = -n * d * z0.transpose();
+      block.bottomRightCorner<8, 8>() = a_cl.transpose();
+      const Matrix8d w = (block * p.t_s).exp().topRightCorner<8, 8>();
+      p.gradient = -n * zp.transpose() + c * w;
+    }
+    peaks.push_back(p);
+  }
+  // Two candidates may refine to one peak: keep the first (the larger).
+  std::vector<TorquePeak> unique;
+  for (const TorquePeak& p : peaks) {
+    bool seen = false;
+    for (const TorquePeak& q : unique) seen = seen || std::abs(p.t_s - q.t_s) <= 1e-9 * std::max(1.0, horizon);
+    if (!seen) unique.push_back(p);
+  }
+  std::sort(unique.begin(), unique.end(),
+            [](const TorquePeak& a, const TorquePeak& b) { return std::abs(a.torque_Nm) > std::abs(b.torque_Nm); });
+  return unique;
+}
+
+}  // namespace antenna
