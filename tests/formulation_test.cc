@@ -139,3 +139,35 @@ TEST(DesignJob, AnUnknownSolverIsRejected) {
 
 }  // namespace
 }  // namespace antenna
+
+namespace antenna {
+namespace {
+
+TEST(DesignJob, MultiStartIsTheSameWithOneAndTwoThreads) {
+  const AntennaModel model(SystemParameters{}, ModelVariant::kReport1992);
+  DesignJobInput in = ReportDesign("max_decay", "LN_COBYLA");
+  in.starts = 4;
+  in.seed = 7;
+  in.threads = 1;
+  const DesignJobResult one = RunDesignJob(model, in);
+  in.threads = 2;
+  const DesignJobResult two = RunDesignJob(model, in);
+  ASSERT_EQ(one.starts.size(), 4u);
+  ASSERT_EQ(two.starts.size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(one.starts[k].gains, two.starts[k].gains) << "start " << k;
+    EXPECT_EQ(one.starts[k].termination, two.starts[k].termination) << "start " << k;
+  }
+  EXPECT_EQ(one.best_start, two.best_start);
+  EXPECT_EQ(one.gains_report, two.gains_report);
+  // Start 0 is the single-start design; the best is at least as good.
+  in.starts = 1;
+  const DesignJobResult single = RunDesignJob(model, in);
+  EXPECT_EQ(single.gains_report, one.starts[0].gains);
+  if (one.success && single.success) {
+    EXPECT_GE(one.closed_loop.slowest_decay_rate_per_s, single.closed_loop.slowest_decay_rate_per_s - 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace antenna

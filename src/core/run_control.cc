@@ -30,6 +30,7 @@ double RunControl::RemainingS() const {
 void RunControl::Report(const std::string& what, double done, double total, const char* unit,
                         Clock::time_point phase_start) const {
   if (!sink_) return;
+  std::lock_guard<std::mutex> lock(report_mutex_);
   const Clock::time_point now = Clock::now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   if (elapsed < quiet_s_ || std::chrono::duration<double>(now - last_report_).count() < 1.0) return;

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <functional>
+#include <mutex>
 #include <string>
 
 namespace antenna {
@@ -43,6 +44,7 @@ class RunControl {
   double time_limit_s_ = 0.0;
   ProgressSink sink_;
   double quiet_s_ = 2.0;
+  mutable std::mutex report_mutex_;  ///< Report is called from several threads
   mutable Clock::time_point last_report_;
 };
 

@@ -1,13 +1,17 @@
 #include "jobs/design_job.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <numbers>
+#include <random>
+#include <stdexcept>
+#include <thread>
 
 #include "jobs/modes_job.h"
-#include <stdexcept>
 
 #include "design/closed_loop_response.h"
 #include "jobs/maneuver_job.h"
@@ -67,6 +71,8 @@ bool DesignJobInput::IsValid(std::string* error) const {
   }
   if (!(v.saturation_Nm > 0.0 && v.saturation_Nm <= kMaxTorqueNm)) return fail("verification.saturation_Nm: must be in (0, 1e4] Nm");
   if (!v.integrator.IsValid(&inner)) return fail("integrator." + inner);
+  if (starts < 1 || starts > kMaxStarts) return fail("design.starts: must be between 1 and 256");
+  if (threads < 0 || threads > 64) return fail("design.threads: must be between 0 (all cores) and 64");
   return true;
 }
 
@@ -100,6 +106,27 @@ double FinePeakTorque(const DesignPlant& plant, const Vector8d& gains, const For
   double peak = 0.0;
   for (double u : fine.torque_Nm) peak = std::max(peak, std::abs(u));
   return peak;
+}
+
+// The largest of max(0, peak |u| - u_max) [Nm] on a grid 10 times finer
+// than the samples, max(0, beta_min - beta_k), the frequency windows, and
+// instability; never taken from a solver.
+double ConstraintViolation(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f,
+                           const ClosedLoopReport& cl) {
+  double violation = 0.0;
+  if (f.kind != FormulationKind::kMinPeakTorque) {
+    violation = std::max(violation, FinePeakTorque(plant, gains, f) - f.max_torque_Nm);
+  }
+  if (f.kind != FormulationKind::kMaxDecay) {
+    for (size_t k = 0; k < cl.damping_ratios.size(); ++k) {
+      violation = std::max(violation, f.min_damping_ratio - cl.damping_ratios[k]);
+      const double w = cl.omega_rad_s[k];
+      violation = std::max(violation, f.omega_min_rad_s[k] - w);
+      if (std::isfinite(f.omega_max_rad_s[k])) violation = std::max(violation, w - f.omega_max_rad_s[k]);
+    }
+  }
+  if (!cl.stable) violation = std::max(violation, -cl.slowest_decay_rate_per_s);
+  return std::max(0.0, violation);
 }
 
 }  // namespace
@@ -156,38 +183,106 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
     SolverOptions solver = in.solver;
     solver.control = in.control;
     if (in.control) solver.max_time_s = std::min(solver.max_time_s, std::max(1e-3, in.control->RemainingS()));
-    // Solve; if the re-check finds the torque above u_max between the
-    // samples, lower the sampled limit by the overshoot and solve again from
-    // the same start (at most kRefinements times).
-    constexpr int kRefinements = 3;
-    for (int attempt = 0;; ++attempt) {
-      const GainFormulation problem(plant, *formulation);
-      const std::vector<double> x0 = problem.StartingPoint(start_gains);
-      const OptimizationResult opt = solver.algorithm == "ipopt" ? SolveWithIpopt(problem, x0, solver)
-                                                                 : SolveWithNlopt(problem, x0, solver);
-      r.solver = opt.solver;
-      r.solver_termination = opt.termination;
-      r.iterations += opt.iterations;
-      r.evaluations += opt.evaluations;
-      r.gains_report = problem.Gains(opt.x.data());
-      r.has_gains = true;
-      bool moved = false;
-      for (size_t i = 0; i < x0.size(); ++i) {
-        if (std::abs(opt.x[i] - x0[i]) > 1e-12 * std::max(1.0, std::abs(x0[i]))) moved = true;
+    // The starts: k = 0 the start gains, k > 0 each gain scaled by a factor
+    // in [0.5, 1.5] from a generator seeded by (seed, k).
+    r.starts.resize(in.starts);
+    for (int k = 0; k < in.starts; ++k) {
+      Vector8d g = start_gains;
+      if (k > 0) {
+        std::mt19937_64 rng(in.seed * 1000003ULL + static_cast<std::uint64_t>(k));
+        for (int i = 0; i < 8; ++i) g(i) *= 0.5 + static_cast<double>(rng() >> 11) * 0x1.0p-53;
       }
-      r.termination = opt.ending == SolverEnding::kBudgetExhausted ? DesignTermination::kBudgetExhausted
-                      : opt.ending == SolverEnding::kFailed        ? DesignTermination::kSolverFailed
-                      : !moved                                     ? DesignTermination::kNoProgress
-                                                                   : DesignTermination::kConverged;
-      if (in.control && in.control->TimeUp()) r.termination = DesignTermination::kTimeLimit;
-      r.message = ToString(formulation->kind) + std::string(" by ") + opt.solver + ": " + opt.termination;
-      if (attempt > 0) r.message += " (torque limit refined " + std::to_string(attempt) + " times)";
-      if (r.termination != DesignTermination::kConverged) break;
-      if (formulation->kind == FormulationKind::kMinPeakTorque || attempt == kRefinements) break;
-      const double peak = FinePeakTorque(plant, r.gains_report, *formulation);
-      if (peak <= formulation->max_torque_Nm) break;
-      // The overshoot, plus 1e-4 so that the next peak lands inside.
-      formulation->torque_limit_factor *= (1.0 - 1e-4) * formulation->max_torque_Nm / peak;
+      r.starts[k].initial_gains = g;
+    }
+    const auto solve_start = [&](DesignStart* st) {
+      const auto t0 = std::chrono::steady_clock::now();
+      FormulationOptions f = *formulation;
+      // Solve; if the re-check finds the torque above u_max between the
+      // samples, lower the sampled limit by the overshoot and solve again
+      // from the same start (at most kRefinements times).
+      constexpr int kRefinements = 3;
+      for (int attempt = 0;; ++attempt) {
+        const GainFormulation problem(plant, f);
+        const std::vector<double> x0 = problem.StartingPoint(st->initial_gains);
+        const OptimizationResult opt = solver.algorithm == "ipopt" ? SolveWithIpopt(problem, x0, solver)
+                                                                   : SolveWithNlopt(problem, x0, solver);
+        st->solver_termination = opt.termination;
+        st->iterations += opt.iterations;
+        st->evaluations += opt.evaluations;
+        st->gains = problem.Gains(opt.x.data());
+        bool moved = false;
+        for (size_t i = 0; i < x0.size(); ++i) {
+          if (std::abs(opt.x[i] - x0[i]) > 1e-12 * std::max(1.0, std::abs(x0[i]))) moved = true;
+        }
+        st->termination = opt.ending == SolverEnding::kBudgetExhausted ? DesignTermination::kBudgetExhausted
+                          : opt.ending == SolverEnding::kFailed        ? DesignTermination::kSolverFailed
+                          : !moved                                     ? DesignTermination::kNoProgress
+                                                                       : DesignTermination::kConverged;
+        if (in.control && in.control->TimeUp()) st->termination = DesignTermination::kTimeLimit;
+        if (st->termination != DesignTermination::kConverged) break;
+        if (f.kind == FormulationKind::kMinPeakTorque || attempt == kRefinements) break;
+        const double peak = FinePeakTorque(plant, st->gains, f);
+        // Inside the limit, or so far outside (an unstable iterate) that no
+        // lowered limit helps: the re-check reports it.
+        if (!(peak > f.max_torque_Nm) || !(peak < 2.0 * f.max_torque_Nm)) break;
+        // The overshoot, plus 1e-4 so that the next peak lands inside.
+        f.torque_limit_factor *= (1.0 - 1e-4) * f.max_torque_Nm / peak;
+      }
+      const ClosedLoopReport cl = AnalyzeClosedLoop(plant, st->gains);
+      st->constraint_violation = ConstraintViolation(plant, st->gains, *formulation, cl);
+      const Vector8d d = st->gains - formulation->reference_gains;
+      st->objective = formulation->kind == FormulationKind::kMaxDecay        ? cl.slowest_decay_rate_per_s
+                      : formulation->kind == FormulationKind::kMinPeakTorque ? FinePeakTorque(plant, st->gains, *formulation)
+                                                                             : 0.5 * d.dot(formulation->weights.cwiseProduct(d));
+      st->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    // Ipopt (MUMPS) is not safe to run in several threads at once.
+    const int hardware = std::max(1u, std::thread::hardware_concurrency());
+    const int threads = solver.algorithm == "ipopt" ? 1 : std::min(in.starts, in.threads > 0 ? in.threads : hardware);
+    std::atomic<int> next{0};
+    std::vector<std::exception_ptr> errors(in.starts);
+    const auto worker = [&] {
+      for (int k; (k = next.fetch_add(1)) < in.starts;) {
+        try {
+          solve_start(&r.starts[k]);
+        } catch (...) {
+          errors[k] = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& e : errors)
+      if (e) std::rethrow_exception(e);
+    // The best converged start that passes the re-check (the lowest index
+    // among equals); if none, start 0 as it ended.
+    const bool maximize = formulation->kind == FormulationKind::kMaxDecay;
+    r.best_start = 0;
+    bool found = false;
+    for (int k = 0; k < in.starts; ++k) {
+      const DesignStart& st = r.starts[k];
+      if (st.termination != DesignTermination::kConverged || st.constraint_violation > 1e-6) continue;
+      const double best = r.starts[r.best_start].objective;
+      if (!found || (maximize ? st.objective > best : st.objective < best)) {
+        r.best_start = k;
+        found = true;
+      }
+    }
+    const DesignStart& best = r.starts[r.best_start];
+    for (const DesignStart& st : r.starts) {
+      r.iterations += st.iterations;
+      r.evaluations += st.evaluations;
+    }
+    r.solver = solver.algorithm == "ipopt" ? "ipopt" : "nlopt " + solver.algorithm;
+    r.solver_termination = best.solver_termination;
+    r.gains_report = best.gains;
+    r.has_gains = true;
+    r.termination = best.termination;
+    r.message = ToString(formulation->kind) + std::string(" by ") + r.solver + ": " + best.solver_termination;
+    if (in.starts > 1) {
+      r.message += " (start " + std::to_string(r.best_start) + " of " + std::to_string(in.starts) + ")";
     }
   }
   r.design_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -196,21 +291,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
 
   // Re-check the constraints from scratch, never trusting the solver's code.
   if (formulation) {
-    const FormulationOptions& f = *formulation;
-    double violation = 0.0;
-    if (f.kind != FormulationKind::kMinPeakTorque) {
-      violation = std::max(violation, FinePeakTorque(plant, r.gains_report, f) - f.max_torque_Nm);
-    }
-    if (f.kind != FormulationKind::kMaxDecay) {
-      for (size_t k = 0; k < r.closed_loop.damping_ratios.size(); ++k) {
-        violation = std::max(violation, f.min_damping_ratio - r.closed_loop.damping_ratios[k]);
-        const double w = r.closed_loop.omega_rad_s[k];
-        violation = std::max(violation, f.omega_min_rad_s[k] - w);
-        if (std::isfinite(f.omega_max_rad_s[k])) violation = std::max(violation, w - f.omega_max_rad_s[k]);
-      }
-    }
-    if (!r.closed_loop.stable) violation = std::max(violation, -r.closed_loop.slowest_decay_rate_per_s);
-    r.constraint_violation = std::max(0.0, violation);
+    r.constraint_violation = ConstraintViolation(plant, r.gains_report, *formulation, r.closed_loop);
     // Feasible to 1e-6 (Nm, or in the damping ratio) counts as met.
     if (r.termination == DesignTermination::kConverged && r.constraint_violation > 1e-6) {
       r.termination = DesignTermination::kRecheckFailed;

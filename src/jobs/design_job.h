@@ -5,6 +5,7 @@
 // by an optimization formulation, always verified afterwards by simulation
 // of the linear and the nonlinear closed loop (motor clipped at u_max).
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -70,6 +71,16 @@ struct DesignJobInput {
   /// Start of an optimization; unset: the EIGOP design with `eigop`.
   std::optional<Vector8d> initial_gains;
   DesignVerificationInput verification;
+  /// Multi-start (optimization methods): start 0 is `initial_gains` or the
+  /// EIGOP design; start k > 0 scales each of its gains by a factor in
+  /// [0.5, 1.5] drawn from a generator seeded with (seed, k), so every start
+  /// is the same whatever the thread count. The best converged start that
+  /// passes the re-check is the design.
+  int starts = 1;
+  std::uint64_t seed = 1;
+  /// Threads for the starts (0: all cores). Ipopt starts run one at a time.
+  int threads = 0;
+  static constexpr int kMaxStarts = 256;
   /// Set by the job runner: the time limit and progress (not from YAML).
   const RunControl* control = nullptr;
 
@@ -88,6 +99,21 @@ struct ClosedLoopReport {
 };
 
 ClosedLoopReport AnalyzeClosedLoop(const DesignPlant& plant, const Vector8d& gains);
+
+/// One start of a multi-start design.
+struct DesignStart {
+  Vector8d initial_gains = Vector8d::Zero();  ///< report units
+  Vector8d gains = Vector8d::Zero();          ///< where the solver ended
+  DesignTermination termination = DesignTermination::kSolverFailed;
+  std::string solver_termination;
+  /// In natural units: the slowest decay rate [1/s] (max_decay), the peak
+  /// torque on the fine grid [Nm] (min_peak_torque), or 1/2 (g - g_ref)^T W
+  /// (g - g_ref) (min_norm).
+  double objective = 0.0;
+  double constraint_violation = 0.0;  ///< as the re-check computes it
+  int iterations = 0, evaluations = 0;
+  double wall_time_s = 0.0;
+};
 
 struct DesignJobResult {
   ModelVariant variant = ModelVariant::kConsistent;
@@ -113,6 +139,8 @@ struct DesignJobResult {
   /// constraint samples and max(0, beta_min - beta_k) over the modes.
   double constraint_violation = 0.0;
   std::string solver_termination;  ///< what the solver itself reported
+  std::vector<DesignStart> starts;  ///< every start (optimization methods)
+  int best_start = -1;              ///< the start the design is taken from
   State initial_deviation{};          ///< the verification's initial state
 };
 

@@ -41,6 +41,9 @@ const std::vector<KeyUse>& DesignKeys() {
       {"samples", {"min_norm", "max_decay", "min_peak_torque"}},
       {"gain_bound", {"min_norm", "max_decay", "min_peak_torque"}},
       {"torque_constraint", {"min_norm", "max_decay", "min_peak_torque"}},
+      {"starts", {"min_norm", "max_decay", "min_peak_torque"}},
+      {"seed", {"min_norm", "max_decay", "min_peak_torque"}},
+      {"threads", {"min_norm", "max_decay", "min_peak_torque"}},
       {"max_peaks", {"min_norm", "max_decay", "min_peak_torque"}},
       {"min_damping_ratio", {"min_norm", "min_peak_torque"}},
       {"omega_windows_rad_s", {"min_norm", "min_peak_torque"}},
@@ -96,6 +99,26 @@ json Summary(const DesignJobResult& r) {
   j["evaluations"] = r.evaluations;
   j["design_wall_time_s"] = r.design_wall_time_s;
   if (!r.solver_termination.empty()) j["solver_termination"] = r.solver_termination;
+  if (!r.starts.empty()) {
+    json starts = json::array();
+    for (const DesignStart& st : r.starts) {
+      json row = {{"termination", ToString(st.termination)},
+                  {"solver_termination", st.solver_termination},
+                  {"iterations", st.iterations},
+                  {"evaluations", st.evaluations},
+                  {"wall_time_s", st.wall_time_s},
+                  {"initial_gains", VectorJson(st.initial_gains)},
+                  {"gains", VectorJson(st.gains)}};
+      // A start that ended at an unstable closed loop has an unbounded
+      // torque: its objective or violation is absent, never a number.
+      if (std::isfinite(st.objective)) row["objective"] = st.objective;
+      if (std::isfinite(st.constraint_violation)) row["constraint_violation"] = st.constraint_violation;
+      if (!std::isfinite(st.objective) || !std::isfinite(st.constraint_violation)) row["unbounded"] = true;
+      starts.push_back(row);
+    }
+    j["starts"] = starts;
+    j["best_start"] = r.best_start;
+  }
   if (!r.has_gains) return j;  // no design: nothing else to say
   j["gains"]["report_units"] = VectorJson(r.gains_report);
   j["gains"]["si"] = VectorJson(r.gains_si);
@@ -190,6 +213,13 @@ DesignKind::Input DesignKind::Read(YamlMap& top) {
           m.Choice("torque_constraint", names, kTorqueConstraintNames.Name(f.torque_constraint)));
     }
     f.max_peaks = m.Integer("max_peaks", f.max_peaks);
+    in.starts = m.Integer("starts", in.starts);
+    {
+      const int seed = m.Integer("seed", static_cast<int>(in.seed));
+      if (seed < 0) m.Fail("seed", "must be a non-negative whole number");
+      in.seed = static_cast<std::uint64_t>(seed);
+    }
+    in.threads = m.Integer("threads", in.threads);
     if (m.Has("weights")) f.weights = ReadGains(m, "weights");
     // omega_windows_rad_s: [lo1, hi1, ..., lo4, hi4]; 0 and 1e9 (or more) mean no bound.
     if (m.Has("omega_windows_rad_s")) {
