@@ -138,6 +138,18 @@ TEST_F(JobLayer, HorizonsAndCountsHaveBounds) {
                  "verification.horizon_s: must be in (0, 1e5] s");
 }
 
+TEST_F(JobLayer, DesignEngineKeysHaveBounds) {
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.starts=0", "design.starts: must be between 1 and 256");
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.threads=100",
+                 "design.threads: must be between 0 (all cores) and 64");
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.max_peaks=0",
+                 "design.max_peaks: must be between 1 and 1000");
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.torque_constraint=dense",
+                 "design.torque_constraint: 'dense' is not one of: local_reduction, sampled");
+  ExpectBadInput("run " + kReport + "/eigop-10pct.yaml --set design.starts=4",
+                 "design.starts: not used by method eigop");
+}
+
 TEST_F(JobLayer, LargeProblemFileIsRejectedBeforeParsing) {
   ExpectBadInput("run " + Problem("kind: modes\ndescription: '" + std::string(2 << 20, 'x') + "'\n"),
                  "larger than 1048576 bytes");
