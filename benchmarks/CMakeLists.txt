@@ -1,3 +1,3 @@
 find_package(benchmark REQUIRED)
 add_executable(kernels_benchmark kernels_benchmark.cc)
-target_link_libraries(kernels_benchmark PRIVATE antenna_io benchmark::benchmark)
+target_link_libraries(kernels_benchmark PRIVATE antenna_io antenna_solvers benchmark::benchmark)

@@ -6,6 +6,9 @@
 
 #include "design/closed_loop.h"
 #include "design/eigop.h"
+#include "design/formulation.h"
+#include "design/solve_gain_problem.h"
+#include "design/torque_peaks.h"
 #include "dynamics/lagrange.h"
 #include "linear/eigen_analysis.h"
 #include "sim/simulation.h"
@@ -90,6 +93,62 @@ void BM_EigopDesign(benchmark::State& state) {
   state.counters["iterations"] = iterations;
 }
 BENCHMARK(BM_EigopDesign)->Unit(benchmark::kMicrosecond);
+
+
+// The tau2 state of the report's table in 3.5 (th3 - pi/2).
+Vector8d Tau2() {
+  return (Vector8d() << 2.053e-4, 4.311e-4, -1.7963e-3, 9.252e-4, -6.438e-6, -1.157e-4, -6.173e-3, 9.496e-3)
+      .finished();
+}
+
+void BM_TorquePeaksWithGradient(benchmark::State& state) {
+  const DesignPlant plant = Plant(ModelVariant::kReport1992);
+  TorquePeakOptions o;
+  o.max_peaks = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(ClosedLoopTorquePeaks(plant, ReportGains(), Tau2(), 120.0, o));
+}
+BENCHMARK(BM_TorquePeaksWithGradient)->Arg(1)->Arg(10)->Arg(20)->Arg(40)->ArgName("max_peaks")->Unit(benchmark::kMicrosecond);
+
+FormulationOptions Formulation(int kind) {
+  FormulationOptions f;
+  f.kind = kind == 0 ? FormulationKind::kMinNorm : kind == 1 ? FormulationKind::kMaxDecay : FormulationKind::kMinPeakTorque;
+  f.initial_deviation = Tau2();
+  return f;
+}
+
+// One closed-loop evaluation with the Jacobian (what a gradient solver asks
+// for per iteration), default options (local reduction, 40 peaks).
+void BM_FormulationConstraintsWithJacobian(benchmark::State& state) {
+  const DesignPlant plant = Plant(ModelVariant::kReport1992);
+  const GainFormulation f(plant, Formulation(static_cast<int>(state.range(0))), ReportGains());
+  std::vector<double> x = f.StartingPoint();
+  std::vector<double> c(f.num_constraints()), jac(static_cast<size_t>(f.num_constraints()) * f.num_variables());
+  for (auto _ : state) {
+    FormulationWorkspace w;  // a fresh workspace: no cached evaluation
+    f.Constraints(x.data(), c.data(), jac.data(), &w);
+    benchmark::DoNotOptimize(c);
+  }
+}
+BENCHMARK(BM_FormulationConstraintsWithJacobian)->Arg(0)->Arg(1)->Arg(2)->ArgName("kind")->Unit(benchmark::kMicrosecond);
+
+// One start of a gradient solver on the report-1992 plant from the EIGOP
+// design (the target: <= 20 ms median). kind 0 min_norm, 1
+// max_decay, 2 min_peak_torque; LD_SLSQP.
+void BM_GradientSolverStart(benchmark::State& state) {
+  const DesignPlant plant = Plant(ModelVariant::kReport1992);
+  const EigopSummary eigop = DesignEigop(plant);
+  SolverOptions s;
+  s.algorithm = "LD_SLSQP";
+  int evaluations = 0;
+  for (auto _ : state) {
+    const GainFormulation f(plant, Formulation(static_cast<int>(state.range(0))), eigop.gains);
+    const OptimizationResult r = SolveGainProblem(f, s);
+    evaluations = r.evaluations;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["evaluations"] = evaluations;
+}
+BENCHMARK(BM_GradientSolverStart)->Arg(0)->Arg(1)->Arg(2)->ArgName("kind")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace antenna

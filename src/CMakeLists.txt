@@ -17,6 +17,8 @@ add_library(antenna_core STATIC
   design/closed_loop_response.cc
   design/torque_peaks.cc
   design/formulation.cc
+  design/recheck.cc
+  design/multi_start.cc
   jobs/modes_job.cc
   jobs/maneuver_job.cc
   jobs/response_job.cc
@@ -39,7 +41,8 @@ target_compile_options(antenna_identification PRIVATE -Wall -Wextra)
 find_package(NLopt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-add_library(antenna_solvers STATIC design/nlopt_solver.cc design/ipopt_solver.cc jobs/design_job.cc)
+add_library(antenna_solvers STATIC design/nlopt_adapter.cc design/ipopt_adapter.cc design/solve_gain_problem.cc
+            jobs/design_job.cc)
 target_link_libraries(antenna_solvers PUBLIC antenna_core PRIVATE NLopt::nlopt PkgConfig::IPOPT)
 target_compile_options(antenna_solvers PRIVATE -Wall -Wextra)
 

@@ -54,38 +54,77 @@ TEST(ClosedLoopTorque, GradientEqualsCentralDifferences) {
 }
 
 TEST(GainFormulation, ConstraintJacobiansEqualCentralDifferences) {
-  for (FormulationKind kind :
-       {FormulationKind::kMinNorm, FormulationKind::kMaxDecay, FormulationKind::kMinPeakTorque}) {
-    FormulationOptions o;
-    o.kind = kind;
-    o.omega_min_rad_s = {0.1, 0.3, 1.0, 9.0};  // windows active, so their rows are checked
-    o.omega_max_rad_s = {1.0, 1.0, 2.0, 11.0};
-    o.samples = 41;
-    o.horizon_s = 20.0;
-    o.initial_deviation = Tau2();
-    const GainFormulation f(Plant(), o);
-    std::vector<double> x = f.StartingPoint(ReportGains());
-    for (double& v : x) v *= 1.01;  // off the start, where rows are not degenerate
-    const int n = f.num_variables(), m = f.num_constraints();
-    std::vector<double> c(m), jac(static_cast<size_t>(m) * n), cp(m), cm(m);
-    f.Constraints(x.data(), c.data(), jac.data());
-    std::vector<double> grad(n);
-    f.Objective(x.data(), grad.data());
-    for (int j = 0; j < n; ++j) {
-      const double h = 1e-6;
-      std::vector<double> xp = x, xm = x;
-      xp[j] += h;
-      xm[j] -= h;
-      f.Constraints(xp.data(), cp.data(), nullptr);
-      f.Constraints(xm.data(), cm.data(), nullptr);
-      for (int i = 0; i < m; ++i) {
-        EXPECT_NEAR(jac[static_cast<size_t>(i) * n + j], (cp[i] - cm[i]) / (2 * h), 1e-5)
-            << ToString(kind) << " row " << i << " variable " << j;
+  for (TorqueConstraint torque : {TorqueConstraint::kLocalReduction, TorqueConstraint::kSampled}) {
+    for (FormulationKind kind :
+         {FormulationKind::kMinNorm, FormulationKind::kMaxDecay, FormulationKind::kMinPeakTorque}) {
+      FormulationOptions o;
+      o.kind = kind;
+      o.torque_constraint = torque;
+      o.omega_min_rad_s = {0.1, 0.3, 1.0, 9.0};  // windows active, so their rows are checked
+      o.omega_max_rad_s = {1.0, 1.0, 2.0, 11.0};
+      o.samples = 41;
+      o.horizon_s = 20.0;
+      o.initial_deviation = Tau2();
+      const GainFormulation f(Plant(), o, ReportGains());
+      std::vector<double> x = f.StartingPoint();
+      for (double& v : x) v *= 1.01;  // off the start, where rows are not degenerate
+      const int n = f.num_variables(), m = f.num_constraints();
+      std::vector<double> c(m), jac(static_cast<size_t>(m) * n), cp(m), cm(m);
+      FormulationWorkspace w;
+      f.Constraints(x.data(), c.data(), jac.data(), &w);
+      std::vector<double> grad(n);
+      f.Objective(x.data(), grad.data());
+      for (int j = 0; j < n; ++j) {
+        const double h = 1e-6;
+        std::vector<double> xp = x, xm = x;
+        xp[j] += h;
+        xm[j] -= h;
+        f.Constraints(xp.data(), cp.data(), nullptr, &w);
+        f.Constraints(xm.data(), cm.data(), nullptr, &w);
+        for (int i = 0; i < m; ++i) {
+          // Rows are O(1) (logarithms, damping ratios, scaled torques); the
+          // central difference is accurate to about h^2 times the third
+          // derivative plus rounding 1e-16 / h.
+          EXPECT_NEAR(jac[static_cast<size_t>(i) * n + j], (cp[i] - cm[i]) / (2 * h), 1e-5)
+              << ToString(kind) << " " << kTorqueConstraintNames.Name(torque) << " row " << i << " variable " << j;
+        }
+        const double fd = (f.Objective(xp.data(), nullptr) - f.Objective(xm.data(), nullptr)) / (2 * h);
+        EXPECT_NEAR(grad[j], fd, 1e-6 * std::max(1.0, std::abs(fd))) << ToString(kind);
       }
-      const double fd = (f.Objective(xp.data(), nullptr) - f.Objective(xm.data(), nullptr)) / (2 * h);
-      EXPECT_NEAR(grad[j], fd, 1e-6 * std::max(1.0, std::abs(fd))) << ToString(kind);
     }
   }
+}
+
+// The decay rows keep a mode that turned real from going unstable: the
+// damping rows alone count it as beta = 1 (the hole that let min_norm end
+// at an unstable closed loop on the consistent model).
+TEST(GainFormulation, DecayRowsHoldEveryEigenvalueBelowMinusSigmaMin) {
+  FormulationOptions o;
+  o.kind = FormulationKind::kMinNorm;
+  o.samples = 41;
+  o.horizon_s = 20.0;
+  o.initial_deviation = Tau2();
+  o.min_decay_rate_per_s = 0.01;
+  const DesignPlant plant = Plant();
+  const GainFormulation f(plant, o, ReportGains());
+  const std::vector<double>& x = f.StartingPoint();
+  std::vector<double> c(f.num_constraints());
+  FormulationWorkspace w;
+  f.Constraints(x.data(), c.data(), nullptr, &w);
+  const ModalAnalysis a = AnalyzeModes(plant.A(), plant.ClosedLoopB(ReportGains()));
+  const double abscissa = a.eigenvalues.real().maxCoeff();
+  // Row 0 is the largest decay row: the spectral abscissa plus sigma_min.
+  EXPECT_NEAR(c[0], abscissa + 0.01, 1e-12);
+  for (int k = 1; k < 8; ++k) EXPECT_LE(c[k], c[k - 1]) << "decay rows are sorted";
+}
+
+// A start whose closed loop cannot be evaluated is refused when the
+// formulation is built (the design job reports it as start_failed).
+TEST(GainFormulation, NonFiniteStartIsRefused) {
+  FormulationOptions o;
+  Vector8d g = ReportGains();
+  g(2) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(GainFormulation(Plant(), o, g), std::invalid_argument);
 }
 
 DesignJobInput ReportDesign(const std::string& method, const std::string& solver) {
@@ -98,16 +137,49 @@ DesignJobInput ReportDesign(const std::string& method, const std::string& solver
 
 TEST(DesignJob, MinPeakTorqueBeatsTheReportDesignAndMeetsItsConstraints) {
   const AntennaModel model(SystemParameters{}, ModelVariant::kReport1992);
-  const DesignJobResult r = RunDesignJob(model, ReportDesign("min_peak_torque", "LN_COBYLA"));
-  // COBYLA ends at its evaluation cap (3000; still so at 30000): an honest
-  // budget_exhausted, not a success, though the iterate is feasible.
-  EXPECT_EQ(r.termination, DesignTermination::kBudgetExhausted) << r.message;
-  EXPECT_FALSE(r.success);
+  const DesignJobResult r = RunDesignJob(model, ReportDesign("min_peak_torque", "LD_SLSQP"));
+  ASSERT_TRUE(r.success) << r.message;
   ASSERT_TRUE(r.has_gains && r.verified);
   EXPECT_LT(r.constraint_violation, 1e-6);
   for (double beta : r.closed_loop.damping_ratios) EXPECT_GE(beta, 0.1 - 1e-6);
-  // The report's design needs 29.3 Nm from this state.
-  EXPECT_LT(r.linear.peak_torque_Nm, 25.0);
+  // The report's design needs 29.3 Nm from this state; the best before the
+  // design engine was COBYLA's 20.27 Nm at its evaluation cap. 20.3 Nm is
+  // the target (design/gain-design.md has the measured 20.01).
+  EXPECT_LE(r.linear.peak_torque_Nm, 20.3);
+  EXPECT_NEAR(r.objective, r.linear.peak_torque_Nm, 1e-3 * r.objective);  // fine grid vs integrator output
+  EXPECT_GT(r.objective_at_start, 29.0);
+}
+
+// A solver that stops on its budget is not converged, whatever its iterate.
+TEST(DesignJob, ABudgetStopIsNotConvergence) {
+  const AntennaModel model(SystemParameters{}, ModelVariant::kReport1992);
+  DesignJobInput in = ReportDesign("min_peak_torque", "LN_COBYLA");
+  in.starts = 1;
+  in.solver.max_evaluations = 20;
+  const DesignJobResult r = RunDesignJob(model, in);
+  EXPECT_EQ(r.termination, DesignTermination::kBudgetExhausted) << r.message;
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.solver_termination, "MAXEVAL_REACHED");
+}
+
+// A start whose closed loop cannot be evaluated is start_failed with its
+// reason; the other starts still run.
+TEST(DesignJob, AStartThatCannotBeEvaluatedIsStartFailed) {
+  const AntennaModel model(SystemParameters{}, ModelVariant::kReport1992);
+  DesignJobInput in = ReportDesign("min_peak_torque", "LD_SLSQP");
+  in.starts = 1;
+  // A strongly unstable start (Re lambda = +6.46 1/s): its torque
+  // overflows a double within the 120 s horizon (exp(775)), so it has no
+  // objective to start from.
+  in.initial_gains = Vector8d::Constant(-10.0);
+  (*in.initial_gains)(3) = 10.0;
+  const DesignJobResult r = RunDesignJob(model, in);
+  ASSERT_EQ(r.starts.size(), 1u);
+  EXPECT_EQ(r.starts[0].termination, DesignTermination::kStartFailed);
+  EXPECT_FALSE(r.starts[0].message.empty());
+  EXPECT_EQ(r.termination, DesignTermination::kStartFailed) << r.message;
+  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.has_gains);
 }
 
 TEST(DesignJob, MaxDecayStaysInsideThirtyNewtonMetres) {
@@ -122,7 +194,9 @@ TEST(DesignJob, MaxDecayStaysInsideThirtyNewtonMetres) {
 
 TEST(DesignJob, MinNormRespectsAFrequencyWindow) {
   const AntennaModel model(SystemParameters{}, ModelVariant::kReport1992);
-  DesignJobInput in = ReportDesign("min_norm", "LN_COBYLA");  // SLSQP stalls: the start misses the window
+  // The start misses the window: SLSQP ends ROUNDOFF_LIMITED looking for a
+  // feasible point, Ipopt's restoration phase finds one.
+  DesignJobInput in = ReportDesign("min_norm", "ipopt");
   in.formulation.reference_gains = ReportGains();  // stay near the report's design
   in.formulation.omega_min_rad_s = {0.0, 0.0, 0.0, 10.4};  // EIGOP puts mode 4 at 10.12
   const DesignJobResult r = RunDesignJob(model, in);

@@ -50,21 +50,11 @@ bool EigopOptions::IsValid(std::string* error) const {
 
 namespace {
 
-// Eigenvalues with Im > 0, the candidates for the tracked modes.
-std::vector<int> UpperHalf(const ModalAnalysis& a) {
-  std::vector<int> idx;
-  for (Eigen::Index k = 0; k < a.eigenvalues.size(); ++k) {
-    const std::complex<double> l = a.eigenvalues(k);
-    if (l.imag() > a.zero_tolerance) idx.push_back(static_cast<int>(k));
-  }
-  return idx;
-}
-
 // Continuity: the assignment of candidates to the previous eigenvalues with
 // the least total distance (all permutations: at most 4! of them).
 bool Track(const ModalAnalysis& a, const std::vector<std::complex<double>>& previous,
            std::vector<int>* assignment) {
-  std::vector<int> cand = UpperHalf(a);
+  std::vector<int> cand = OscillatoryByFrequency(a);
   if (cand.size() < previous.size()) return false;
   std::sort(cand.begin(), cand.end());
   double best = 1e300;
@@ -99,16 +89,13 @@ EigopSummary DesignEigop(const DesignPlant& plant, const EigopOptions& o) {
   g0.tail<4>().setZero();
   const ModalAnalysis base = AnalyzeModes(plant.A(), plant.ClosedLoopB(g0));
   ++s.eigen_evaluations;
-  std::vector<int> base_idx = UpperHalf(base);
+  std::vector<int> base_idx = OscillatoryByFrequency(base);
   if (base_idx.size() < 4) {
     s.termination = EigopTermination::kLostMode;
     s.message = "with the initial displacement gains only, " + std::to_string(base_idx.size()) +
                 " modes oscillate: a rigid-body mode remains (set g3 != 0, eq. 5.67)";
     return s;
   }
-  std::sort(base_idx.begin(), base_idx.end(), [&](int i, int j) {
-    return base.eigenvalues(i).imag() < base.eigenvalues(j).imag();
-  });
   std::vector<std::complex<double>> tracked;  // the tracked modes, in `o.modes` order
   std::vector<double> omega0;
   for (int m : o.modes) {
@@ -150,7 +137,7 @@ EigopSummary DesignEigop(const DesignPlant& plant, const EigopOptions& o) {
         const std::complex<double> l = ce.analysis.eigenvalues(assign[k]);
         tracked[k] = l;
         const Eigen::Matrix<std::complex<double>, 1, 8> dl = ce.gradients.row(assign[k]);
-        const double beta = -l.real() / std::abs(l);
+        const double beta = DampingRatio(l);
         if (o.target_frequencies) {
           gamma(k) = l.imag();
           gamma(n_modes + k) = beta;

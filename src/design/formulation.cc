@@ -10,21 +10,13 @@
 
 namespace antenna {
 
-const char* ToString(FormulationKind kind) {
-  switch (kind) {
-    case FormulationKind::kMinNorm: return "min_norm";
-    case FormulationKind::kMaxDecay: return "max_decay";
-    case FormulationKind::kMinPeakTorque: return "min_peak_torque";
-  }
-  return "unknown";
-}
-
 bool FormulationOptions::IsValid(std::string* error) const {
   auto fail = [error](const char* what) {
     if (error) *error = what;
     return false;
   };
   if (!(min_damping_ratio > 0.0 && min_damping_ratio < 1.0)) return fail("min_damping_ratio: must be in (0, 1)");
+  if (!(min_decay_rate_per_s >= 0.0 && min_decay_rate_per_s <= 10.0)) return fail("min_decay_rate_per_s: must be in [0, 10] 1/s");
   if (!(max_torque_Nm > 0.0 && max_torque_Nm <= 1e4)) return fail("max_torque_Nm: must be in (0, 1e4] Nm");
   if (!(horizon_s > 0.0 && horizon_s <= kMaxHorizonS)) return fail("horizon_s: must be in (0, 10000] s");
   if (samples < 2 || samples > kMaxSamples) return fail("samples: must be between 2 and 20001");
@@ -43,27 +35,98 @@ bool FormulationOptions::IsValid(std::string* error) const {
   return true;
 }
 
-GainFormulation::GainFormulation(const DesignPlant& plant, const FormulationOptions& options)
-    : plant_(plant), options_(options), has_slack_(options.kind != FormulationKind::kMinNorm) {
-  std::string error;
-  if (!options_.IsValid(&error)) throw std::invalid_argument(error);
+std::vector<ConstraintBlock> FormulationBlocks(FormulationKind kind) {
+  switch (kind) {
+    case FormulationKind::kMaxDecay:
+      return {ConstraintBlock::kDecay, ConstraintBlock::kTorque};
+    case FormulationKind::kMinNorm:
+    case FormulationKind::kMinPeakTorque:
+      return {ConstraintBlock::kDecay, ConstraintBlock::kDamping, ConstraintBlock::kWindows, ConstraintBlock::kTorque};
+  }
+  return {};
 }
 
-// Decay constraints: one per real eigenvalue and per conjugate pair.
-constexpr int kDecayConstraints = 8;
+namespace {
 
-int GainFormulation::num_constraints() const {
-  const int torque =
-      options_.torque_constraint == TorqueConstraint::kSampled ? 2 * options_.samples : options_.max_peaks;
-  // Damping rows (4) and frequency-window rows (2 x 4), or decay rows.
-  return options_.kind == FormulationKind::kMaxDecay ? kDecayConstraints + torque : 12 + torque;
+constexpr int kEigenvalues = 8;  // decay rows: one per eigenvalue
+constexpr int kModes = 4;        // damping rows
+constexpr int kWindowRows = 8;   // two sides per mode
+
+int BlockRows(ConstraintBlock block, const FormulationOptions& o) {
+  switch (block) {
+    case ConstraintBlock::kDecay: return kEigenvalues;
+    case ConstraintBlock::kDamping: return kModes;
+    case ConstraintBlock::kWindows: return kWindowRows;
+    case ConstraintBlock::kTorque:
+      return o.torque_constraint == TorqueConstraint::kSampled ? 2 * o.samples : o.max_peaks;
+  }
+  return 0;
+}
+
+double PeakTorque(const DesignPlant& plant, const Vector8d& g, const FormulationOptions& o) {
+  if (o.torque_constraint == TorqueConstraint::kLocalReduction) {
+    TorquePeakOptions p;
+    p.coarse_samples = o.samples;
+    p.max_peaks = 1;
+    p.with_gradient = false;
+    const std::vector<TorquePeak> peaks = ClosedLoopTorquePeaks(plant, g, o.initial_deviation, o.horizon_s, p);
+    return peaks.empty() ? 0.0 : std::abs(peaks.front().torque_Nm);
+  }
+  const TorqueSamples u = ClosedLoopTorque(plant, g, o.initial_deviation, o.horizon_s, o.samples, false);
+  double peak = 0.0;
+  for (double v : u.torque_Nm) peak = std::max(peak, std::abs(v));
+  return peak;
+}
+
+}  // namespace
+
+GainFormulation::GainFormulation(const DesignPlant& plant, const FormulationOptions& options,
+                                 const Vector8d& start_gains)
+    : plant_(plant),
+      options_(options),
+      blocks_(FormulationBlocks(options.kind)),
+      has_slack_(options.kind != FormulationKind::kMinNorm) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw std::invalid_argument(error);
+  if (!start_gains.allFinite()) throw std::invalid_argument("start gains: must be finite");
+  for (ConstraintBlock b : blocks_) num_constraints_ += BlockRows(b, options_);
+
+  const double largest = std::max(start_gains.cwiseAbs().maxCoeff(), 1e-12);
+  for (int i = 0; i < 8; ++i) variable_scale_(i) = std::max(std::abs(start_gains(i)), 1e-2 * largest);
+  const Vector8d xs = start_gains.cwiseQuotient(variable_scale_);
+  start_.assign(xs.data(), xs.data() + 8);
+  // Throws where the start's closed loop has no eigendecomposition.
+  const ModalAnalysis a = AnalyzeModes(plant_.A(), plant_.ClosedLoopB(start_gains));
+  const double w_max = a.eigenvalues.imag().cwiseAbs().maxCoeff();
+  const double h = options_.horizon_s / (options_.samples - 1);
+  torque_margin_ = options_.torque_constraint == TorqueConstraint::kLocalReduction
+                       ? options_.torque_limit_factor
+                       : (w_max * h < 2.0 ? std::cos(0.5 * w_max * h) : 0.5) * options_.torque_limit_factor;
+  switch (options_.kind) {
+    case FormulationKind::kMinNorm: {
+      const Vector8d d = start_gains - options_.reference_gains;
+      const double f = 0.5 * d.dot(options_.weights.cwiseProduct(d));
+      objective_scale_ = f > 0.0 ? 1.0 / f : 1.0;
+      break;
+    }
+    case FormulationKind::kMaxDecay:
+      start_.push_back((-a.eigenvalues.real()).minCoeff());
+      break;
+    case FormulationKind::kMinPeakTorque: {
+      const double peak = PeakTorque(plant_, start_gains, options_);
+      // s > 0 (its logarithm is taken); a start that needs no torque at all
+      // (z0 = 0) starts at the lower bound.
+      start_.push_back(std::max(1e-6, peak / (options_.max_torque_Nm * torque_margin_)));
+      break;
+    }
+  }
 }
 
 std::vector<double> GainFormulation::LowerBounds() const {
   std::vector<double> lb(num_variables());
   const double bound = options_.gain_bound * variable_scale_.maxCoeff();
   for (int i = 0; i < 8; ++i) lb[i] = -bound / variable_scale_(i);
-  if (has_slack_) lb[8] = options_.kind == FormulationKind::kMaxDecay ? -10.0 : 0.0;
+  if (has_slack_) lb[8] = options_.kind == FormulationKind::kMaxDecay ? -10.0 : 1e-6;
   return lb;
 }
 
@@ -76,51 +139,7 @@ std::vector<double> GainFormulation::UpperBounds() const {
 }
 
 Vector8d GainFormulation::Gains(const double* x) const {
-  return variable_scale_.cwiseProduct(Vector8d(x));
-}
-
-std::vector<double> GainFormulation::StartingPoint(const Vector8d& gains) const {
-  const double largest = std::max(gains.cwiseAbs().maxCoeff(), 1e-12);
-  for (int i = 0; i < 8; ++i) variable_scale_(i) = std::max(std::abs(gains(i)), 1e-2 * largest);
-  const Vector8d xs = gains.cwiseQuotient(variable_scale_);
-  std::vector<double> x(xs.data(), xs.data() + 8);
-  {
-    const ModalAnalysis a = AnalyzeModes(plant_.A(), plant_.ClosedLoopB(gains));
-    const double w_max = a.eigenvalues.imag().cwiseAbs().maxCoeff();
-    const double h = options_.horizon_s / (options_.samples - 1);
-    torque_margin_ = options_.torque_constraint == TorqueConstraint::kLocalReduction
-                         ? options_.torque_limit_factor
-                         : (w_max * h < 2.0 ? std::cos(0.5 * w_max * h) : 0.5) * options_.torque_limit_factor;
-  }
-  if (options_.kind == FormulationKind::kMinNorm) {
-    const Vector8d d = gains - options_.reference_gains;
-    const double f = 0.5 * d.dot(options_.weights.cwiseProduct(d));
-    objective_scale_ = f > 0.0 ? 1.0 / f : 1.0;
-    return x;
-  }
-  if (options_.kind == FormulationKind::kMaxDecay) {
-    x.push_back(0.0);
-    const ModalAnalysis a = AnalyzeModes(plant_.A(), plant_.ClosedLoopB(gains));
-    x[8] = (-a.eigenvalues.real()).minCoeff();
-  } else {
-    x.push_back(0.0);
-    double peak = 0.0;
-    if (options_.torque_constraint == TorqueConstraint::kLocalReduction) {
-      TorquePeakOptions o;
-      o.coarse_samples = options_.samples;
-      o.max_peaks = 1;
-      o.with_gradient = false;
-      const std::vector<TorquePeak> peaks =
-          ClosedLoopTorquePeaks(plant_, gains, options_.initial_deviation, options_.horizon_s, o);
-      if (!peaks.empty()) peak = std::abs(peaks.front().torque_Nm);
-    } else {
-      const TorqueSamples u = ClosedLoopTorque(plant_, gains, options_.initial_deviation,
-                                               options_.horizon_s, options_.samples, false);
-      for (double v : u.torque_Nm) peak = std::max(peak, std::abs(v));
-    }
-    x[8] = peak / (options_.max_torque_Nm * torque_margin_);
-  }
-  return x;
+  return variable_scale_.cwiseProduct(Eigen::Map<const Vector8d>(x));
 }
 
 double GainFormulation::Objective(const double* x, double* grad) const {
@@ -151,125 +170,176 @@ double GainFormulation::Objective(const double* x, double* grad) const {
   return 0.0;
 }
 
-void GainFormulation::Evaluate(const double* x, bool gradient) const {
+double GainFormulation::NaturalObjective(const double* x) const {
+  const Vector8d g = Gains(x);
+  switch (options_.kind) {
+    case FormulationKind::kMinNorm: {
+      const Vector8d d = g - options_.reference_gains;
+      return 0.5 * d.dot(options_.weights.cwiseProduct(d));
+    }
+    case FormulationKind::kMaxDecay: {
+      const ModalAnalysis a = AnalyzeModes(plant_.A(), plant_.ClosedLoopB(g));
+      return (-a.eigenvalues.real()).minCoeff();
+    }
+    case FormulationKind::kMinPeakTorque:
+      return PeakTorque(plant_, g, options_);
+  }
+  return 0.0;
+}
+
+void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorkspace* w) const {
   const int n = num_variables();
-  if (static_cast<int>(cached_x_.size()) == n && std::equal(x, x + n, cached_x_.begin()) &&
-      (cached_gradient_ || !gradient)) {
+  if (static_cast<int>(w->x.size()) == n && std::equal(x, x + n, w->x.begin()) && (w->has_gradient || !gradient)) {
     return;
   }
-  ++evaluations_;
+  ++w->evaluations;
   const int m = num_constraints();
-  c_.assign(m, 0.0);
-  jac_.assign(static_cast<size_t>(m) * n, 0.0);
-  cached_x_.assign(x, x + n);
-  cached_gradient_ = gradient;
+  w->c.assign(m, 0.0);
+  w->jac.assign(static_cast<size_t>(m) * n, 0.0);
+  w->x.assign(x, x + n);
+  w->has_gradient = gradient;
+  w->failed = false;
+  std::vector<double>& c = w->c;
+  std::vector<double>& jac = w->jac;
   const Vector8d g = Gains(x);
+  // Where the closed loop cannot be evaluated (no eigendecomposition: a
+  // defective closed loop; or a torque that overflows: growth beyond
+  // exp(709) over the horizon) every row is +1, of the rows' natural size,
+  // without gradient, so that the solvers' merit functions see an
+  // infeasible point and shorten the step; Ipopt is told directly.
+  const auto fail = [&] {
+    std::fill(c.begin(), c.end(), 1.0);
+    std::fill(jac.begin(), jac.end(), 0.0);
+    w->failed = true;
+  };
   ClosedLoopEigen ce;
   try {
     ce = ClosedLoopEigenSensitivities(plant_, g);
   } catch (const std::exception&) {
-    // Where the closed loop cannot be evaluated, report every constraint as
-    // violated (the solver must step back); no gradient information.
-    std::fill(c_.begin(), c_.end(), 1e3);
-    return;
+    return fail();
   }
+  if (!ce.analysis.eigenvalues.allFinite() || !ce.gradients.allFinite()) return fail();
   int row = 0;
-  if (options_.kind == FormulationKind::kMaxDecay) {
-    // s + Re lambda_k <= 0: real eigenvalues, and one row per conjugate pair
-    // (its two members have the same real part); unused rows stay at -1.
-    for (Eigen::Index k = 0; k < 8; ++k) {
-      const std::complex<double> l = ce.analysis.eigenvalues(k);
-      if (l.imag() < -ce.analysis.zero_tolerance) continue;
-      c_[row] = x[8] + l.real();
-      for (int j = 0; j < 8; ++j) jac_[row * n + j] = ce.gradients(k, j).real() * variable_scale_(j);
-      jac_[row * n + 8] = 1.0;
+  using Row = std::pair<double, Eigen::Matrix<double, 1, 9>>;
+  // A block of rows sorted by value, largest first (see the file comment).
+  const auto put_sorted = [&](std::vector<Row> rows) {
+    std::stable_sort(rows.begin(), rows.end(), [](const Row& p, const Row& q) { return p.first > q.first; });
+    for (const Row& r : rows) {
+      c[row] = r.first;
+      for (int j = 0; j < n; ++j) jac[static_cast<size_t>(row) * n + j] = r.second(j);
       ++row;
     }
-    for (; row < kDecayConstraints; ++row) c_[row] = -1.0;
-  } else {
-    // beta_min - beta_k <= 0 for the four oscillatory modes (by frequency);
-    // a mode that no longer oscillates counts as beta = 1.
-    std::vector<int> upper;
-    for (Eigen::Index k = 0; k < 8; ++k)
-      if (ce.analysis.eigenvalues(k).imag() > ce.analysis.zero_tolerance) upper.push_back(static_cast<int>(k));
-    std::sort(upper.begin(), upper.end(), [&](int a, int b) {
-      return ce.analysis.eigenvalues(a).imag() < ce.analysis.eigenvalues(b).imag();
-    });
-    for (int k = 0; k < 4; ++k, ++row) {
-      if (k >= static_cast<int>(upper.size())) {
-        c_[row] = options_.min_damping_ratio - 1.0;
-        continue;
-      }
-      const std::complex<double> l = ce.analysis.eigenvalues(upper[k]);
-      c_[row] = options_.min_damping_ratio + l.real() / std::abs(l);
-      const Eigen::Matrix<double, 1, 8> db = DampingRatioGradient(l, ce.gradients.row(upper[k]));
-      for (int j = 0; j < 8; ++j) jac_[row * n + j] = -db(j) * variable_scale_(j);
-    }
-    // omega_min,k - omega_k <= 0 and omega_k - omega_max,k <= 0 [rad/s];
-    // a side without a window is the constant row -1.
-    for (int k = 0; k < 4; ++k) {
-      const bool has = k < static_cast<int>(upper.size());
-      const std::complex<double> l = has ? ce.analysis.eigenvalues(upper[k]) : 0.0;
-      const double lo = options_.omega_min_rad_s[k], hi = options_.omega_max_rad_s[k];
-      for (int side = 0; side < 2; ++side, ++row) {
-        const bool active = has && (side == 0 ? lo > 0.0 : std::isfinite(hi));
-        if (!active) {
-          c_[row] = has || side == 1 || lo == 0.0 ? -1.0 : lo;  // a lost mode misses its window
-          continue;
-        }
-        const double sign = side == 0 ? -1.0 : 1.0;
-        c_[row] = side == 0 ? lo - l.imag() : l.imag() - hi;
-        for (int j = 0; j < 8; ++j)
-          jac_[row * n + j] = sign * ce.gradients(upper[k], j).imag() * variable_scale_(j);
-      }
-    }
-  }
-  const double scale = 1.0 / options_.max_torque_Nm;
+  };
+  const std::vector<int> oscillatory = OscillatoryByFrequency(ce.analysis);
   const bool epigraph = options_.kind == FormulationKind::kMinPeakTorque;
-  const double bound = (epigraph ? x[8] : 1.0) * torque_margin_;
-  if (options_.torque_constraint == TorqueConstraint::kLocalReduction) {
-    // One row per peak: |u(t_k*)| / u_max - (1 or s) <= 0; the gradient at
-    // the refined peak is exact (envelope theorem); unused rows are -1.
-    TorquePeakOptions o;
-    o.coarse_samples = options_.samples;
-    o.max_peaks = options_.max_peaks;
-    o.with_gradient = gradient;
-    const std::vector<TorquePeak> peaks =
-        ClosedLoopTorquePeaks(plant_, g, options_.initial_deviation, options_.horizon_s, o);
-    for (int k = 0; k < options_.max_peaks; ++k, ++row) {
-      if (k >= static_cast<int>(peaks.size())) {
-        c_[row] = -1.0;
-        continue;
+  for (ConstraintBlock block : blocks_) {
+    switch (block) {
+      case ConstraintBlock::kDecay: {
+        const bool decay = options_.kind == FormulationKind::kMaxDecay;
+        std::vector<Row> rows;
+        for (int k = 0; k < kEigenvalues; ++k) {
+          Row r{ce.analysis.eigenvalues(k).real() + (decay ? x[8] : options_.min_decay_rate_per_s),
+                Eigen::Matrix<double, 1, 9>::Zero()};
+          for (int j = 0; j < 8; ++j) r.second(j) = ce.gradients(k, j).real() * variable_scale_(j);
+          if (decay) r.second(8) = 1.0;
+          rows.push_back(r);
+        }
+        put_sorted(std::move(rows));
+        break;
       }
-      const double sign = peaks[k].torque_Nm >= 0.0 ? 1.0 : -1.0;
-      c_[row] = std::min(1e3, scale * sign * peaks[k].torque_Nm - bound);
-      if (gradient) {
-        for (int j = 0; j < 8; ++j) jac_[row * n + j] = scale * sign * peaks[k].gradient(j) * variable_scale_(j);
-        if (epigraph) jac_[row * n + 8] = -torque_margin_;
+      case ConstraintBlock::kDamping: {
+        std::vector<Row> rows;
+        for (int k = 0; k < kModes; ++k) {
+          Row r{options_.min_damping_ratio - 1.0, Eigen::Matrix<double, 1, 9>::Zero()};
+          if (k < static_cast<int>(oscillatory.size())) {
+            const std::complex<double> l = ce.analysis.eigenvalues(oscillatory[k]);
+            r.first = options_.min_damping_ratio - DampingRatio(l);
+            const Eigen::Matrix<double, 1, 8> db = DampingRatioGradient(l, ce.gradients.row(oscillatory[k]));
+            for (int j = 0; j < 8; ++j) r.second(j) = -db(j) * variable_scale_(j);
+          }
+          rows.push_back(r);
+        }
+        put_sorted(std::move(rows));
+        break;
       }
-    }
-    return;
-  }
-  // Torque samples: (+-u_i - U) / u_max <= 0 with U = u_max or s.
-  const TorqueSamples u = ClosedLoopTorque(plant_, g, options_.initial_deviation,
-                                           options_.horizon_s, options_.samples, gradient);
-  for (int i = 0; i < options_.samples; ++i) {
-    for (int sign : {1, -1}) {
-      c_[row] = std::min(1e3, scale * sign * u.torque_Nm[i] - bound);
-      if (gradient) {
-        for (int j = 0; j < 8; ++j)
-          jac_[row * n + j] = scale * sign * u.gradient[i](j) * variable_scale_(j);
-        if (epigraph) jac_[row * n + 8] = -torque_margin_;
+      case ConstraintBlock::kWindows:
+        for (int k = 0; k < kModes; ++k) {
+          const bool has = k < static_cast<int>(oscillatory.size());
+          const std::complex<double> l = has ? ce.analysis.eigenvalues(oscillatory[k]) : 0.0;
+          const double lo = options_.omega_min_rad_s[k], hi = options_.omega_max_rad_s[k];
+          for (int side = 0; side < 2; ++side, ++row) {
+            const bool active = has && (side == 0 ? lo > 0.0 : std::isfinite(hi));
+            if (!active) {
+              c[row] = has || side == 1 || lo == 0.0 ? -1.0 : lo;  // a lost mode misses its window
+              continue;
+            }
+            const double sign = side == 0 ? -1.0 : 1.0;
+            c[row] = side == 0 ? lo - l.imag() : l.imag() - hi;
+            for (int j = 0; j < 8; ++j)
+              jac[static_cast<size_t>(row) * n + j] = sign * ce.gradients(oscillatory[k], j).imag() * variable_scale_(j);
+          }
+        }
+        break;
+      case ConstraintBlock::kTorque: {
+        const double scale = 1.0 / options_.max_torque_Nm;
+        const double bound = (epigraph ? x[8] : 1.0) * torque_margin_;
+        if (options_.torque_constraint == TorqueConstraint::kLocalReduction) {
+          // In logarithms, log(|u_k| / u_max) - log(1 or s) <= 0: the same
+          // constraint, but a closed loop that grows like exp(sigma t) gives
+          // rows of size sigma T instead of exp(sigma T), with a gradient
+          // that still points back. Peaks come largest first.
+          TorquePeakOptions o;
+          o.coarse_samples = options_.samples;
+          o.max_peaks = options_.max_peaks;
+          o.with_gradient = gradient;
+          const std::vector<TorquePeak> peaks =
+              ClosedLoopTorquePeaks(plant_, g, options_.initial_deviation, options_.horizon_s, o);
+          for (const TorquePeak& p : peaks) {
+            if (!std::isfinite(p.torque_Nm) || !p.gradient.allFinite()) return fail();
+          }
+          for (int k = 0; k < options_.max_peaks; ++k, ++row) {
+            if (k >= static_cast<int>(peaks.size())) {
+              c[row] = -1.0;
+              continue;
+            }
+            const double magnitude = std::max(std::abs(peaks[k].torque_Nm), 1e-12 * options_.max_torque_Nm);
+            const double sign = peaks[k].torque_Nm >= 0.0 ? 1.0 : -1.0;
+            c[row] = std::log(scale * magnitude) - std::log(bound);
+            if (gradient) {
+              for (int j = 0; j < 8; ++j)
+                jac[static_cast<size_t>(row) * n + j] = sign * peaks[k].gradient(j) / magnitude * variable_scale_(j);
+              if (epigraph) jac[static_cast<size_t>(row) * n + 8] = -1.0 / x[8];
+            }
+          }
+          break;
+        }
+        // Torque samples: (+-u_i - U) / u_max <= 0 with U = u_max or s u_max.
+        const TorqueSamples u =
+            ClosedLoopTorque(plant_, g, options_.initial_deviation, options_.horizon_s, options_.samples, gradient);
+        for (int i = 0; i < options_.samples; ++i) {
+          if (!std::isfinite(u.torque_Nm[i]) || (gradient && !u.gradient[i].allFinite())) return fail();
+        }
+        for (int i = 0; i < options_.samples; ++i) {
+          for (int sign : {1, -1}) {
+            c[row] = std::min(1e3, scale * sign * u.torque_Nm[i] - bound);
+            if (gradient) {
+              for (int j = 0; j < 8; ++j)
+                jac[static_cast<size_t>(row) * n + j] = scale * sign * u.gradient[i](j) * variable_scale_(j);
+              if (epigraph) jac[static_cast<size_t>(row) * n + 8] = -torque_margin_;
+            }
+            ++row;
+          }
+        }
+        break;
       }
-      ++row;
     }
   }
 }
 
-void GainFormulation::Constraints(const double* x, double* c, double* jac) const {
-  Evaluate(x, jac != nullptr);
-  std::copy(c_.begin(), c_.end(), c);
-  if (jac) std::copy(jac_.begin(), jac_.end(), jac);
+void GainFormulation::Constraints(const double* x, double* c, double* jac, FormulationWorkspace* w) const {
+  Evaluate(x, jac != nullptr, w);
+  std::copy(w->c.begin(), w->c.end(), c);
+  if (jac) std::copy(w->jac.begin(), w->jac.end(), jac);
 }
 
 }  // namespace antenna

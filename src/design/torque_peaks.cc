@@ -24,6 +24,26 @@ bool TorquePeakOptions::IsValid(std::string* error) const {
   return true;
 }
 
+namespace {
+
+// exp(M dt) v by its Taylor series on the vector, for the short steps
+// inside one grid interval (|dt| <= h): terms until they stop changing the
+// sum, at most 80 (||M dt|| is a few units at most here; the series then
+// reaches rounding in well under 40 terms).
+template <int N>
+Eigen::Matrix<double, N, 1> ExpTimes(const Eigen::Matrix<double, N, N>& m, double dt,
+                                     const Eigen::Matrix<double, N, 1>& v) {
+  Eigen::Matrix<double, N, 1> sum = v, term = v;
+  for (int k = 1; k <= 80; ++k) {
+    term = (m * term) * (dt / k);
+    sum += term;
+    if (term.template lpNorm<Eigen::Infinity>() <= 1e-17 * sum.template lpNorm<Eigen::Infinity>()) break;
+  }
+  return sum;
+}
+
+}  // namespace
+
 std::vector<TorquePeak> ClosedLoopTorquePeaks(const DesignPlant& plant, const Vector8d& g, const Vector8d& z0,
                                               double horizon, const TorquePeakOptions& o) {
   std::string error;
@@ -71,10 +91,7 @@ std::vector<TorquePeak> ClosedLoopTorquePeaks(const DesignPlant& plant, const Ve
       // u' changes sign in [t_lo, t_hi]: safeguarded Newton from the grid point.
       const int lo_index = std::max(i - 1, 0), hi_index = std::min(i + 1, m - 1);
       const double t_lo = h * lo_index, t_hi = h * hi_index;
-      auto state_at = [&](double t) -> Vector8d {
-        const double dt = t - h * lo_index;
-        return (a_cl * dt).exp() * z[lo_index];
-      };
+      auto state_at = [&](double t) -> Vector8d { return ExpTimes<8>(a_cl, t - h * lo_index, z[lo_index]); };
       double lo = t_lo, hi = t_hi;
       double f_lo = c1 * z[lo_index], f_hi = c1 * z[hi_index];
       double t = p.t_s;
@@ -102,19 +119,36 @@ std::vector<TorquePeak> ClosedLoopTorquePeaks(const DesignPlant& plant, const Ve
       p.at_end = true;
     }
     p.torque_Nm = c * zp;
-    if (o.with_gradient) {
-      // du/dg = -N z^T - N g^T W, W = dz/dg (8 x 8), W' = A_cl W - N d z^T,
-      // W(0) = 0, so W(t) = int_0^t exp(A_cl (t - s)) Q exp(A_cl^T s) ds with
-      // Q = -N d z0^T: the upper-right block of exp([[A_cl, Q], [0, A_cl^T]] t)
-      // (Van Loan), one 16 x 16 exponential per peak.
-      Eigen::Matrix<double, 16, 16> block = Eigen::Matrix<double, 16, 16>::Zero();
-      block.topLeftCorner<8, 8>() = a_cl;
-      block.topRightCorner<8, 8>() = -n * d * z0.transpose();
-      block.bottomRightCorner<8, 8>() = a_cl.transpose();
-      const Matrix8d w = (block * p.t_s).exp().topRightCorner<8, 8>();
-      p.gradient = -n * zp.transpose() + c * w;
-    }
     peaks.push_back(p);
+  }
+  if (o.with_gradient && !peaks.empty()) {
+    // du/dg = -N z^T - N g^T W, W = dz/dg (8 x 8), W' = A_cl W - N d z^T,
+    // W(0) = 0, so W(t) = int_0^t exp(A_cl (t - s)) Q exp(A_cl^T s) ds with
+    // Q = -N d z0^T: the upper-right block of exp(M t), M = [[A_cl, Q],
+    // [0, A_cl^T]] (Van Loan). Only the row c W(t) is needed: it is the
+    // right half of r(t) = [c, 0] exp(M t), propagated over the grid by
+    // r_{i+1} = r_i exp(M h) (one 16 x 16 exponential per call) and from the
+    // grid point below a peak to the peak by the Taylor series.
+    Eigen::Matrix<double, 16, 16> block = Eigen::Matrix<double, 16, 16>::Zero();
+    block.topLeftCorner<8, 8>() = a_cl;
+    block.topRightCorner<8, 8>() = -n * d * z0.transpose();
+    block.bottomRightCorner<8, 8>() = a_cl.transpose();
+    const Eigen::Matrix<double, 16, 16> step = (block * h).exp();
+    const Eigen::Matrix<double, 16, 16> block_t = block.transpose();
+    std::vector<int> order(peaks.size());
+    for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return peaks[a].t_s < peaks[b].t_s; });
+    Eigen::Matrix<double, 16, 1> r = Eigen::Matrix<double, 16, 1>::Zero();  // as a column: r^T
+    r.head<8>() = c.transpose();
+    int at = 0;  // r is r(h at)
+    for (int k : order) {
+      TorquePeak& p = peaks[k];
+      const int below = std::min(static_cast<int>(std::floor(p.t_s / h)), m - 1);
+      for (; at < below; ++at) r = step.transpose() * r;
+      const Eigen::Matrix<double, 16, 1> rp = ExpTimes<16>(block_t, p.t_s - h * at, r);
+      const Vector8d zp = ExpTimes<8>(a_cl, p.t_s - h * at, z[at]);
+      p.gradient = -n * zp.transpose() + rp.tail<8>().transpose();
+    }
   }
   // Two candidates may refine to one peak: keep the first (the larger).
   std::vector<TorquePeak> unique;

@@ -14,26 +14,10 @@
 #include "jobs/modes_job.h"
 
 #include "design/closed_loop_response.h"
+#include "design/multi_start.h"
 #include "jobs/maneuver_job.h"
 
 namespace antenna {
-
-ClosedLoopReport AnalyzeClosedLoop(const DesignPlant& plant, const Vector8d& gains) {
-  const ModalAnalysis a = AnalyzeModes(plant.A(), plant.ClosedLoopB(gains));
-  ClosedLoopReport r;
-  r.slowest_decay_rate_per_s = 1e300;
-  for (Eigen::Index k = 0; k < a.eigenvalues.size(); ++k) {
-    r.eigenvalues.push_back(a.eigenvalues(k));
-    r.slowest_decay_rate_per_s = std::min(r.slowest_decay_rate_per_s, -a.eigenvalues(k).real());
-  }
-  for (const Mode& m : a.modes) {
-    r.omega_rad_s.push_back(m.omega_rad_s);
-    r.damping_ratios.push_back(m.kind == ModeKind::kOscillatory ? m.damping_ratio
-                                                                : (m.kind == ModeKind::kReal ? 1.0 : 0.0));
-  }
-  r.stable = r.slowest_decay_rate_per_s > 0.0;
-  return r;
-}
 
 bool DesignJobInput::IsValid(std::string* error) const {
   auto fail = [error](const std::string& what) {
@@ -100,35 +84,6 @@ std::optional<State> PostManeuverState(const AntennaModel& model, const DesignJo
   return z;
 }
 
-double FinePeakTorque(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f) {
-  const TorqueSamples fine = ClosedLoopTorque(plant, gains, f.initial_deviation, f.horizon_s,
-                                              10 * (f.samples - 1) + 1, false);
-  double peak = 0.0;
-  for (double u : fine.torque_Nm) peak = std::max(peak, std::abs(u));
-  return peak;
-}
-
-// The largest of max(0, peak |u| - u_max) [Nm] on a grid 10 times finer
-// than the samples, max(0, beta_min - beta_k), the frequency windows, and
-// instability; never taken from a solver.
-double ConstraintViolation(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f,
-                           const ClosedLoopReport& cl) {
-  double violation = 0.0;
-  if (f.kind != FormulationKind::kMinPeakTorque) {
-    violation = std::max(violation, FinePeakTorque(plant, gains, f) - f.max_torque_Nm);
-  }
-  if (f.kind != FormulationKind::kMaxDecay) {
-    for (size_t k = 0; k < cl.damping_ratios.size(); ++k) {
-      violation = std::max(violation, f.min_damping_ratio - cl.damping_ratios[k]);
-      const double w = cl.omega_rad_s[k];
-      violation = std::max(violation, f.omega_min_rad_s[k] - w);
-      if (std::isfinite(f.omega_max_rad_s[k])) violation = std::max(violation, w - f.omega_max_rad_s[k]);
-    }
-  }
-  if (!cl.stable) violation = std::max(violation, -cl.slowest_decay_rate_per_s);
-  return std::max(0.0, violation);
-}
-
 }  // namespace
 
 DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in) {
@@ -183,33 +138,71 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
     SolverOptions solver = in.solver;
     solver.control = in.control;
     if (in.control) solver.max_time_s = std::min(solver.max_time_s, std::max(1e-3, in.control->RemainingS()));
-    // The starts: k = 0 the start gains, k > 0 each gain scaled by a factor
-    // in [0.5, 1.5] from a generator seeded by (seed, k).
+    // The starts (design/multi_start.h): the start gains, the EIGOP family,
+    // seeded random perturbations.
+    const std::vector<StartPoint> points = MultiStartPoints(plant, start_gains, in.eigop, in.starts, in.seed);
     r.starts.resize(in.starts);
     for (int k = 0; k < in.starts; ++k) {
-      Vector8d g = start_gains;
-      if (k > 0) {
-        std::mt19937_64 rng(in.seed * 1000003ULL + static_cast<std::uint64_t>(k));
-        for (int i = 0; i < 8; ++i) g(i) *= 0.5 + static_cast<double>(rng() >> 11) * 0x1.0p-53;
-      }
-      r.starts[k].initial_gains = g;
+      r.starts[k].initial_gains = points[k].gains;
+      r.starts[k].origin = points[k].origin;
     }
     const auto solve_start = [&](DesignStart* st) {
       const auto t0 = std::chrono::steady_clock::now();
       FormulationOptions f = *formulation;
+      const auto natural_objective = [&](const Vector8d& g) {
+        const ClosedLoopReport cl = AnalyzeClosedLoop(plant, g);
+        const Vector8d d = g - f.reference_gains;
+        return f.kind == FormulationKind::kMaxDecay        ? cl.slowest_decay_rate_per_s
+               : f.kind == FormulationKind::kMinPeakTorque ? FinePeakTorque(plant, g, f)
+                                                           : 0.5 * d.dot(f.weights.cwiseProduct(d));
+      };
+      st->gains = st->initial_gains;
+      const auto start_failed = [&](const std::string& why) {
+        st->termination = DesignTermination::kStartFailed;
+        st->message = why;
+        st->objective_at_start = st->objective = std::numeric_limits<double>::quiet_NaN();
+        st->constraint_violation = std::numeric_limits<double>::infinity();
+        st->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      };
+      try {
+        st->objective_at_start = natural_objective(st->initial_gains);
+      } catch (const std::exception& e) {
+        return start_failed(std::string("the start's closed loop cannot be evaluated: ") + e.what());
+      }
+      if (!std::isfinite(st->objective_at_start)) {
+        return start_failed("the start's closed-loop torque overflows over the horizon (an unstable start)");
+      }
       // Solve; if the re-check finds the torque above u_max between the
-      // samples, lower the sampled limit by the overshoot and solve again
-      // from the same start (at most kRefinements times).
+      // constraint grid points, lower the limit by the overshoot and solve
+      // again from the same start (at most kRefinements times).
       constexpr int kRefinements = 3;
       for (int attempt = 0;; ++attempt) {
-        const GainFormulation problem(plant, f);
-        const std::vector<double> x0 = problem.StartingPoint(st->initial_gains);
-        const OptimizationResult opt = solver.algorithm == "ipopt" ? SolveWithIpopt(problem, x0, solver)
-                                                                   : SolveWithNlopt(problem, x0, solver);
+        std::optional<GainFormulation> problem;
+        try {
+          problem.emplace(plant, f, st->initial_gains);
+        } catch (const std::invalid_argument&) {
+          throw;
+        } catch (const std::exception& e) {
+          st->termination = DesignTermination::kStartFailed;
+          st->message = std::string("the start's closed loop cannot be evaluated: ") + e.what();
+          break;
+        }
+        const OptimizationResult opt = SolveGainProblem(*problem, solver);
+        const std::vector<double>& x0 = problem->StartingPoint();
         st->solver_termination = opt.termination;
         st->iterations += opt.iterations;
         st->evaluations += opt.evaluations;
-        st->gains = problem.Gains(opt.x.data());
+        st->restarts += opt.restarts;
+        st->gains = problem->Gains(opt.x.data());
+        if (!st->gains.allFinite()) {
+          st->termination = DesignTermination::kSolverFailed;
+          st->message = "the solver returned a non-finite point";
+          st->gains = st->initial_gains;
+          st->objective = std::numeric_limits<double>::quiet_NaN();
+          st->constraint_violation = std::numeric_limits<double>::infinity();
+          st->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          return;
+        }
         bool moved = false;
         for (size_t i = 0; i < x0.size(); ++i) {
           if (std::abs(opt.x[i] - x0[i]) > 1e-12 * std::max(1.0, std::abs(x0[i]))) moved = true;
@@ -228,12 +221,18 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
         // The overshoot, plus 1e-4 so that the next peak lands inside.
         f.torque_limit_factor *= (1.0 - 1e-4) * f.max_torque_Nm / peak;
       }
-      const ClosedLoopReport cl = AnalyzeClosedLoop(plant, st->gains);
-      st->constraint_violation = ConstraintViolation(plant, st->gains, *formulation, cl);
-      const Vector8d d = st->gains - formulation->reference_gains;
-      st->objective = formulation->kind == FormulationKind::kMaxDecay        ? cl.slowest_decay_rate_per_s
-                      : formulation->kind == FormulationKind::kMinPeakTorque ? FinePeakTorque(plant, st->gains, *formulation)
-                                                                             : 0.5 * d.dot(formulation->weights.cwiseProduct(d));
+      f = *formulation;
+      try {
+        const ClosedLoopReport cl = AnalyzeClosedLoop(plant, st->gains);
+        st->constraint_violation = ConstraintViolation(plant, st->gains, f, cl);
+        st->objective = natural_objective(st->gains);
+      } catch (const std::exception& e) {
+        // The solver ended where the closed loop has no eigendecomposition.
+        if (st->termination == DesignTermination::kConverged) st->termination = DesignTermination::kSolverFailed;
+        st->message = std::string("the final closed loop cannot be evaluated: ") + e.what();
+        st->objective = std::numeric_limits<double>::quiet_NaN();
+        st->constraint_violation = std::numeric_limits<double>::infinity();
+      }
       st->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
     // Ipopt (MUMPS) is not safe to run in several threads at once.
@@ -257,9 +256,27 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
     for (const std::exception_ptr& e : errors)
       if (e) std::rethrow_exception(e);
     // The best converged start that passes the re-check (the lowest index
-    // among equals); if none, start 0 as it ended.
+    // among equals); if none, the first start that could be evaluated, as
+    // it ended; if none could, there is no design.
     const bool maximize = formulation->kind == FormulationKind::kMaxDecay;
-    r.best_start = 0;
+    r.best_start = -1;
+    for (int k = 0; k < in.starts && r.best_start < 0; ++k) {
+      if (std::isfinite(r.starts[k].objective) && std::isfinite(r.starts[k].constraint_violation)) r.best_start = k;
+    }
+    for (const DesignStart& st : r.starts) {
+      r.iterations += st.iterations;
+      r.evaluations += st.evaluations;
+    }
+    r.solver = solver.algorithm == "ipopt" ? "ipopt" : "nlopt " + solver.algorithm;
+    if (r.best_start < 0) {
+      r.best_start = 0;
+      r.termination = r.starts[0].termination == DesignTermination::kStartFailed ? DesignTermination::kStartFailed
+                                                                                 : DesignTermination::kSolverFailed;
+      r.solver_termination = r.starts[0].solver_termination;
+      r.message = "no start could be evaluated: " + r.starts[0].message;
+      r.design_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return r;
+    }
     bool found = false;
     for (int k = 0; k < in.starts; ++k) {
       const DesignStart& st = r.starts[k];
@@ -271,16 +288,14 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
       }
     }
     const DesignStart& best = r.starts[r.best_start];
-    for (const DesignStart& st : r.starts) {
-      r.iterations += st.iterations;
-      r.evaluations += st.evaluations;
-    }
-    r.solver = solver.algorithm == "ipopt" ? "ipopt" : "nlopt " + solver.algorithm;
+    r.objective = best.objective;
+    r.objective_at_start = best.objective_at_start;
     r.solver_termination = best.solver_termination;
     r.gains_report = best.gains;
     r.has_gains = true;
     r.termination = best.termination;
     r.message = ToString(formulation->kind) + std::string(" by ") + r.solver + ": " + best.solver_termination;
+    if (!best.message.empty()) r.message += "; " + best.message;
     if (in.starts > 1) {
       r.message += " (start " + std::to_string(r.best_start) + " of " + std::to_string(in.starts) + ")";
     }

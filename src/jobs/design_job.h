@@ -15,6 +15,8 @@
 #include "design/closed_loop.h"
 #include "design/eigop.h"
 #include "design/formulation.h"
+#include "design/recheck.h"
+#include "design/solve_gain_problem.h"
 #include "jobs/response_job.h"
 #include "model/antenna_model.h"
 
@@ -71,12 +73,11 @@ struct DesignJobInput {
   /// Start of an optimization; unset: the EIGOP design with `eigop`.
   std::optional<Vector8d> initial_gains;
   DesignVerificationInput verification;
-  /// Multi-start (optimization methods): start 0 is `initial_gains` or the
-  /// EIGOP design; start k > 0 scales each of its gains by a factor in
-  /// [0.5, 1.5] drawn from a generator seeded with (seed, k), so every start
-  /// is the same whatever the thread count. The best converged start that
-  /// passes the re-check is the design.
-  int starts = 1;
+  /// Multi-start (optimization methods; design/multi_start.h): start 0 is
+  /// `initial_gains` or the EIGOP design, then the EIGOP family, then seeded
+  /// random perturbations; every start is the same whatever the thread
+  /// count. The best converged start that passes the re-check is the design.
+  int starts = 4;
   std::uint64_t seed = 1;
   /// Threads for the starts (0: all cores). Ipopt starts run one at a time.
   int threads = 0;
@@ -89,27 +90,21 @@ struct DesignJobInput {
   bool IsValid(std::string* error) const;
 };
 
-/// Closed-loop figures of merit of one gain vector.
-struct ClosedLoopReport {
-  std::vector<std::complex<double>> eigenvalues;  ///< all 8, sorted
-  std::vector<double> omega_rad_s;     ///< the 4 modes, ascending
-  std::vector<double> damping_ratios;  ///< the 4 modes
-  double slowest_decay_rate_per_s = 0.0;  ///< min over all eigenvalues of -Re
-  bool stable = false;
-};
-
-ClosedLoopReport AnalyzeClosedLoop(const DesignPlant& plant, const Vector8d& gains);
-
 /// One start of a multi-start design.
 struct DesignStart {
   Vector8d initial_gains = Vector8d::Zero();  ///< report units
+  std::string origin;                         ///< see StartPoint::origin
   Vector8d gains = Vector8d::Zero();          ///< where the solver ended
   DesignTermination termination = DesignTermination::kSolverFailed;
   std::string solver_termination;
+  /// Why the start could not be solved (start_failed), else empty.
+  std::string message;
   /// In natural units: the slowest decay rate [1/s] (max_decay), the peak
   /// torque on the fine grid [Nm] (min_peak_torque), or 1/2 (g - g_ref)^T W
-  /// (g - g_ref) (min_norm).
+  /// (g - g_ref) (min_norm); at the start gains and where the solver ended.
+  double objective_at_start = 0.0;
   double objective = 0.0;
+  int restarts = 0;  ///< SolverOptions::max_restarts used
   double constraint_violation = 0.0;  ///< as the re-check computes it
   int iterations = 0, evaluations = 0;
   double wall_time_s = 0.0;
@@ -139,6 +134,9 @@ struct DesignJobResult {
   /// constraint samples and max(0, beta_min - beta_k) over the modes.
   double constraint_violation = 0.0;
   std::string solver_termination;  ///< what the solver itself reported
+  /// The design's objective in natural units (see DesignStart), and at
+  /// the start it came from (optimization methods).
+  double objective = 0.0, objective_at_start = 0.0;
   std::vector<DesignStart> starts;  ///< every start (optimization methods)
   int best_start = -1;              ///< the start the design is taken from
   State initial_deviation{};          ///< the verification's initial state

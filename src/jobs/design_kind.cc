@@ -35,6 +35,7 @@ const std::vector<KeyUse>& DesignKeys() {
       {"solver", {"min_norm", "max_decay", "min_peak_torque"}},
       {"solver_tolerance", {"min_norm", "max_decay", "min_peak_torque"}},
       {"max_evaluations", {"min_norm", "max_decay", "min_peak_torque"}},
+      {"max_restarts", {"min_norm", "max_decay", "min_peak_torque"}},
       {"max_time_s", {"min_norm", "max_decay", "min_peak_torque"}},
       {"max_torque_Nm", {"min_norm", "max_decay", "min_peak_torque"}},
       {"horizon_s", {"min_norm", "max_decay", "min_peak_torque"}},
@@ -46,6 +47,7 @@ const std::vector<KeyUse>& DesignKeys() {
       {"threads", {"min_norm", "max_decay", "min_peak_torque"}},
       {"max_peaks", {"min_norm", "max_decay", "min_peak_torque"}},
       {"min_damping_ratio", {"min_norm", "min_peak_torque"}},
+      {"min_decay_rate_per_s", {"min_norm", "min_peak_torque"}},
       {"omega_windows_rad_s", {"min_norm", "min_peak_torque"}},
       {"reference_gains", {"min_norm"}},
   };
@@ -102,15 +104,19 @@ json Summary(const DesignJobResult& r) {
   if (!r.starts.empty()) {
     json starts = json::array();
     for (const DesignStart& st : r.starts) {
-      json row = {{"termination", ToString(st.termination)},
+      json row = {{"origin", st.origin},
+                  {"termination", ToString(st.termination)},
                   {"solver_termination", st.solver_termination},
                   {"iterations", st.iterations},
+                  {"restarts", st.restarts},
                   {"evaluations", st.evaluations},
                   {"wall_time_s", st.wall_time_s},
-                  {"initial_gains", VectorJson(st.initial_gains)},
-                  {"gains", VectorJson(st.gains)}};
+                  {"initial_gains", VectorJson(st.initial_gains)}};
+      if (st.gains.allFinite()) row["gains"] = VectorJson(st.gains);
       // A start that ended at an unstable closed loop has an unbounded
       // torque: its objective or violation is absent, never a number.
+      if (!st.message.empty()) row["message"] = st.message;
+      if (std::isfinite(st.objective_at_start)) row["objective_at_start"] = st.objective_at_start;
       if (std::isfinite(st.objective)) row["objective"] = st.objective;
       if (std::isfinite(st.constraint_violation)) row["constraint_violation"] = st.constraint_violation;
       if (!std::isfinite(st.objective) || !std::isfinite(st.constraint_violation)) row["unbounded"] = true;
@@ -118,6 +124,11 @@ json Summary(const DesignJobResult& r) {
     }
     j["starts"] = starts;
     j["best_start"] = r.best_start;
+    if (r.has_gains) {
+      j["objective"] = r.objective;
+      j["objective_at_start"] = r.objective_at_start;
+      j["objective_unit"] = r.method == "max_decay" ? "1/s" : r.method == "min_peak_torque" ? "Nm" : "report units^2";
+    }
   }
   if (!r.has_gains) return j;  // no design: nothing else to say
   j["gains"]["report_units"] = VectorJson(r.gains_report);
@@ -129,7 +140,12 @@ json Summary(const DesignJobResult& r) {
   j["closed_loop"]["omega_rad_s"] = r.closed_loop.omega_rad_s;
   j["closed_loop"]["slowest_decay_rate_per_s"] = r.closed_loop.slowest_decay_rate_per_s;
   j["closed_loop"]["stable"] = r.closed_loop.stable;
-  j["constraint_violation"] = r.constraint_violation;
+  // An unstable design has an unbounded torque: no number, a flag.
+  if (std::isfinite(r.constraint_violation)) {
+    j["constraint_violation"] = r.constraint_violation;
+  } else {
+    j["constraint_violation_unbounded"] = true;
+  }
   if (r.verified) {
     j["peak_torque_Nm"] = r.linear.peak_torque_Nm;
     if (r.linear.settling_time_s >= 0) j["settling_time_s"] = r.linear.settling_time_s;
@@ -198,9 +214,11 @@ DesignKind::Input DesignKind::Read(YamlMap& top) {
     in.solver.algorithm = m.String("solver", in.solver.algorithm);
     in.solver.relative_tolerance = m.Number("solver_tolerance", in.solver.relative_tolerance);
     in.solver.max_evaluations = m.Integer("max_evaluations", in.solver.max_evaluations);
+    in.solver.max_restarts = m.Integer("max_restarts", in.solver.max_restarts);
     in.solver.max_time_s = m.Number("max_time_s", in.solver.max_time_s);
     FormulationOptions& f = in.formulation;
     f.min_damping_ratio = m.Number("min_damping_ratio", f.min_damping_ratio);
+    f.min_decay_rate_per_s = m.Number("min_decay_rate_per_s", f.min_decay_rate_per_s);
     f.max_torque_Nm = m.Number("max_torque_Nm", f.max_torque_Nm);
     f.horizon_s = m.Number("horizon_s", f.horizon_s);
     f.samples = m.Integer("samples", f.samples);

@@ -138,7 +138,7 @@ ModalAnalysis AnalyzeModes(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
       m.eigenvalue = l;
       m.omega_rad_s = l.imag();
       m.natural_frequency_rad_s = std::abs(l);
-      m.damping_ratio = -l.real() / std::abs(l);
+      m.damping_ratio = DampingRatio(l);
       m.index = static_cast<int>(k);
       // The partner is the conjugate: mirror position in the sorted order.
       Eigen::Index partner = 0;
@@ -169,6 +169,16 @@ ModalAnalysis AnalyzeModes(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
     return x.omega_rad_s < y.omega_rad_s;
   });
   return out;
+}
+
+std::vector<int> OscillatoryByFrequency(const ModalAnalysis& a) {
+  std::vector<int> idx;
+  for (Eigen::Index k = 0; k < a.eigenvalues.size(); ++k) {
+    if (a.eigenvalues(k).imag() > a.zero_tolerance) idx.push_back(static_cast<int>(k));
+  }
+  std::stable_sort(idx.begin(), idx.end(),
+                   [&](int i, int j) { return a.eigenvalues(i).imag() < a.eigenvalues(j).imag(); });
+  return idx;
 }
 
 }  // namespace antenna

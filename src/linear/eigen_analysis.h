@@ -74,6 +74,15 @@ struct EigenAnalysisOptions {
   bool IsValid(std::string* error) const;
 };
 
+/// beta = -Re(lambda) / |lambda| (5.56): the damping ratio of a complex
+/// eigenvalue (1 for a negative real one, -1 for a positive one).
+inline double DampingRatio(std::complex<double> lambda) { return -lambda.real() / std::abs(lambda); }
+
+/// Indices into a.eigenvalues of the oscillatory eigenvalues with
+/// Im lambda > a.zero_tolerance, by ascending frequency: one per
+/// oscillatory mode (the gain designers' "mode k").
+std::vector<int> OscillatoryByFrequency(const ModalAnalysis& a);
+
 /// Solves lambda A phi = B phi for square A (invertible), B of equal size.
 /// Throws std::invalid_argument on mismatched sizes or a singular A.
 ModalAnalysis AnalyzeModes(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,

@@ -1,26 +1,25 @@
 // NLopt adapter for GainFormulation (C API: results are codes, not exceptions).
+#include "design/nlopt_adapter.h"
+
 #include <nlopt.h>
 
-#include <cstring>
 #include <stdexcept>
-
-#include "design/formulation.h"
 
 namespace antenna {
 namespace {
 
 struct Context {
-  const GainFormulation* f;
+  const GainFormulation* f = nullptr;
+  FormulationWorkspace workspace;
   int iterations = 0;
   const SolverOptions* options = nullptr;
   nlopt_opt opt = nullptr;
   RunControl::Clock::time_point started = RunControl::Clock::now();
 };
 
-double ObjectiveThunk(unsigned n, const double* x, double* grad, void* data) {
+double ObjectiveThunk(unsigned, const double* x, double* grad, void* data) {
   auto* ctx = static_cast<Context*>(data);
   ++ctx->iterations;
-  (void)n;
   if (const RunControl* control = ctx->options->control) {
     if (control->TimeUp()) nlopt_force_stop(ctx->opt);
     control->Report("optimizing (" + ctx->options->algorithm + ")", ctx->iterations, ctx->options->max_evaluations,
@@ -29,11 +28,9 @@ double ObjectiveThunk(unsigned n, const double* x, double* grad, void* data) {
   return ctx->f->Objective(x, grad);
 }
 
-void ConstraintThunk(unsigned m, double* result, unsigned n, const double* x, double* grad,
-                     void* data) {
-  (void)m;
-  (void)n;
-  static_cast<Context*>(data)->f->Constraints(x, result, grad);
+void ConstraintThunk(unsigned, double* result, unsigned, const double* x, double* grad, void* data) {
+  auto* ctx = static_cast<Context*>(data);
+  ctx->f->Constraints(x, result, grad, &ctx->workspace);
 }
 
 nlopt_algorithm Algorithm(const std::string& name) {
@@ -63,6 +60,9 @@ const char* ResultName(nlopt_result r) {
   }
 }
 
+// The CCSA family's inner dual solve (NLopt parameters, 2.7).
+void LimitDual(nlopt_opt opt) { nlopt_set_param(opt, "dual_maxeval", kDualMaxEvaluations); }
+
 }  // namespace
 
 bool IsKnownNloptAlgorithm(const std::string& name) {
@@ -74,24 +74,11 @@ bool IsKnownNloptAlgorithm(const std::string& name) {
   }
 }
 
-bool SolverOptions::IsValid(std::string* error) const {
-  auto fail = [error](const std::string& what) {
-    if (error) *error = what;
-    return false;
-  };
-  if (algorithm != "ipopt" && !IsKnownNloptAlgorithm(algorithm)) {
-    return fail("solver: unknown algorithm '" + algorithm + "' (LD_SLSQP, LD_MMA, LD_CCSAQ, LN_COBYLA, AUGLAG, ipopt)");
-  }
-  if (!(relative_tolerance >= 1e-15 && relative_tolerance <= 0.1)) return fail("solver_tolerance: must be in [1e-15, 0.1]");
-  if (max_evaluations < 1 || max_evaluations > kMaxEvaluations) return fail("max_evaluations: must be between 1 and 1000000");
-  if (!(max_time_s > 0.0 && max_time_s <= 1e5)) return fail("max_time_s: must be in (0, 1e5] s");
-  return true;
-}
-
 OptimizationResult SolveWithNlopt(const GainFormulation& f, const std::vector<double>& x0,
                                   const SolverOptions& options) {
   const nlopt_algorithm algorithm = Algorithm(options.algorithm);
   const unsigned n = f.num_variables(), m = f.num_constraints();
+  if (x0.size() != n) throw std::invalid_argument("SolveWithNlopt: x0 has the wrong size");
   nlopt_opt opt = nlopt_create(algorithm, n);
   nlopt_opt local = nullptr;
   if (algorithm == NLOPT_LD_AUGLAG) {
@@ -99,9 +86,12 @@ OptimizationResult SolveWithNlopt(const GainFormulation& f, const std::vector<do
     nlopt_set_xtol_rel(local, options.relative_tolerance);
     nlopt_set_ftol_rel(local, options.relative_tolerance);
     nlopt_set_maxeval(local, options.max_evaluations);
+    LimitDual(local);
     nlopt_set_local_optimizer(opt, local);
   }
-  Context ctx{&f};
+  if (algorithm == NLOPT_LD_MMA || algorithm == NLOPT_LD_CCSAQ) LimitDual(opt);
+  Context ctx;
+  ctx.f = &f;
   ctx.options = &options;
   ctx.opt = opt;
   const std::vector<double> lb = f.LowerBounds(), ub = f.UpperBounds();
@@ -127,10 +117,9 @@ OptimizationResult SolveWithNlopt(const GainFormulation& f, const std::vector<do
   r.ending = code == NLOPT_MAXEVAL_REACHED || code == NLOPT_MAXTIME_REACHED ? SolverEnding::kBudgetExhausted
              : code > 0                                                     ? SolverEnding::kConverged
                                                                             : SolverEnding::kFailed;
-  r.solver_success = r.ending == SolverEnding::kConverged;
   r.objective = fmin;
   r.iterations = ctx.iterations;
-  r.evaluations = f.evaluations();
+  r.evaluations = ctx.workspace.evaluations;
   if (local) nlopt_destroy(local);
   nlopt_destroy(opt);
   return r;

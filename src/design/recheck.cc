@@ -1,0 +1,59 @@
+#include "design/recheck.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "design/closed_loop_response.h"
+#include "linear/eigen_analysis.h"
+
+namespace antenna {
+
+ClosedLoopReport AnalyzeClosedLoop(const DesignPlant& plant, const Vector8d& gains) {
+  const ModalAnalysis a = AnalyzeModes(plant.A(), plant.ClosedLoopB(gains));
+  ClosedLoopReport r;
+  r.slowest_decay_rate_per_s = 1e300;
+  for (Eigen::Index k = 0; k < a.eigenvalues.size(); ++k) {
+    r.eigenvalues.push_back(a.eigenvalues(k));
+    r.slowest_decay_rate_per_s = std::min(r.slowest_decay_rate_per_s, -a.eigenvalues(k).real());
+  }
+  for (const Mode& m : a.modes) {
+    r.omega_rad_s.push_back(m.omega_rad_s);
+    r.damping_ratios.push_back(m.kind == ModeKind::kOscillatory ? m.damping_ratio
+                                                                : (m.kind == ModeKind::kReal ? 1.0 : 0.0));
+  }
+  r.stable = r.slowest_decay_rate_per_s > 0.0;
+  return r;
+}
+
+double FinePeakTorque(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f) {
+  const TorqueSamples fine =
+      ClosedLoopTorque(plant, gains, f.initial_deviation, f.horizon_s, 10 * (f.samples - 1) + 1, false);
+  double peak = 0.0;
+  for (double u : fine.torque_Nm) {
+    if (!std::isfinite(u)) return std::numeric_limits<double>::infinity();
+    peak = std::max(peak, std::abs(u));
+  }
+  return peak;
+}
+
+double ConstraintViolation(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f,
+                           const ClosedLoopReport& cl) {
+  double violation = 0.0;
+  if (f.kind != FormulationKind::kMinPeakTorque) {
+    violation = std::max(violation, FinePeakTorque(plant, gains, f) - f.max_torque_Nm);
+  }
+  if (f.kind != FormulationKind::kMaxDecay) {
+    for (size_t k = 0; k < cl.damping_ratios.size(); ++k) {
+      violation = std::max(violation, f.min_damping_ratio - cl.damping_ratios[k]);
+      const double w = cl.omega_rad_s[k];
+      violation = std::max(violation, f.omega_min_rad_s[k] - w);
+      if (std::isfinite(f.omega_max_rad_s[k])) violation = std::max(violation, w - f.omega_max_rad_s[k]);
+    }
+    violation = std::max(violation, f.min_decay_rate_per_s - cl.slowest_decay_rate_per_s);
+  }
+  if (!cl.stable) violation = std::max(violation, -cl.slowest_decay_rate_per_s);
+  return std::max(0.0, violation);
+}
+
+}  // namespace antenna

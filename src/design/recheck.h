@@ -1,0 +1,42 @@
+#ifndef ANTENNA_DESIGN_RECHECK_H_
+#define ANTENNA_DESIGN_RECHECK_H_
+
+// The re-check of a designed gain vector: its constraints recomputed from
+// scratch on a finer grid, never taken from a solver. The design job calls
+// it for every start and for the design.
+
+#include <complex>
+#include <vector>
+
+#include "design/closed_loop.h"
+#include "design/formulation.h"
+
+namespace antenna {
+
+/// Closed-loop figures of merit of one gain vector.
+struct ClosedLoopReport {
+  std::vector<std::complex<double>> eigenvalues;  ///< all 8, sorted
+  std::vector<double> omega_rad_s;     ///< the 4 modes, ascending
+  std::vector<double> damping_ratios;  ///< the 4 modes (1 for a real mode)
+  double slowest_decay_rate_per_s = 0.0;  ///< min over all eigenvalues of -Re
+  bool stable = false;
+};
+
+ClosedLoopReport AnalyzeClosedLoop(const DesignPlant& plant, const Vector8d& gains);
+
+/// max |u(t)| [Nm] of the linear closed loop from f.initial_deviation on
+/// a uniform grid 10 times finer than f.samples over [0, f.horizon_s]; not
+/// finite if the closed loop is unstable enough to overflow.
+double FinePeakTorque(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f);
+
+/// The largest of: max(0, peak |u| - u_max) [Nm] on the fine grid
+/// (min_norm, max_decay), max(0, beta_min - beta_k), the frequency windows
+/// [rad/s] and sigma_min - slowest decay [1/s] (min_norm,
+/// min_peak_torque), and the instability -slowest decay [1/s]. 0 when every
+/// constraint holds.
+double ConstraintViolation(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f,
+                           const ClosedLoopReport& closed_loop);
+
+}  // namespace antenna
+
+#endif  // ANTENNA_DESIGN_RECHECK_H_

@@ -1,0 +1,74 @@
+#ifndef ANTENNA_DESIGN_SOLVE_GAIN_PROBLEM_H_
+#define ANTENNA_DESIGN_SOLVE_GAIN_PROBLEM_H_
+
+// One solver run on a GainFormulation: NLopt (design/nlopt_adapter.h) or
+// Ipopt (design/ipopt_adapter.h) behind one entry point, SolveGainProblem.
+
+#include <string>
+#include <vector>
+
+#include "core/enum_names.h"
+#include "core/run_control.h"
+#include "design/formulation.h"
+
+namespace antenna {
+
+/// How a solver run ended, in the solver's own terms mapped to three cases.
+enum class SolverEnding {
+  kConverged,        ///< its convergence criterion was met (NLopt SUCCESS/FTOL/XTOL/STOPVAL, Ipopt Solve_Succeeded/Acceptable)
+  kBudgetExhausted,  ///< evaluation, iteration or time cap
+  kFailed,           ///< any other ending (errors, infeasibility, roundoff)
+};
+inline constexpr EnumNames<SolverEnding, 3> kSolverEndingNames{{{
+    {SolverEnding::kConverged, "converged"},
+    {SolverEnding::kBudgetExhausted, "budget_exhausted"},
+    {SolverEnding::kFailed, "failed"},
+}}};
+
+struct SolverOptions {
+  std::string algorithm = "LD_SLSQP";  ///< NLopt name, or "ipopt"
+  double relative_tolerance = 1e-8;
+  /// NLopt: evaluations; Ipopt: iterations. Shared by the restarts.
+  int max_evaluations = 3000;
+  double max_time_s = 60.0;
+  /// A run that ends in a solver error (NLopt ROUNDOFF_LIMITED, FAILURE;
+  /// Ipopt restoration failures) after it moved is restarted from where it
+  /// ended, with a fresh quasi-Newton state, at most this many times; the
+  /// ending is the last run's. 0: no restart.
+  int max_restarts = 3;
+  /// Set by the design job, not from YAML: progress and the time limit
+  /// (NLopt is stopped when it passes). Null: neither.
+  const RunControl* control = nullptr;
+
+  static constexpr int kMaxEvaluations = 1000000;  ///< bound on max_evaluations
+  /// Errors name the problem-file key (in `design:`) first: solver,
+  /// solver_tolerance, max_evaluations, max_time_s, max_restarts.
+  bool IsValid(std::string* error) const;
+};
+
+/// Result of SolveGainProblem.
+struct OptimizationResult {
+  std::string solver;
+  SolverEnding ending = SolverEnding::kFailed;
+  /// The solver's own code; with restarts, every run's, in order
+  /// ("ROUNDOFF_LIMITED, FTOL_REACHED").
+  std::string termination;
+  std::vector<double> x;  ///< where the last run ended (scaled variables)
+  double objective = 0.0;  ///< f(x), scaled as the solver saw it
+  int iterations = 0;      ///< solver iterations (NLopt: objective calls)
+  int evaluations = 0;     ///< closed-loop evaluations
+  int restarts = 0;
+};
+
+/// True for the NLopt algorithm names the NLopt adapter accepts (LD_SLSQP,
+/// LD_MMA, LD_CCSAQ, LN_COBYLA, AUGLAG).
+bool IsKnownNloptAlgorithm(const std::string& name);
+
+/// Solves `f` from f.StartingPoint() with options.algorithm, restarting
+/// after solver errors (SolverOptions::max_restarts). Throws
+/// std::invalid_argument for invalid options.
+OptimizationResult SolveGainProblem(const GainFormulation& f, const SolverOptions& options);
+
+}  // namespace antenna
+
+#endif  // ANTENNA_DESIGN_SOLVE_GAIN_PROBLEM_H_
