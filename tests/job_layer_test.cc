@@ -148,6 +148,12 @@ TEST_F(JobLayer, DesignEngineKeysHaveBounds) {
                  "design.torque_constraint: 'dense' is not one of: local_reduction, sampled");
   ExpectBadInput("run " + kReport + "/eigop-10pct.yaml --set design.starts=4",
                  "design.starts: not used by method eigop");
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.max_restarts=11",
+                 "design.max_restarts: must be between 0 and 10");
+  ExpectBadInput("run " + kReport + "/min-peak-torque-10pct.yaml --set design.min_decay_rate_per_s=-1",
+                 "design.min_decay_rate_per_s: must be in [0, 10] 1/s");
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.min_decay_rate_per_s=0.1",
+                 "design.min_decay_rate_per_s: not used by method max_decay");
 }
 
 TEST_F(JobLayer, LargeProblemFileIsRejectedBeforeParsing) {

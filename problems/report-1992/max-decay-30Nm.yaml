@@ -5,7 +5,7 @@ variant: report-1992
 plots: true
 design:
   method: max_decay
-  solver: LN_COBYLA
+  solver: LD_SLSQP           # the gradient solver that reaches the best designs here (results/benchmarks.md)
   max_torque_Nm: 30          # the limit (min_norm, max_decay); the scale of s (min_peak_torque)
   horizon_s: 120             # torque samples on [0, T]
   samples: 2401              # 0.05 s apart; the re-check looks 10 times finer

@@ -5,7 +5,7 @@ variant: report-1992
 plots: true
 design:
   method: min_peak_torque
-  solver: LN_COBYLA
+  solver: LD_SLSQP           # the gradient solver that reaches the best designs here (results/benchmarks.md)
   min_damping_ratio: 0.1     # min_norm, min_peak_torque
   max_torque_Nm: 30          # the limit (min_norm, max_decay); the scale of s (min_peak_torque)
   horizon_s: 120             # torque samples on [0, T]

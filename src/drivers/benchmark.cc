@@ -187,9 +187,28 @@ nlohmann::json RunBenchmarkVariant(const BenchmarkVariant& v, int repeats) {
     row["slowest_decay_rate_per_s"] = last["closed_loop"]["slowest_decay_rate_per_s"];
     row["peak_torque_Nm"] = last["peak_torque_Nm"];
     row["settling_time_s"] = last["settling_time_s"];
-    row["objective"] = v.method == "max_decay" ? last["closed_loop"]["slowest_decay_rate_per_s"]
-                       : v.method == "min_peak_torque" ? last["peak_torque_Nm"]
-                                                       : nlohmann::json();
+    // The objective in natural units (the summary's, the best start's), and
+    // over the starts: how many converged, the spread of their objectives,
+    // the median time of one start.
+    row["objective"] = last.contains("objective") ? last["objective"] : nlohmann::json();
+    if (last.contains("starts")) {
+      const nlohmann::json& starts = last["starts"];
+      row["starts"] = starts.size();
+      std::vector<double> objectives, times;
+      for (const auto& s : starts) {
+        times.push_back(s.value("wall_time_s", 0.0));
+        if (s.value("termination", "") == "converged" && s.contains("objective") &&
+            s.value("constraint_violation", 1.0) <= 1e-6) {
+          objectives.push_back(s["objective"].get<double>());
+        }
+      }
+      row["converged_starts"] = objectives.size();
+      if (!objectives.empty()) {
+        row["objective_min"] = *std::min_element(objectives.begin(), objectives.end());
+        row["objective_max"] = *std::max_element(objectives.begin(), objectives.end());
+      }
+      if (!times.empty()) row["start_time_median_s"] = Median(times);
+    }
   } else {
     row["termination"] = last["termination"];
     row["iterations"] = last["integrator"]["steps"];
@@ -239,20 +258,30 @@ OutputFiles BenchmarkFiles(const nlohmann::json& rows, const BenchmarkOptions& o
      << o.max_solver_time_s << " s; maneuvers at rtol " << o.maneuver_rtol << ", atol "
      << o.maneuver_atol << "). The constraint violation is the design job's re-check, not the "
      << "solver's word. Peak memory is the child process's maximum resident set.\n\n"
-     << "| problem | method | solver | success | termination | iterations | evaluations | "
-        "objective | violation | slowest decay [1/s] | peak torque [Nm] | wall median [s] | "
-        "[min, max] | peak memory [MB] |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+     << "The objective is the design's, in natural units (decay rate 1/s, peak torque Nm on the "
+     << "fine grid, or the weighted gain change); the starts column is converged starts (with the "
+     << "re-check passed) / starts, the spread is the range of their objectives, one start is the "
+     << "median design time of one start in the last repetition, the wall time is the whole "
+     << "multi-start design (starts run on all cores, Ipopt one at a time).\n\n"
+     << "| problem | method | solver | success | termination | starts | objective | spread over starts | "
+        "iterations | evaluations | violation | slowest decay [1/s] | peak torque [Nm] | one start [s] | "
+        "wall median [s] | [min, max] | peak memory [MB] |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     md << "| " << r["problem"].get<std::string>() << " | " << r["method"].get<std::string>() << " | "
        << r["solver"].get<std::string>() << " | " << (r["success"].get<bool>() ? "yes" : "**no**")
        << " | " << (r.contains("termination") ? r["termination"].get<std::string>() : "-") << " | "
-       << (r.contains("iterations") ? r["iterations"].dump() : "-") << " | "
+       << (r.contains("starts") ? r["converged_starts"].dump() + "/" + r["starts"].dump() : "-") << " | "
+       << Num(r.value("objective", nlohmann::json()), "%.5g") << " | "
+       << (r.contains("objective_min")
+               ? "[" + Num(r["objective_min"], "%.4g") + ", " + Num(r["objective_max"], "%.4g") + "]"
+               : std::string("-"))
+       << " | " << (r.contains("iterations") ? r["iterations"].dump() : "-") << " | "
        << (r.contains("evaluations") ? r["evaluations"].dump() : "-") << " | "
-       << Num(r.value("objective", nlohmann::json()), "%.4g") << " | "
        << Num(r.value("constraint_violation", nlohmann::json()), "%.1e") << " | "
        << Num(r.value("slowest_decay_rate_per_s", nlohmann::json()), "%.4f") << " | "
        << Num(r.value("peak_torque_Nm", nlohmann::json()), "%.2f") << " | "
+       << Num(r.value("start_time_median_s", nlohmann::json()), "%.4f") << " | "
        << Num(r["wall_time_median_s"], "%.4f") << " | "
        << (r.contains("wall_time_min_s")
                ? "[" + Num(r["wall_time_min_s"], "%.4f") + ", " + Num(r["wall_time_max_s"], "%.4f") + "]"
