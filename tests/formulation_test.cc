@@ -54,7 +54,8 @@ TEST(ClosedLoopTorque, GradientEqualsCentralDifferences) {
 }
 
 TEST(GainFormulation, ConstraintJacobiansEqualCentralDifferences) {
-  for (TorqueConstraint torque : {TorqueConstraint::kLocalReduction, TorqueConstraint::kSampled}) {
+  for (TorqueConstraint torque :
+       {TorqueConstraint::kLocalReduction, TorqueConstraint::kSampled, TorqueConstraint::kAggregated}) {
     for (FormulationKind kind :
          {FormulationKind::kMinNorm, FormulationKind::kMaxDecay, FormulationKind::kMinPeakTorque}) {
       FormulationOptions o;

@@ -32,6 +32,7 @@ bool FormulationOptions::IsValid(std::string* error) const {
   }
   if (!(torque_limit_factor > 0.0 && torque_limit_factor <= 1.0)) return fail("torque_limit_factor: must be in (0, 1]");
   if (max_peaks < 1 || max_peaks > 1000) return fail("max_peaks: must be between 1 and 1000");
+  if (!(aggregation_rho >= 1.0 && aggregation_rho <= 1e6)) return fail("aggregation_rho: must be in [1, 1e6]");
   return true;
 }
 
@@ -58,13 +59,15 @@ int BlockRows(ConstraintBlock block, const FormulationOptions& o) {
     case ConstraintBlock::kDamping: return kModes;
     case ConstraintBlock::kWindows: return kWindowRows;
     case ConstraintBlock::kTorque:
-      return o.torque_constraint == TorqueConstraint::kSampled ? 2 * o.samples : o.max_peaks;
+      return o.torque_constraint == TorqueConstraint::kSampled      ? 2 * o.samples
+             : o.torque_constraint == TorqueConstraint::kAggregated ? 1
+                                                                    : o.max_peaks;
   }
   return 0;
 }
 
 double PeakTorque(const DesignPlant& plant, const Vector8d& g, const FormulationOptions& o) {
-  if (o.torque_constraint == TorqueConstraint::kLocalReduction) {
+  if (o.torque_constraint != TorqueConstraint::kSampled) {
     TorquePeakOptions p;
     p.coarse_samples = o.samples;
     p.max_peaks = 1;
@@ -99,7 +102,7 @@ GainFormulation::GainFormulation(const DesignPlant& plant, const FormulationOpti
   const ModalAnalysis a = AnalyzeModes(plant_.A(), plant_.ClosedLoopB(start_gains));
   const double w_max = a.eigenvalues.imag().cwiseAbs().maxCoeff();
   const double h = options_.horizon_s / (options_.samples - 1);
-  torque_margin_ = options_.torque_constraint == TorqueConstraint::kLocalReduction
+  torque_margin_ = options_.torque_constraint != TorqueConstraint::kSampled
                        ? options_.torque_limit_factor
                        : (w_max * h < 2.0 ? std::cos(0.5 * w_max * h) : 0.5) * options_.torque_limit_factor;
   switch (options_.kind) {
@@ -283,7 +286,7 @@ void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorksp
       case ConstraintBlock::kTorque: {
         const double scale = 1.0 / options_.max_torque_Nm;
         const double bound = (epigraph ? x[8] : 1.0) * torque_margin_;
-        if (options_.torque_constraint == TorqueConstraint::kLocalReduction) {
+        if (options_.torque_constraint != TorqueConstraint::kSampled) {
           // In logarithms, log(|u_k| / u_max) - log(1 or s) <= 0: the same
           // constraint, but a closed loop that grows like exp(sigma t) gives
           // rows of size sigma T instead of exp(sigma T), with a gradient
@@ -296,6 +299,38 @@ void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorksp
               ClosedLoopTorquePeaks(plant_, g, options_.initial_deviation, options_.horizon_s, o);
           for (const TorquePeak& p : peaks) {
             if (!std::isfinite(p.torque_Nm) || !p.gradient.allFinite()) return fail();
+          }
+          if (options_.torque_constraint == TorqueConstraint::kAggregated) {
+            // KS over p_k = log(|u_k| / u_max) - log(1 or s): weights
+            // w_k = exp(rho (p_k - max p)) / sum, gradient sum w_k dp_k.
+            if (peaks.empty()) {
+              c[row++] = -1.0;
+              break;
+            }
+            std::vector<double> p(peaks.size());
+            double top = -1e300;
+            for (size_t k = 0; k < peaks.size(); ++k) {
+              const double magnitude = std::max(std::abs(peaks[k].torque_Nm), 1e-12 * options_.max_torque_Nm);
+              p[k] = std::log(scale * magnitude) - std::log(bound);
+              top = std::max(top, p[k]);
+            }
+            const double rho = options_.aggregation_rho;
+            double sum = 0.0;
+            for (double v : p) sum += std::exp(rho * (v - top));
+            c[row] = top + std::log(sum) / rho;
+            if (gradient) {
+              for (size_t k = 0; k < peaks.size(); ++k) {
+                const double weight = std::exp(rho * (p[k] - top)) / sum;
+                const double magnitude = std::max(std::abs(peaks[k].torque_Nm), 1e-12 * options_.max_torque_Nm);
+                const double sign = peaks[k].torque_Nm >= 0.0 ? 1.0 : -1.0;
+                for (int j = 0; j < 8; ++j)
+                  jac[static_cast<size_t>(row) * n + j] +=
+                      weight * sign * peaks[k].gradient(j) / magnitude * variable_scale_(j);
+                if (epigraph) jac[static_cast<size_t>(row) * n + 8] -= weight / x[8];
+              }
+            }
+            ++row;
+            break;
           }
           for (int k = 0; k < options_.max_peaks; ++k, ++row) {
             if (k >= static_cast<int>(peaks.size())) {

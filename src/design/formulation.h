@@ -22,7 +22,8 @@
 //            for the k-th mode by frequency (a side without a window is -1);
 //   torque   local reduction: log(|u(t_k*)| / u_max) - log(1 or s) <= 0 at
 //            the local maxima of |u| (design/torque_peaks.h), at most
-//            max_peaks rows; or sampled: (+-u(t_i) - U) / u_max <= 0.
+//            max_peaks rows; or sampled: (+-u(t_i) - U) / u_max <= 0; or
+//            aggregated: one Kreisselmeier-Steinhauser row over the peaks.
 //
 // The decay and damping rows, and the torque peaks, are sorted by value,
 // largest first: the k-th largest of continuous functions is continuous, so
@@ -62,10 +63,15 @@ enum class TorqueConstraint {
   /// One row per sample and sign (2 x samples rows), the limit lowered by
   /// cos(w_max h / 2) so that it also holds between the samples.
   kSampled,
+  /// One row: the Kreisselmeier-Steinhauser aggregate of the local-reduction
+  /// rows p_k, KS = max p + (1/rho) log sum exp(rho (p_k - max p)): smooth
+  /// where peaks cross, and above max p by at most log(rows)/rho.
+  kAggregated,
 };
-inline constexpr EnumNames<TorqueConstraint, 2> kTorqueConstraintNames{{{
+inline constexpr EnumNames<TorqueConstraint, 3> kTorqueConstraintNames{{{
     {TorqueConstraint::kLocalReduction, "local_reduction"},
     {TorqueConstraint::kSampled, "sampled"},
+    {TorqueConstraint::kAggregated, "aggregated"},
 }}};
 
 /// The constraint blocks (see the file comment), in row order.
@@ -103,6 +109,9 @@ struct FormulationOptions {
   TorqueConstraint torque_constraint = TorqueConstraint::kLocalReduction;
   /// Local reduction: at most this many peak rows (the largest |u| first).
   int max_peaks = 40;
+  /// rho of the aggregated form (in units of 1 / log(|u| / u_max)): two
+  /// equal peaks are held 100 log(2) / rho % below the limit (0.35 % at 200).
+  double aggregation_rho = 200.0;
 
   static constexpr double kMaxHorizonS = 1e4;  ///< bound on horizon_s
   static constexpr int kMaxSamples = 20001;    ///< bound on samples

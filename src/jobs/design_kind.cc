@@ -46,6 +46,7 @@ const std::vector<KeyUse>& DesignKeys() {
       {"seed", {"min_norm", "max_decay", "min_peak_torque"}},
       {"threads", {"min_norm", "max_decay", "min_peak_torque"}},
       {"max_peaks", {"min_norm", "max_decay", "min_peak_torque"}},
+      {"aggregation_rho", {"min_norm", "max_decay", "min_peak_torque"}},
       {"min_damping_ratio", {"min_norm", "min_peak_torque"}},
       {"min_decay_rate_per_s", {"min_norm", "min_peak_torque"}},
       {"omega_windows_rad_s", {"min_norm", "min_peak_torque"}},
@@ -231,6 +232,7 @@ DesignKind::Input DesignKind::Read(YamlMap& top) {
           m.Choice("torque_constraint", names, kTorqueConstraintNames.Name(f.torque_constraint)));
     }
     f.max_peaks = m.Integer("max_peaks", f.max_peaks);
+    f.aggregation_rho = m.Number("aggregation_rho", f.aggregation_rho);
     in.starts = m.Integer("starts", in.starts);
     {
       const int seed = m.Integer("seed", static_cast<int>(in.seed));
