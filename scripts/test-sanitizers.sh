@@ -12,10 +12,11 @@ FLAGS=()
 FILTER=()
 if [[ "$MODE" == "--fast" ]]; then
   FLAGS=(-DCMAKE_CXX_FLAGS_DEBUG="-O1 -g")
-  # The long runs (designs with NLopt, the golden designs, the kill test):
-  # covered by the Release run; here the loader, the jobs' short paths, the
+  # The long runs (the kill test, the benchmark harness, the consistent
+  # problems): covered by the Release run; here the loader, the jobs, the
+  # designs and their golden files (which must hold in this build too), the
   # CLI and the kernels.
-  FILTER=(-E "Golden\\.|KillTest\\.|DesignJob\\.|Benchmark|Reproduce\\.ConsistentProblemsRun")
+  FILTER=(-E "KillTest\\.|Benchmark|Reproduce\\.ConsistentProblemsRun")
 fi
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DANTENNA_SANITIZE=ON "${FLAGS[@]}" > build-asan.log 2>&1 \
   || { cat build-asan.log; exit 1; }

@@ -220,16 +220,16 @@ namespace {
 
 TEST(DesignJob, MultiStartIsTheSameWithOneAndTwoThreads) {
   const AntennaModel model(SystemParameters{}, ModelVariant::kReport1992);
-  DesignJobInput in = ReportDesign("max_decay", "LN_COBYLA");
-  in.starts = 4;
+  DesignJobInput in = ReportDesign("max_decay", "LD_SLSQP");
+  in.starts = 8;  // the given start, the five EIGOP-family starts, two random ones
   in.seed = 7;
   in.threads = 1;
   const DesignJobResult one = RunDesignJob(model, in);
   in.threads = 2;
   const DesignJobResult two = RunDesignJob(model, in);
-  ASSERT_EQ(one.starts.size(), 4u);
-  ASSERT_EQ(two.starts.size(), 4u);
-  for (int k = 0; k < 4; ++k) {
+  ASSERT_EQ(one.starts.size(), 8u);
+  ASSERT_EQ(two.starts.size(), 8u);
+  for (int k = 0; k < 8; ++k) {
     EXPECT_EQ(one.starts[k].gains, two.starts[k].gains) << "start " << k;
     EXPECT_EQ(one.starts[k].termination, two.starts[k].termination) << "start " << k;
   }
