@@ -31,7 +31,7 @@ enum class DesignTermination {
   kNoProgress,          ///< the solver returned its start
   kSolverFailed,        ///< the solver (or EIGOP) ended in an error
   kRecheckFailed,       ///< the re-check on the fine grid finds a violation
-  kStartFailed,         ///< no start: the EIGOP start or the own maneuver failed
+  kStartFailed,         ///< no start: the EIGOP start or the own maneuver failed, or no start could be evaluated
   kVerificationFailed,  ///< a verification run did not complete, or exceeded u_max
   kTimeLimit,           ///< antenna run --time-limit
 };
