@@ -139,21 +139,27 @@ TEST_F(JobLayer, HorizonsAndCountsHaveBounds) {
 }
 
 TEST_F(JobLayer, DesignEngineKeysHaveBounds) {
-  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.starts=0", "design.starts: must be between 1 and 256");
-  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.threads=100",
-                 "design.threads: must be between 0 (all cores) and 64");
-  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.max_peaks=0",
-                 "design.max_peaks: must be between 1 and 1000");
-  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.torque_constraint=dense",
-                 "design.torque_constraint: 'dense' is not one of: local_reduction, sampled");
-  ExpectBadInput("run " + kReport + "/eigop-10pct.yaml --set design.starts=4",
-                 "design.starts: not used by method eigop");
-  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.max_restarts=11",
-                 "design.max_restarts: must be between 0 and 10");
-  ExpectBadInput("run " + kReport + "/min-peak-torque-10pct.yaml --set design.min_decay_rate_per_s=-1",
-                 "design.min_decay_rate_per_s: must be in [0, 10] 1/s");
-  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.min_decay_rate_per_s=0.1",
-                 "design.min_decay_rate_per_s: not used by method max_decay");
+  struct Case {
+    const char* problem;
+    const char* set;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"max-decay-30Nm", "design.starts=0", "design.starts: must be between 1 and 256"},
+      {"max-decay-30Nm", "design.threads=100", "design.threads: must be between 0 (all cores) and 64"},
+      {"max-decay-30Nm", "design.max_peaks=0", "design.max_peaks: must be between 1 and 1000"},
+      {"max-decay-30Nm", "design.torque_constraint=dense",
+       "design.torque_constraint: 'dense' is not one of: local_reduction, sampled, aggregated"},
+      {"eigop-10pct", "design.starts=4", "design.starts: not used by method eigop"},
+      {"max-decay-30Nm", "design.max_restarts=11", "design.max_restarts: must be between 0 and 10"},
+      {"min-peak-torque-10pct", "design.min_decay_rate_per_s=-1", "design.min_decay_rate_per_s: must be in [0, 10] 1/s"},
+      {"max-decay-30Nm", "design.min_decay_rate_per_s=0.1", "design.min_decay_rate_per_s: not used by method max_decay"},
+      {"max-decay-30Nm", "design.aggregation_rho=0.5", "design.aggregation_rho: must be in [1, 1e6]"},
+      {"max-decay-30Nm", "design.seed=-1", "design.seed: must be a non-negative whole number"},
+  };
+  for (const Case& c : cases) {
+    ExpectBadInput("run " + kReport + "/" + c.problem + ".yaml --set " + c.set, c.message);
+  }
 }
 
 TEST_F(JobLayer, LargeProblemFileIsRejectedBeforeParsing) {

@@ -173,23 +173,6 @@ double GainFormulation::Objective(const double* x, double* grad) const {
   return 0.0;
 }
 
-double GainFormulation::NaturalObjective(const double* x) const {
-  const Vector8d g = Gains(x);
-  switch (options_.kind) {
-    case FormulationKind::kMinNorm: {
-      const Vector8d d = g - options_.reference_gains;
-      return 0.5 * d.dot(options_.weights.cwiseProduct(d));
-    }
-    case FormulationKind::kMaxDecay: {
-      const ModalAnalysis a = AnalyzeModes(plant_.A(), plant_.ClosedLoopB(g));
-      return (-a.eigenvalues.real()).minCoeff();
-    }
-    case FormulationKind::kMinPeakTorque:
-      return PeakTorque(plant_, g, options_);
-  }
-  return 0.0;
-}
-
 void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorkspace* w) const {
   const int n = num_variables();
   if (static_cast<int>(w->x.size()) == n && std::equal(x, x + n, w->x.begin()) && (w->has_gradient || !gradient)) {
@@ -284,6 +267,7 @@ void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorksp
         }
         break;
       case ConstraintBlock::kTorque: {
+        const int row_end = row + BlockRows(block, options_);
         const double scale = 1.0 / options_.max_torque_Nm;
         const double bound = (epigraph ? x[8] : 1.0) * torque_margin_;
         if (options_.torque_constraint != TorqueConstraint::kSampled) {
@@ -297,55 +281,33 @@ void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorksp
           o.with_gradient = gradient;
           const std::vector<TorquePeak> peaks =
               ClosedLoopTorquePeaks(plant_, g, options_.initial_deviation, options_.horizon_s, o);
+          std::vector<Row> rows;  // p_k = log(|u_k| / u_max) - log(1 or s), largest first
           for (const TorquePeak& p : peaks) {
             if (!std::isfinite(p.torque_Nm) || !p.gradient.allFinite()) return fail();
+            const double magnitude = std::max(std::abs(p.torque_Nm), 1e-12 * options_.max_torque_Nm);
+            const double sign = p.torque_Nm >= 0.0 ? 1.0 : -1.0;
+            Row r{std::log(scale * magnitude) - std::log(bound), Eigen::Matrix<double, 1, 9>::Zero()};
+            if (gradient) {
+              for (int j = 0; j < 8; ++j) r.second(j) = sign * p.gradient(j) / magnitude * variable_scale_(j);
+              if (epigraph) r.second(8) = -1.0 / x[8];
+            }
+            rows.push_back(r);
           }
           if (options_.torque_constraint == TorqueConstraint::kAggregated) {
-            // KS over p_k = log(|u_k| / u_max) - log(1 or s): weights
-            // w_k = exp(rho (p_k - max p)) / sum, gradient sum w_k dp_k.
-            if (peaks.empty()) {
-              c[row++] = -1.0;
-              break;
+            // KS over the p_k: weights w_k = exp(rho (p_k - max p)) / sum,
+            // gradient sum w_k dp_k; no peak: the row -1.
+            Row ks{-1.0, Eigen::Matrix<double, 1, 9>::Zero()};
+            if (!rows.empty()) {
+              const double top = rows.front().first, rho = options_.aggregation_rho;
+              double sum = 0.0;
+              for (const Row& r : rows) sum += std::exp(rho * (r.first - top));
+              ks.first = top + std::log(sum) / rho;
+              for (const Row& r : rows) ks.second += std::exp(rho * (r.first - top)) / sum * r.second;
             }
-            std::vector<double> p(peaks.size());
-            double top = -1e300;
-            for (size_t k = 0; k < peaks.size(); ++k) {
-              const double magnitude = std::max(std::abs(peaks[k].torque_Nm), 1e-12 * options_.max_torque_Nm);
-              p[k] = std::log(scale * magnitude) - std::log(bound);
-              top = std::max(top, p[k]);
-            }
-            const double rho = options_.aggregation_rho;
-            double sum = 0.0;
-            for (double v : p) sum += std::exp(rho * (v - top));
-            c[row] = top + std::log(sum) / rho;
-            if (gradient) {
-              for (size_t k = 0; k < peaks.size(); ++k) {
-                const double weight = std::exp(rho * (p[k] - top)) / sum;
-                const double magnitude = std::max(std::abs(peaks[k].torque_Nm), 1e-12 * options_.max_torque_Nm);
-                const double sign = peaks[k].torque_Nm >= 0.0 ? 1.0 : -1.0;
-                for (int j = 0; j < 8; ++j)
-                  jac[static_cast<size_t>(row) * n + j] +=
-                      weight * sign * peaks[k].gradient(j) / magnitude * variable_scale_(j);
-                if (epigraph) jac[static_cast<size_t>(row) * n + 8] -= weight / x[8];
-              }
-            }
-            ++row;
-            break;
+            rows.assign(1, ks);
           }
-          for (int k = 0; k < options_.max_peaks; ++k, ++row) {
-            if (k >= static_cast<int>(peaks.size())) {
-              c[row] = -1.0;
-              continue;
-            }
-            const double magnitude = std::max(std::abs(peaks[k].torque_Nm), 1e-12 * options_.max_torque_Nm);
-            const double sign = peaks[k].torque_Nm >= 0.0 ? 1.0 : -1.0;
-            c[row] = std::log(scale * magnitude) - std::log(bound);
-            if (gradient) {
-              for (int j = 0; j < 8; ++j)
-                jac[static_cast<size_t>(row) * n + j] = sign * peaks[k].gradient(j) / magnitude * variable_scale_(j);
-              if (epigraph) jac[static_cast<size_t>(row) * n + 8] = -1.0 / x[8];
-            }
-          }
+          put_sorted(std::move(rows));  // already in order: |u| largest first
+          for (; row < row_end; ++row) c[row] = -1.0;  // unused peak rows
           break;
         }
         // Torque samples: (+-u_i - U) / u_max <= 0 with U = u_max or s u_max.

@@ -156,10 +156,6 @@ class GainFormulation {
   /// f(x) (size n); grad if not null. min_norm is scaled by its value at the
   /// start.
   double Objective(const double* x, double* grad) const;
-  /// The objective in natural units at the gains of x: the slowest decay
-  /// rate [1/s], the peak torque on the constraint grid [Nm], or
-  /// 1/2 (g - g_ref)^T W (g - g_ref).
-  double NaturalObjective(const double* x) const;
   /// c(x) <= 0 (size m); jac row-major m x n if not null. Where the closed
   /// loop cannot be evaluated, every row is +1 without gradient (the
   /// solvers then shorten the step; Ipopt is told the point is invalid).

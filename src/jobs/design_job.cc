@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <exception>
 #include <numbers>
-#include <random>
 #include <stdexcept>
 #include <thread>
 
@@ -149,28 +148,33 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
     const auto solve_start = [&](DesignStart* st) {
       const auto t0 = std::chrono::steady_clock::now();
       FormulationOptions f = *formulation;
-      const auto natural_objective = [&](const Vector8d& g) {
-        const ClosedLoopReport cl = AnalyzeClosedLoop(plant, g);
+      // The objective in natural units (DesignStart::objective).
+      const auto natural_objective = [&](const Vector8d& g, const ClosedLoopReport& cl) {
         const Vector8d d = g - f.reference_gains;
         return f.kind == FormulationKind::kMaxDecay        ? cl.slowest_decay_rate_per_s
                : f.kind == FormulationKind::kMinPeakTorque ? FinePeakTorque(plant, g, f)
                                                            : 0.5 * d.dot(f.weights.cwiseProduct(d));
       };
       st->gains = st->initial_gains;
-      const auto start_failed = [&](const std::string& why) {
-        st->termination = DesignTermination::kStartFailed;
+      // A start that ends without an evaluable design: no objective, an
+      // unbounded violation, so it is never the best start.
+      const auto give_up = [&](DesignTermination termination, const std::string& why) {
+        st->termination = termination;
         st->message = why;
-        st->objective_at_start = st->objective = std::numeric_limits<double>::quiet_NaN();
+        st->objective = std::numeric_limits<double>::quiet_NaN();
         st->constraint_violation = std::numeric_limits<double>::infinity();
         st->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       };
+      const std::string cannot_evaluate = "the start's closed loop cannot be evaluated: ";
       try {
-        st->objective_at_start = natural_objective(st->initial_gains);
+        st->objective_at_start = natural_objective(st->initial_gains, AnalyzeClosedLoop(plant, st->initial_gains));
       } catch (const std::exception& e) {
-        return start_failed(std::string("the start's closed loop cannot be evaluated: ") + e.what());
+        st->objective_at_start = std::numeric_limits<double>::quiet_NaN();
+        return give_up(DesignTermination::kStartFailed, cannot_evaluate + e.what());
       }
       if (!std::isfinite(st->objective_at_start)) {
-        return start_failed("the start's closed-loop torque overflows over the horizon (an unstable start)");
+        return give_up(DesignTermination::kStartFailed,
+                       "the start's closed-loop torque overflows over the horizon (an unstable start)");
       }
       // Solve; if the re-check finds the torque above u_max between the
       // constraint grid points, lower the limit by the overshoot and solve
@@ -181,11 +185,9 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
         try {
           problem.emplace(plant, f, st->initial_gains);
         } catch (const std::invalid_argument&) {
-          throw;
+          throw;  // options that passed IsValid: a bug, not a failed start
         } catch (const std::exception& e) {
-          st->termination = DesignTermination::kStartFailed;
-          st->message = std::string("the start's closed loop cannot be evaluated: ") + e.what();
-          break;
+          return give_up(DesignTermination::kStartFailed, cannot_evaluate + e.what());
         }
         const OptimizationResult opt = SolveGainProblem(*problem, solver);
         const std::vector<double>& x0 = problem->StartingPoint();
@@ -195,13 +197,8 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
         st->restarts += opt.restarts;
         st->gains = problem->Gains(opt.x.data());
         if (!st->gains.allFinite()) {
-          st->termination = DesignTermination::kSolverFailed;
-          st->message = "the solver returned a non-finite point";
           st->gains = st->initial_gains;
-          st->objective = std::numeric_limits<double>::quiet_NaN();
-          st->constraint_violation = std::numeric_limits<double>::infinity();
-          st->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          return;
+          return give_up(DesignTermination::kSolverFailed, "the solver returned a non-finite point");
         }
         bool moved = false;
         for (size_t i = 0; i < x0.size(); ++i) {
@@ -225,13 +222,12 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
       try {
         const ClosedLoopReport cl = AnalyzeClosedLoop(plant, st->gains);
         st->constraint_violation = ConstraintViolation(plant, st->gains, f, cl);
-        st->objective = natural_objective(st->gains);
+        st->objective = natural_objective(st->gains, cl);
       } catch (const std::exception& e) {
         // The solver ended where the closed loop has no eigendecomposition.
-        if (st->termination == DesignTermination::kConverged) st->termination = DesignTermination::kSolverFailed;
-        st->message = std::string("the final closed loop cannot be evaluated: ") + e.what();
-        st->objective = std::numeric_limits<double>::quiet_NaN();
-        st->constraint_violation = std::numeric_limits<double>::infinity();
+        return give_up(st->termination == DesignTermination::kConverged ? DesignTermination::kSolverFailed
+                                                                        : st->termination,
+                       std::string("the final closed loop cannot be evaluated: ") + e.what());
       }
       st->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
@@ -290,6 +286,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
     const DesignStart& best = r.starts[r.best_start];
     r.objective = best.objective;
     r.objective_at_start = best.objective_at_start;
+    r.constraint_violation = best.constraint_violation;  // ConstraintViolation of these gains
     r.solver_termination = best.solver_termination;
     r.gains_report = best.gains;
     r.has_gains = true;
@@ -304,9 +301,9 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
   r.gains_si = model.normalization_kgm2() * r.gains_report;
   r.closed_loop = AnalyzeClosedLoop(plant, r.gains_report);
 
-  // Re-check the constraints from scratch, never trusting the solver's code.
+  // The re-check (design/recheck.h, computed for every start), never the
+  // solver's code, decides.
   if (formulation) {
-    r.constraint_violation = ConstraintViolation(plant, r.gains_report, *formulation, r.closed_loop);
     // Feasible to 1e-6 (Nm, or in the damping ratio) counts as met.
     if (r.termination == DesignTermination::kConverged && r.constraint_violation > 1e-6) {
       r.termination = DesignTermination::kRecheckFailed;

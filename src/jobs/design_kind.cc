@@ -114,9 +114,9 @@ json Summary(const DesignJobResult& r) {
                   {"wall_time_s", st.wall_time_s},
                   {"initial_gains", VectorJson(st.initial_gains)}};
       if (st.gains.allFinite()) row["gains"] = VectorJson(st.gains);
+      if (!st.message.empty()) row["message"] = st.message;
       // A start that ended at an unstable closed loop has an unbounded
       // torque: its objective or violation is absent, never a number.
-      if (!st.message.empty()) row["message"] = st.message;
       if (std::isfinite(st.objective_at_start)) row["objective_at_start"] = st.objective_at_start;
       if (std::isfinite(st.objective)) row["objective"] = st.objective;
       if (std::isfinite(st.constraint_violation)) row["constraint_violation"] = st.constraint_violation;
