@@ -10,7 +10,10 @@
 #include <numbers>
 #include <random>
 
+#include <unsupported/Eigen/MatrixFunctions>
+
 #include "design/closed_loop_response.h"
+#include "linear/eigen_analysis.h"
 #include "linear/linearization.h"
 #include "model/antenna_model.h"
 #include "report_values.h"
@@ -83,6 +86,36 @@ TEST(TorquePeaks, GradientIsTheEnvelopeDerivative) {
       EXPECT_NEAR(sign * top.gradient(l), fd, 1e-5 * std::max(1.0, std::abs(fd))) << "g" << l + 1;
     }
   }
+}
+
+// A stiff closed loop: the report's gains with g7 raised by 0.05 turn the
+// fastest mode into a real pair, one eigenvalue at -122 1/s. On a coarse
+// grid 0.5 s apart ||A_cl h|| is about 60, where the plain Taylor series of
+// the refinement step loses everything (it once gave peaks of 1e24 Nm for a
+// stable loop): every peak must be u(t*) of the matrix exponential, and the
+// largest the maximum on a dense grid.
+TEST(TorquePeaks, StiffClosedLoopOnACoarseGrid) {
+  const DesignPlant plant = ReportPlant();
+  Vector8d g = testing_values::ReportGainVector();
+  g(6) += 0.05;
+  g *= 1.01;
+  const Matrix8d a_cl = plant.ClosedLoopMatrix(g);
+  const ModalAnalysis a = AnalyzeModes(plant.A(), plant.ClosedLoopB(g));
+  ASSERT_LT(a.eigenvalues.real().minCoeff(), -100.0);
+  ASSERT_LT(a.eigenvalues.real().maxCoeff(), 0.0);
+  TorquePeakOptions o;
+  o.coarse_samples = 41;
+  const std::vector<TorquePeak> peaks = ClosedLoopTorquePeaks(plant, g, Tau2(), 20.0, o);
+  ASSERT_FALSE(peaks.empty());
+  for (const TorquePeak& p : peaks) {
+    const double direct = -plant.normalization_kgm2 * g.dot((a_cl * p.t_s).exp() * Tau2());
+    EXPECT_NEAR(p.torque_Nm, direct, 1e-9 * std::abs(direct)) << "t " << p.t_s;
+  }
+  const TorqueSamples dense = ClosedLoopTorque(plant, g, Tau2(), 20.0, 200001, false);
+  double dense_peak = 0.0;
+  for (double u : dense.torque_Nm) dense_peak = std::max(dense_peak, std::abs(u));
+  EXPECT_GE(std::abs(peaks.front().torque_Nm), dense_peak * (1.0 - 1e-12));
+  EXPECT_LE(std::abs(peaks.front().torque_Nm), dense_peak * (1.0 + 1e-6));
 }
 
 TEST(TorquePeaks, RejectsBadOptions) {

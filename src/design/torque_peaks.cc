@@ -27,17 +27,26 @@ bool TorquePeakOptions::IsValid(std::string* error) const {
 namespace {
 
 // exp(M dt) v by its Taylor series on the vector, for the short steps
-// inside one grid interval (|dt| <= h): terms until they stop changing the
-// sum, at most 80 (||M dt|| is a few units at most here; the series then
-// reaches rounding in well under 40 terms).
+// inside one grid interval (|dt| <= h). With x = ||M dt||_1 the largest term
+// is about e^x / sqrt(2 pi x) while the result can be as small as e^-x, so
+// the series loses e^(2x) times the rounding: the step is split into
+// ceil(x / 4) pieces (one for the usual ||M h|| of a few units, more for a
+// stiff closed loop, e.g. a real eigenvalue at -122 1/s and h = 0.5 s).
+// Each piece sums terms until they stop changing the sum, at most 80.
 template <int N>
 Eigen::Matrix<double, N, 1> ExpTimes(const Eigen::Matrix<double, N, N>& m, double dt,
                                      const Eigen::Matrix<double, N, 1>& v) {
-  Eigen::Matrix<double, N, 1> sum = v, term = v;
-  for (int k = 1; k <= 80; ++k) {
-    term = (m * term) * (dt / k);
-    sum += term;
-    if (term.template lpNorm<Eigen::Infinity>() <= 1e-17 * sum.template lpNorm<Eigen::Infinity>()) break;
+  const double x = m.cwiseAbs().colwise().sum().maxCoeff() * std::abs(dt);
+  const int pieces = x > 4.0 ? static_cast<int>(std::min(std::ceil(x / 4.0), 1e6)) : 1;
+  const double step = dt / pieces;
+  Eigen::Matrix<double, N, 1> sum = v;
+  for (int p = 0; p < pieces; ++p) {
+    Eigen::Matrix<double, N, 1> term = sum;
+    for (int k = 1; k <= 80; ++k) {
+      term = (m * term) * (step / k);
+      sum += term;
+      if (term.template lpNorm<Eigen::Infinity>() <= 1e-17 * sum.template lpNorm<Eigen::Infinity>()) break;
+    }
   }
   return sum;
 }
