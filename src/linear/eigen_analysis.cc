@@ -40,26 +40,26 @@ Eigen::VectorXcd UnitPeak(const Eigen::VectorXcd& v) {
   return v / v(peak);
 }
 
-}  // namespace
-
-ModalAnalysis AnalyzeModes(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                           const EigenAnalysisOptions& options) {
-  std::string error;
-  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+// The computation at a compile-time size N: 8 for the 4-DOF model, so that
+// neither the eigensolver nor the factorisations allocate (about 2.5 times
+// faster than Eigen::Dynamic at 8x8); Eigen::Dynamic for any other size.
+template <int N>
+ModalAnalysis AnalyzeModesAtSize(const Eigen::MatrixXd& a_in, const Eigen::MatrixXd& b_in,
+                                 const EigenAnalysisOptions& options) {
+  using MatR = Eigen::Matrix<double, N, N>;
+  using MatC = Eigen::Matrix<std::complex<double>, N, N>;
+  const MatR a = a_in, b = b_in;
   const Eigen::Index n2 = a.rows();
-  if (a.cols() != n2 || b.rows() != n2 || b.cols() != n2 || n2 % 2 != 0) {
-    throw std::invalid_argument("AnalyzeModes: A and B must be square, equal, of even size");
-  }
-  const Eigen::FullPivLU<Eigen::MatrixXd> a_lu(a);
+  const Eigen::FullPivLU<MatR> a_lu(a);
   if (!a_lu.isInvertible()) throw std::invalid_argument("AnalyzeModes: A is singular");
-  const Eigen::MatrixXd s = a_lu.solve(b);  // A^-1 B (4.23)
+  const MatR s = a_lu.solve(b);  // A^-1 B (4.23)
 
-  Eigen::EigenSolver<Eigen::MatrixXd> solver(s);
+  Eigen::EigenSolver<MatR> solver(s);
   if (solver.info() != Eigen::Success) {
     throw std::runtime_error("AnalyzeModes: the eigenvalue iteration did not converge");
   }
-  const Eigen::VectorXcd values = solver.eigenvalues();
-  const Eigen::MatrixXcd vectors = solver.eigenvectors();
+  const auto& values = solver.eigenvalues();
+  const MatC vectors = solver.eigenvectors();
 
   std::vector<int> order(n2);
   std::iota(order.begin(), order.end(), 0);
@@ -82,19 +82,20 @@ ModalAnalysis AnalyzeModes(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   // Left eigenvectors: rows w_k of V^-1 are the left eigenvectors of A^-1 B
   // with w_k phi_j = delta_kj; then psi_k = A^-T w_k^T gives psi^T A phi = 1.
   // A defective V has no inverse: solve (A^-1 B)^T separately and match.
-  const Eigen::MatrixXcd a_c = a.cast<std::complex<double>>();
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> v_lu(out.right);
-  Eigen::MatrixXcd w(n2, n2);  // columns: left eigenvectors of A^-1 B
+  const MatC a_c = a.template cast<std::complex<double>>();
+  const MatC right = out.right;
+  const Eigen::PartialPivLU<MatC> v_lu(right);
+  MatC w(n2, n2);  // columns: left eigenvectors of A^-1 B
   // The reciprocal L1 condition number 1 / (|V|_1 |V^-1|_1), computed
   // exactly (V is 8x8): Eigen 3.4.0's complex rcond() estimator reads past
   // its buffer (AddressSanitizer, -O1). A singular V gives NaN: not above.
-  const Eigen::MatrixXcd v_inverse = v_lu.inverse();
-  const double rcond = 1.0 / (out.right.cwiseAbs().colwise().sum().maxCoeff() *
+  const MatC v_inverse = v_lu.inverse();
+  const double rcond = 1.0 / (right.cwiseAbs().colwise().sum().maxCoeff() *
                               v_inverse.cwiseAbs().colwise().sum().maxCoeff());
   if (rcond > options.min_eigenvector_rcond) {
     w = v_inverse.transpose();
   } else {
-    Eigen::EigenSolver<Eigen::MatrixXd> left_solver(s.transpose());
+    Eigen::EigenSolver<MatR> left_solver(s.transpose());
     const Eigen::VectorXcd mu = left_solver.eigenvalues();
     std::vector<bool> used(n2, false);
     for (Eigen::Index k = 0; k < n2; ++k) {
@@ -110,13 +111,18 @@ ModalAnalysis AnalyzeModes(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
       w.col(k) = left_solver.eigenvectors().col(best);
     }
   }
-  const Eigen::MatrixXcd psi_raw = a_c.transpose().fullPivLu().solve(w);
+  // psi = A^-T w, with the real factorisation of A applied to both parts.
+  const MatR psi_re = a_lu.transpose().solve(w.real().eval());
+  const MatR psi_im = a_lu.transpose().solve(w.imag().eval());
+  MatC psi_raw(n2, n2);
+  psi_raw.real() = psi_re;
+  psi_raw.imag() = psi_im;
   out.left.resize(n2, n2);
   out.normalized.assign(n2, false);
   for (Eigen::Index k = 0; k < n2; ++k) {
-    const std::complex<double> s_k =
-        psi_raw.col(k).transpose() * a_c * out.right.col(k);
-    const double size = psi_raw.col(k).norm() * (a_c * out.right.col(k)).norm();
+    const auto a_phi = (a_c * right.col(k)).eval();
+    const std::complex<double> s_k = psi_raw.col(k).transpose() * a_phi;
+    const double size = psi_raw.col(k).norm() * a_phi.norm();
     if (std::abs(s_k) > 1e-8 * size) {
       out.left.col(k) = psi_raw.col(k) / s_k;
       out.normalized[k] = true;
@@ -169,6 +175,20 @@ ModalAnalysis AnalyzeModes(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
     return x.omega_rad_s < y.omega_rad_s;
   });
   return out;
+}
+
+}  // namespace
+
+ModalAnalysis AnalyzeModes(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                           const EigenAnalysisOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  const Eigen::Index n2 = a.rows();
+  if (a.cols() != n2 || b.rows() != n2 || b.cols() != n2 || n2 % 2 != 0) {
+    throw std::invalid_argument("AnalyzeModes: A and B must be square, equal, of even size");
+  }
+  if (n2 == 8) return AnalyzeModesAtSize<8>(a, b, options);
+  return AnalyzeModesAtSize<Eigen::Dynamic>(a, b, options);
 }
 
 std::vector<int> OscillatoryByFrequency(const ModalAnalysis& a) {
