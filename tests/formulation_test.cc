@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "design/closed_loop_response.h"
@@ -53,7 +55,33 @@ TEST(ClosedLoopTorque, GradientEqualsCentralDifferences) {
   }
 }
 
+// Gains whose closed loop has a conjugate pair turning into two real
+// eigenvalues: the report's gains with g7 raised by t (the report-1992
+// model turns its fastest mode real at t* = 0.00715).
+struct Coalescence {
+  DesignPlant plant = Plant();
+  Vector8d At(double t) const {
+    Vector8d g = ReportGains();
+    g(6) += t;
+    return g;
+  }
+  int RealEigenvalues(double t) const {
+    const ModalAnalysis a = AnalyzeModes(plant.A(), plant.ClosedLoopB(At(t)));
+    return static_cast<int>((a.eigenvalues.imag().array() == 0.0).count());
+  }
+  double Split() const {  // bisection to the last t with every mode oscillating
+    double lo = 0.0, hi = 0.01;
+    EXPECT_EQ(RealEigenvalues(lo), 0);
+    EXPECT_EQ(RealEigenvalues(hi), 2);
+    for (int i = 0; i < 60; ++i) (RealEigenvalues(0.5 * (lo + hi)) == 0 ? lo : hi) = 0.5 * (lo + hi);
+    return lo;
+  }
+};
+
+// At the report's gains (four oscillating modes) and past a coalescence
+// (a pair turned real: the decay rows' real-pair form).
 TEST(GainFormulation, ConstraintJacobiansEqualCentralDifferences) {
+  for (const Vector8d& start : {ReportGains(), Coalescence().At(0.05)})
   for (TorqueConstraint torque :
        {TorqueConstraint::kLocalReduction, TorqueConstraint::kSampled, TorqueConstraint::kAggregated}) {
     for (FormulationKind kind :
@@ -66,7 +94,7 @@ TEST(GainFormulation, ConstraintJacobiansEqualCentralDifferences) {
       o.samples = 41;
       o.horizon_s = 20.0;
       o.initial_deviation = Tau2();
-      const GainFormulation f(Plant(), o, ReportGains());
+      const GainFormulation f(Plant(), o, start);
       std::vector<double> x = f.StartingPoint();
       for (double& v : x) v *= 1.01;  // off the start, where rows are not degenerate
       const int n = f.num_variables(), m = f.num_constraints();
@@ -114,9 +142,100 @@ TEST(GainFormulation, DecayRowsHoldEveryEigenvalueBelowMinusSigmaMin) {
   f.Constraints(x.data(), c.data(), nullptr, &w);
   const ModalAnalysis a = AnalyzeModes(plant.A(), plant.ClosedLoopB(ReportGains()));
   const double abscissa = a.eigenvalues.real().maxCoeff();
-  // Row 0 is the largest decay row: the spectral abscissa plus sigma_min.
+  // Row 0 is the largest mean row: the spectral abscissa plus sigma_min
+  // (all four modes oscillate at the report's gains); the mean rows 0-3 and
+  // the product rows 4-7 are each sorted.
   EXPECT_NEAR(c[0], abscissa + 0.01, 1e-12);
-  for (int k = 1; k < 8; ++k) EXPECT_LE(c[k], c[k - 1]) << "decay rows are sorted";
+  for (int k = 1; k < 4; ++k) EXPECT_LE(c[k], c[k - 1]) << "mean rows are sorted";
+  for (int k = 5; k < 8; ++k) EXPECT_LE(c[k], c[k - 1]) << "product rows are sorted";
+}
+
+
+// The decay rows are the same constraint as Re lambda_k + sigma <= 0 on
+// all eight eigenvalues: on gains with oscillating and with real modes, the
+// largest row is positive exactly when the spectral abscissa exceeds -sigma.
+TEST(GainFormulation, DecayRowsAreFeasibleExactlyWhenEveryEigenvalueIs) {
+  FormulationOptions o;
+  o.kind = FormulationKind::kMinNorm;
+  o.samples = 41;
+  o.horizon_s = 20.0;
+  o.min_decay_rate_per_s = 0.01;
+  const Coalescence path;
+  const GainFormulation f(path.plant, o, ReportGains());
+  const std::vector<double> x0 = f.StartingPoint();
+  int with_real = 0, feasible = 0, cases = 0;
+  for (double t = -0.02; t <= 0.5; t += 0.0025, ++cases) {
+    const Vector8d g = path.At(t);
+    std::vector<double> x(f.num_variables());
+    for (int i = 0; i < 8; ++i) x[i] = x0[i] * g(i) / ReportGains()(i);
+    std::vector<double> c(f.num_constraints());
+    FormulationWorkspace w;
+    f.Constraints(x.data(), c.data(), nullptr, &w);
+    const double largest = *std::max_element(c.begin(), c.begin() + 8);
+    const ModalAnalysis a = AnalyzeModes(path.plant.A(), path.plant.ClosedLoopB(g));
+    const double abscissa = a.eigenvalues.real().maxCoeff();
+    with_real += path.RealEigenvalues(t) > 0;
+    feasible += abscissa <= -0.01;
+    EXPECT_EQ(largest <= 0.0, abscissa <= -0.01) << "t " << t << ": rows " << largest << ", abscissa " << abscissa;
+  }
+  // The path covers both kinds of spectrum and both sides of the constraint.
+  EXPECT_GT(with_real, 10);
+  EXPECT_GT(feasible, 10);
+  EXPECT_LT(feasible, cases - 10);
+}
+
+// Where a conjugate pair coalesces and turns real, Re lambda has a
+// square-root branch (its derivative grows like 1/sqrt(t - t*)), but the
+// decay rows are the pair's factor coefficients: their derivative is the
+// same on both sides of t*.
+TEST(GainFormulation, DecayRowsAreSmoothWhereAPairTurnsReal) {
+  FormulationOptions o;
+  o.kind = FormulationKind::kMinNorm;
+  o.samples = 41;
+  o.horizon_s = 20.0;
+  const Coalescence path;
+  const double split = path.Split();
+  const GainFormulation f(path.plant, o, ReportGains());
+  const std::vector<double> x0 = f.StartingPoint();
+  const auto rows = [&](double t) {
+    std::vector<double> x(f.num_variables());
+    for (int i = 0; i < 8; ++i) x[i] = x0[i] * path.At(t)(i) / ReportGains()(i);
+    std::vector<double> c(f.num_constraints());
+    FormulationWorkspace w;
+    f.Constraints(x.data(), c.data(), nullptr, &w);
+    const ModalAnalysis a = AnalyzeModes(path.plant.A(), path.plant.ClosedLoopB(path.At(t)));
+    const Eigen::VectorXd real_parts = a.eigenvalues.real();
+    std::vector<double> re(real_parts.data(), real_parts.data() + 8);
+    std::sort(re.begin(), re.end());
+    c.resize(8);
+    c.insert(c.end(), re.begin(), re.end());  // 8 rows, then the sorted Re lambda
+    return c;
+  };
+  const double h = 1e-9;  // central differences of step 1e-9
+  const auto derivative = [&](double t) {
+    const std::vector<double> p = rows(t + h), m = rows(t - h);
+    std::vector<double> out(p.size());
+    for (size_t i = 0; i < p.size(); ++i) out[i] = (p[i] - m[i]) / (2 * h);
+    return out;
+  };
+  // The jump of each derivative between t* - d and t* + d.
+  const auto jumps = [&](double d) {
+    const std::vector<double> before = derivative(split - d), after = derivative(split + d);
+    std::array<double, 2> jump{0.0, 0.0};  // rows, Re lambda
+    for (int i = 0; i < 8; ++i) {
+      jump[0] = std::max(jump[0], std::abs(after[i] - before[i]));
+      jump[1] = std::max(jump[1], std::abs(after[8 + i] - before[8 + i]));
+    }
+    return jump;
+  };
+  const std::array<double, 2> far = jumps(1e-6), near = jumps(1e-7);
+  // Measured: the rows' derivatives (up to 3.9e3) jump by 1.2 at d = 1e-6
+  // and by 0.13 at d = 1e-7, in proportion to d (a bounded second
+  // derivative, no kink); Re lambda's jumps by 8e4 and 2.5e5, growing like
+  // 1/sqrt(d).
+  EXPECT_LT(near[0], 0.2 * far[0]) << "rows: " << far[0] << " then " << near[0];
+  EXPECT_LT(near[0], 1.0);
+  EXPECT_GT(near[1], 2.0 * far[1]) << "Re lambda: " << far[1] << " then " << near[1];
 }
 
 // A start whose closed loop cannot be evaluated is refused when the

@@ -221,16 +221,60 @@ void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorksp
   for (ConstraintBlock block : blocks_) {
     switch (block) {
       case ConstraintBlock::kDecay: {
+        // One quadratic factor (y - y_i)(y - y_j) per pair of the shifted
+        // eigenvalues y = lambda + sigma: a conjugate pair, or two real
+        // eigenvalues adjacent in value. Both roots have Re y <= 0 exactly
+        // when Re(y_i + y_j)/2 <= 0 and y_i y_j >= 0 (Hurwitz for the
+        // quadratic): rows A = Re(y_i + y_j)/2, B = -Re(y_i y_j). These are
+        // the factor's coefficients, smooth where a pair coalesces and turns
+        // real (where Re lambda itself has a square-root branch point), and
+        // a conjugate pair no longer gives two equal rows.
         const bool decay = options_.kind == FormulationKind::kMaxDecay;
-        std::vector<Row> rows;
+        const double sigma = decay ? x[8] : options_.min_decay_rate_per_s;
+        const Eigen::VectorXcd& l = ce.analysis.eigenvalues;
+        std::vector<std::pair<int, int>> pairs;
+        std::vector<int> reals;
         for (int k = 0; k < kEigenvalues; ++k) {
-          Row r{ce.analysis.eigenvalues(k).real() + (decay ? x[8] : options_.min_decay_rate_per_s),
-                Eigen::Matrix<double, 1, 9>::Zero()};
-          for (int j = 0; j < 8; ++j) r.second(j) = ce.gradients(k, j).real() * variable_scale_(j);
-          if (decay) r.second(8) = 1.0;
-          rows.push_back(r);
+          if (l(k).imag() > 0.0) {
+            int partner = -1;
+            for (int j = 0; j < kEigenvalues; ++j) {
+              if (l(j).imag() < 0.0 && (partner < 0 || std::abs(l(j) - std::conj(l(k))) <
+                                                            std::abs(l(partner) - std::conj(l(k))))) {
+                partner = j;
+              }
+            }
+            pairs.emplace_back(k, partner);
+          } else if (l(k).imag() == 0.0) {
+            reals.push_back(k);
+          }
         }
-        put_sorted(std::move(rows));
+        std::sort(reals.begin(), reals.end(), [&](int i, int j) { return l(i).real() > l(j).real(); });
+        for (size_t r = 0; r + 1 < reals.size(); r += 2) pairs.emplace_back(reals[r], reals[r + 1]);
+        // A complex eigenvalue without its conjugate (cannot happen for a
+        // real matrix) would leave the factor undefined.
+        if (static_cast<int>(pairs.size()) * 2 != kEigenvalues ||
+            std::any_of(pairs.begin(), pairs.end(), [](const std::pair<int, int>& p) { return p.second < 0; })) {
+          return fail();
+        }
+        std::vector<Row> mean_rows, product_rows;
+        for (const auto& [i, j] : pairs) {
+          const std::complex<double> yi = l(i) + sigma, yj = l(j) + sigma;
+          Row a{0.5 * (yi + yj).real(), Eigen::Matrix<double, 1, 9>::Zero()};
+          Row b{-(yi * yj).real(), Eigen::Matrix<double, 1, 9>::Zero()};
+          for (int q = 0; q < 8; ++q) {
+            const std::complex<double> di = ce.gradients(i, q), dj = ce.gradients(j, q);
+            a.second(q) = 0.5 * (di + dj).real() * variable_scale_(q);
+            b.second(q) = -(yj * di + yi * dj).real() * variable_scale_(q);
+          }
+          if (decay) {
+            a.second(8) = 1.0;
+            b.second(8) = -(yi + yj).real();
+          }
+          mean_rows.push_back(a);
+          product_rows.push_back(b);
+        }
+        put_sorted(std::move(mean_rows));
+        put_sorted(std::move(product_rows));
         break;
       }
       case ConstraintBlock::kDamping: {

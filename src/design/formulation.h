@@ -7,15 +7,19 @@
 //
 //   min_norm:        min 1/2 (g - g_ref)^T W (g - g_ref)
 //                    s.t. decay, damping, windows, torque <= u_max
-//   max_decay:       max s  s.t. s + Re lambda_k <= 0 (all 8), torque <= u_max
+//   max_decay:       max s  s.t. Re lambda_k + s <= 0 (all 8), torque <= u_max
 //   min_peak_torque: min s  s.t. torque <= s u_max, decay, damping, windows
 //
 // Each formulation is its objective and the constraint blocks it uses
 // (FormulationBlocks); the blocks are:
 //
-//   decay    8 rows: Re lambda_k + sigma <= 0 (sigma = s for max_decay, else
-//            sigma_min), one per eigenvalue (a conjugate pair gives two
-//            equal rows);
+//   decay    8 rows for Re lambda_k + sigma <= 0 on all eight eigenvalues
+//            (sigma = s for max_decay, else sigma_min), as the coefficients
+//            of one quadratic factor per pair y_i, y_j of y = lambda + sigma
+//            (a conjugate pair, or two real eigenvalues adjacent in value):
+//            4 rows Re(y_i + y_j)/2 <= 0 and 4 rows -Re(y_i y_j) <= 0, which
+//            hold together exactly when both roots have Re y <= 0, and are
+//            smooth where a pair coalesces and turns real;
 //   damping  4 rows: beta_min - beta_k <= 0, the oscillatory modes (a mode
 //            that no longer oscillates counts as beta = 1);
 //   windows  8 rows: omega_min,k - omega_k <= 0, omega_k - omega_max,k <= 0
@@ -25,9 +29,10 @@
 //            max_peaks rows; or sampled: (+-u(t_i) - U) / u_max <= 0; or
 //            aggregated: one Kreisselmeier-Steinhauser row over the peaks.
 //
-// The decay and damping rows, and the torque peaks, are sorted by value,
-// largest first: the k-th largest of continuous functions is continuous, so
-// a row does not jump when two eigenvalues or two peaks change places. Rows
+// The decay rows (each kind), the damping rows and the torque peaks are
+// sorted by value, largest first: the k-th largest of continuous functions
+// is continuous, so a row does not jump when two eigenvalues or two peaks
+// change places. Rows
 // that keep their meaning matter to Ipopt (one slack per row) and to the
 // quasi-Newton updates of SLSQP (design/gain-design.md).
 //

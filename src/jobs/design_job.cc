@@ -223,6 +223,12 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
         const ClosedLoopReport cl = AnalyzeClosedLoop(plant, st->gains);
         st->constraint_violation = ConstraintViolation(plant, st->gains, f, cl);
         st->objective = natural_objective(st->gains, cl);
+        // A start is converged only if its design also passes the re-check
+        // (feasible to 1e-6, Nm or in the damping ratio).
+        if (st->termination == DesignTermination::kConverged && st->constraint_violation > 1e-6) {
+          st->termination = DesignTermination::kRecheckFailed;
+          st->message = "the re-check finds a constraint violation of " + std::to_string(st->constraint_violation);
+        }
       } catch (const std::exception& e) {
         // The solver ended where the closed loop has no eigendecomposition.
         return give_up(st->termination == DesignTermination::kConverged ? DesignTermination::kSolverFailed

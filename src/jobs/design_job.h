@@ -77,7 +77,10 @@ struct DesignJobInput {
   /// `initial_gains` or the EIGOP design, then the EIGOP family, then seeded
   /// random perturbations; every start is the same whatever the thread
   /// count. The best converged start that passes the re-check is the design.
-  int starts = 4;
+  /// 16 by default: on the four benchmark problems with a torque limit the
+  /// best of 16 starts equals the best of 64 for max_decay on both models
+  /// (design/gain-design.md, "Multi-start").
+  int starts = 16;
   std::uint64_t seed = 1;
   /// Threads for the starts (0: all cores). Ipopt starts run one at a time.
   int threads = 0;
