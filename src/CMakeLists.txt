@@ -19,12 +19,15 @@ add_library(antenna_core STATIC
   design/formulation.cc
   design/recheck.cc
   design/multi_start.cc
+  robust/uncertainty.cc
   jobs/modes_job.cc
   jobs/maneuver_job.cc
   jobs/response_job.cc
+  jobs/montecarlo_job.cc
 )
 target_include_directories(antenna_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(antenna_core PUBLIC Eigen3::Eigen Boost::headers)
+find_package(Threads REQUIRED)
+target_link_libraries(antenna_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)
 target_compile_options(antenna_core PRIVATE -Wall -Wextra -Wpedantic)
 
 # Ceres lives in its own small translation units: its headers alone cost about
@@ -64,6 +67,7 @@ add_library(antenna_io STATIC
   jobs/maneuver_kind.cc
   jobs/response_kind.cc
   jobs/design_kind.cc
+  jobs/montecarlo_kind.cc
   drivers/run_job.cc
   drivers/reproduce.cc
   drivers/compare_designs.cc
@@ -79,7 +83,6 @@ target_link_libraries(antenna PRIVATE antenna_io CLI11::CLI11)
 target_compile_options(antenna PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(antenna PRIVATE ANTENNA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ANTENNA_VERSION="${PROJECT_VERSION}")
-find_package(Threads REQUIRED)
 target_link_libraries(antenna_io PUBLIC Threads::Threads)
 # GCC 12 reports false -Wmaybe-uninitialized inside Boost.Odeint's steppers.
 set_source_files_properties(sim/integrator.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

@@ -12,6 +12,7 @@ add_executable(antenna_tests
   mast_identification_test.cc
   problem_test.cc
   reproduce_test.cc
+  robust_test.cc
   simulation_test.cc
   torque_peaks_test.cc
 )

@@ -1,6 +1,8 @@
 #include "design/closed_loop.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <stdexcept>
 #include <cmath>
 
 namespace antenna {
@@ -26,6 +28,14 @@ ClosedLoopEigen ClosedLoopEigenSensitivities(const DesignPlant& plant, const Vec
         -plant.normalization_kgm2 * psi_c * out.analysis.right.col(k).transpose();
   }
   return out;
+}
+
+Eigen::Matrix<std::complex<double>, 8, 1> ClosedLoopEigenvalues(const DesignPlant& plant, const Vector8d& gains) {
+  const Eigen::EigenSolver<Matrix8d> solver(plant.ClosedLoopMatrix(gains), /*computeEigenvectors=*/false);
+  if (solver.info() != Eigen::Success) {
+    throw std::runtime_error("ClosedLoopEigenvalues: the eigenvalue iteration did not converge");
+  }
+  return solver.eigenvalues();
 }
 
 Eigen::Matrix<double, 1, 8> OmegaGradient(const Eigen::Matrix<std::complex<double>, 1, 8>& dl) {

@@ -50,6 +50,11 @@ struct ClosedLoopEigen {
 /// Solves the closed loop at `gains` and the sensitivities (5.29)/(5.60).
 ClosedLoopEigen ClosedLoopEigenSensitivities(const DesignPlant& plant, const Vector8d& gains);
 
+/// The eight closed-loop eigenvalues only (no vectors), in the
+/// eigensolver's order: the cheap path of a Monte Carlo member. Throws
+/// std::runtime_error if the eigenvalue iteration does not converge.
+Eigen::Matrix<std::complex<double>, 8, 1> ClosedLoopEigenvalues(const DesignPlant& plant, const Vector8d& gains);
+
 /// d omega / dg and d beta / dg of one eigenvalue from d lambda / dg
 /// (5.57), (5.58): omega = Im lambda, beta = -Re lambda / |lambda|.
 Eigen::Matrix<double, 1, 8> OmegaGradient(const Eigen::Matrix<std::complex<double>, 1, 8>& dl);

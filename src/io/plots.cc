@@ -35,22 +35,24 @@ std::string Quote(const std::string& s) {
 std::string Script(const std::string& csv_name, const std::string& title_prefix, const std::vector<PlotSpec>& plots) {
   std::ostringstream gp;
   gp << "set datafile separator ','\nset grid\nset key outside bottom center horizontal\n"
-     << "set xlabel 'time [s]'\nset format y '%g'\nset autoscale xfix\n";
+     << "set format y '%g'\nset autoscale xfix\n";
   const std::string data = Quote(csv_name);
   for (const PlotSpec& p : plots) {
     std::ostringstream cmd;
     cmd << "plot ";
     for (size_t i = 0; i < p.series.size(); ++i) {
       const PlotSeries& s = p.series[i];
-      cmd << (i ? ", " : "") << data << " every ::1 using 1:($" << s.column << "*" << s.scale
-          << ") with lines lw 1.5 " << (s.dashed ? "dt 2 " : "") << "title " << Quote(s.label);
+      cmd << (i ? ", " : "") << data << " every ::1 using " << p.x_column << ":($" << s.column << "*" << s.scale
+          << ") with " << (s.steps ? "histeps" : "lines") << " lw 1.5 " << (s.dashed ? "dt 2 " : "") << "title "
+          << Quote(s.label);
     }
     for (const char* ext : {"png", "svg"}) {
       gp << (std::string(ext) == "png" ? "set terminal pngcairo noenhanced size 1000,560 font 'sans,10'\n"
                                        : "set terminal svg noenhanced size 1000,560 font 'sans,10'\n");
       gp << "set output " << Quote(p.stem + "." + ext) << "\n";
       gp << "set title " << Quote(title_prefix + ": " + p.title) << "\n";
-      gp << "set ylabel " << Quote(p.ylabel) << "\n" << cmd.str() << "\nunset output\n";
+      gp << "set xlabel " << Quote(p.xlabel) << "\nset ylabel " << Quote(p.ylabel) << "\n" << cmd.str()
+         << "\nunset output\n";
     }
   }
   gp << "exit\n";

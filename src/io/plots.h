@@ -17,6 +17,7 @@ struct PlotSeries {
   double scale = 1.0;    ///< e.g. 1e6 for microradians
   std::string label;
   bool dashed = false;
+  bool steps = false;    ///< a histogram: steps through the bin centres
 };
 
 struct PlotSpec {
@@ -24,6 +25,8 @@ struct PlotSpec {
   std::string title;     ///< with the report's diagram number
   std::string ylabel;
   std::vector<PlotSeries> series;
+  int x_column = 1;                 ///< 1-based CSV column of the abscissa
+  std::string xlabel = "time [s]";
 };
 
 /// Writes STEM.png and STEM.svg into `directory` (a job's staging folder)

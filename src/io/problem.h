@@ -16,6 +16,7 @@
 #include "jobs/identify_kind.h"
 #include "jobs/maneuver_kind.h"
 #include "jobs/modes_kind.h"
+#include "jobs/montecarlo_kind.h"
 #include "jobs/response_kind.h"
 #include "model/parameters.h"
 
@@ -28,7 +29,7 @@ template <class... Kinds>
 struct KindList {
   using Input = std::variant<typename Kinds::Input...>;
 };
-using JobKinds = KindList<IdentifyKind, ModesKind, ManeuverKind, ResponseKind, DesignKind>;
+using JobKinds = KindList<IdentifyKind, ModesKind, ManeuverKind, ResponseKind, DesignKind, MonteCarloKind>;
 using JobInput = JobKinds::Input;
 
 /// The kind whose Input is `Input` (void if none).

@@ -1,0 +1,18 @@
+# The nominal max-decay design of the consistent model (tests/golden/consistent--max-decay-30Nm.json) with +-20 % stiffness.
+name: robust/mc-consistent-max-decay-stiffness20
+kind: montecarlo
+variant: consistent
+plots: true
+montecarlo:
+  pitch_angle_deg: 90
+  gains: {units: report, values: [-0.2955834575, 0.2135598506, 0.002725224915, -0.00252494016, 0.01292286841, 0.02486948666, 0.01321702938, 0.005392506221]}
+uncertainty:                 # +-20 % on the mast's two springs and the dish spring
+  sampling: latin_hypercube
+  samples: 10000
+  seed: 1
+  parameters:
+    mast:
+      base_stiffness_Nm_per_rad: {factor: [0.8, 1.2]}    # lambda1
+      joint_stiffness_Nm_per_rad: {factor: [0.8, 1.2]}   # lambda2
+    antenna:
+      dish_stiffness_Nm_per_rad: {factor: [0.8, 1.2]}    # lambda4

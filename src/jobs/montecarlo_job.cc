@@ -1,0 +1,166 @@
+#include "jobs/montecarlo_job.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <stdexcept>
+#include <thread>
+
+#include "linear/eigen_analysis.h"
+#include "linear/linearization.h"
+
+namespace antenna {
+
+bool MonteCarloJobInput::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& what) {
+    if (error) *error = what;
+    return false;
+  };
+  if (!std::isfinite(pitch_angle_rad) || std::abs(pitch_angle_rad) > 2.0 * 3.141592653589793) {
+    return fail("montecarlo.pitch_angle_deg: must be finite, |alpha| <= 360 deg");
+  }
+  if (!gains.allFinite()) return fail("montecarlo.gains.values: must be finite");
+  if (threads < 0 || threads > kMaxThreads) return fail("montecarlo.threads: must be between 0 and 256 (0: all cores)");
+  std::string why;
+  if (!uncertainty.IsValid(&why)) return fail("uncertainty." + why);
+  return true;
+}
+
+MemberOutcome EvaluateMember(const AntennaModel& model, double pitch_angle_rad, const Vector8d& gains_si) {
+  MemberOutcome m;
+  const DesignPlant plant{Linearize(model, pitch_angle_rad), model.normalization_kgm2()};
+  const Eigen::Matrix<std::complex<double>, 8, 1> l =
+      ClosedLoopEigenvalues(plant, gains_si / model.normalization_kgm2());
+  if (!l.allFinite()) return m;
+  m.evaluated = true;
+  const double abscissa = l.real().maxCoeff();
+  m.stable = abscissa < 0.0;
+  m.slowest_decay_rate_per_s = -abscissa;
+  m.least_damping_ratio = 1.0;
+  for (int k = 0; k < 8; ++k)
+    if (l(k).imag() != 0.0) m.least_damping_ratio = std::min(m.least_damping_ratio, DampingRatio(l(k)));
+  return m;
+}
+
+void WilsonInterval(std::int64_t k, std::int64_t n, double* lo, double* hi) {
+  if (n <= 0) {
+    *lo = 0.0;
+    *hi = 1.0;
+    return;
+  }
+  constexpr double z = 1.959963984540054;  // the 97.5 % normal quantile
+  const double nn = static_cast<double>(n), p = static_cast<double>(k) / nn;
+  const double denominator = 1.0 + z * z / nn;
+  const double centre = (p + z * z / (2.0 * nn)) / denominator;
+  const double half = z * std::sqrt(p * (1.0 - p) / nn + z * z / (4.0 * nn * nn)) / denominator;
+  *lo = std::max(0.0, centre - half);
+  *hi = std::min(1.0, centre + half);
+}
+
+Percentiles PercentilesOf(std::vector<double>* values) {
+  Percentiles p;
+  if (values->empty()) return p;
+  std::sort(values->begin(), values->end());
+  const auto at = [&](double q) {  // NumPy's "linear": position q (n - 1)
+    const double pos = q * static_cast<double>(values->size() - 1);
+    const size_t i = static_cast<size_t>(std::floor(pos));
+    const double f = pos - static_cast<double>(i);
+    return i + 1 < values->size() ? (*values)[i] + f * ((*values)[i + 1] - (*values)[i]) : (*values)[i];
+  };
+  p.min = values->front();
+  p.p1 = at(0.01);
+  p.p5 = at(0.05);
+  p.p50 = at(0.5);
+  p.p95 = at(0.95);
+  p.p99 = at(0.99);
+  p.max = values->back();
+  return p;
+}
+
+MonteCarloJobResult RunMonteCarloJob(const SystemParameters& nominal, ModelVariant variant,
+                                     const MonteCarloJobInput& input) {
+  std::string error;
+  if (!input.IsValid(&error)) throw std::invalid_argument(error);
+  const auto start = std::chrono::steady_clock::now();
+  MonteCarloJobResult r;
+  r.variant = variant;
+  const AntennaModel nominal_model(nominal, variant);
+  if (!GainsInSi(nominal_model, input.gains, input.gain_units, &r.gains_si, &error)) {
+    throw std::invalid_argument("montecarlo.gains.values: " + error);
+  }
+  r.gains_report = r.gains_si / nominal_model.normalization_kgm2();
+  const MemberSampler sampler(input.uncertainty, nominal);  // throws if not IsValidFor(nominal)
+  r.nominal = EvaluateMember(nominal_model, input.pitch_angle_rad, r.gains_si);
+
+  const std::int64_t n = sampler.size();
+  r.members.assign(static_cast<size_t>(n), MemberOutcome{});
+  const int hardware = std::max(1u, std::thread::hardware_concurrency());
+  r.threads = static_cast<int>(std::min<std::int64_t>(n, input.threads > 0 ? input.threads : hardware));
+  // Members in chunks from a shared counter; each member writes only its
+  // own slot, so the result does not depend on the thread count.
+  constexpr std::int64_t kChunk = 256;
+  std::atomic<std::int64_t> next{0};
+  std::atomic<bool> time_up{false};
+  const auto phase = std::chrono::steady_clock::now();
+  const auto worker = [&] {
+    for (std::int64_t begin; (begin = next.fetch_add(kChunk)) < n;) {
+      if (input.control && input.control->TimeUp()) {
+        time_up = true;
+        return;
+      }
+      const std::int64_t end = std::min(n, begin + kChunk);
+      for (std::int64_t k = begin; k < end; ++k) {
+        try {
+          const AntennaModel model(sampler.Member(k), variant);
+          r.members[static_cast<size_t>(k)] = EvaluateMember(model, input.pitch_angle_rad, r.gains_si);
+        } catch (const std::exception&) {
+          // A member whose model or eigensolution fails stays unevaluated.
+        }
+      }
+      if (input.control) input.control->Report("members", static_cast<double>(end), static_cast<double>(n), "", phase);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < r.threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (time_up) {
+    r.termination = MonteCarloTermination::kTimeLimit;
+    r.message = "the time limit passed before every member was evaluated";
+    return r;
+  }
+
+  std::vector<double> decay, damping;
+  decay.reserve(static_cast<size_t>(n));
+  damping.reserve(static_cast<size_t>(n));
+  double worst = std::numeric_limits<double>::infinity();
+  for (std::int64_t k = 0; k < n; ++k) {
+    const MemberOutcome& m = r.members[static_cast<size_t>(k)];
+    if (!m.evaluated) continue;
+    ++r.evaluated;
+    r.stable += m.stable;
+    decay.push_back(m.slowest_decay_rate_per_s);
+    damping.push_back(m.least_damping_ratio);
+    if (m.slowest_decay_rate_per_s < worst) {
+      worst = m.slowest_decay_rate_per_s;
+      r.worst_member = k;
+    }
+  }
+  r.stable_fraction = r.evaluated > 0 ? static_cast<double>(r.stable) / static_cast<double>(r.evaluated) : 0.0;
+  WilsonInterval(r.stable, r.evaluated, &r.stable_fraction_lo, &r.stable_fraction_hi);
+  r.decay = PercentilesOf(&decay);
+  r.damping = PercentilesOf(&damping);
+  if (r.evaluated < n) {
+    r.termination = MonteCarloTermination::kMemberFailed;
+    r.message = std::to_string(n - r.evaluated) + " of " + std::to_string(n) +
+                " members could not be evaluated (no model or no eigenvalues)";
+  } else {
+    r.message = "all " + std::to_string(n) + " members evaluated";
+  }
+  return r;
+}
+
+}  // namespace antenna

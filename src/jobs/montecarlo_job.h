@@ -1,0 +1,109 @@
+#ifndef ANTENNA_JOBS_MONTECARLO_JOB_H_
+#define ANTENNA_JOBS_MONTECARLO_JOB_H_
+
+// Job "montecarlo": one gain vector on every member of an uncertain model
+// set (robust/uncertainty.h). Per member the closed-loop eigenvalues of the
+// linearized plant at the pitch angle: stable?, the slowest decay rate
+// -max Re lambda, the least damping ratio. The members run on a thread
+// pool; member k depends only on (the spec, k), so the result is the same
+// for any number of threads (design/robust.md).
+//
+// The controller is the physical one: the gains are converted to SI once,
+// on the nominal model, and the same SI gains act on every member (a member
+// with another mass per length has another m L^3, so the same report-unit
+// gains would be another controller).
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/enum_names.h"
+#include "core/run_control.h"
+#include "design/closed_loop.h"
+#include "jobs/response_job.h"
+#include "model/antenna_model.h"
+#include "robust/uncertainty.h"
+
+namespace antenna {
+
+enum class MonteCarloTermination {
+  kCompleted,      ///< every member evaluated
+  kMemberFailed,   ///< some member's closed loop could not be evaluated
+  kTimeLimit,      ///< stopped by --time-limit
+};
+inline constexpr EnumNames<MonteCarloTermination, 3> kMonteCarloTerminationNames{{{
+    {MonteCarloTermination::kCompleted, "completed"},
+    {MonteCarloTermination::kMemberFailed, "member_failed"},
+    {MonteCarloTermination::kTimeLimit, "time_limit"},
+}}};
+
+struct MonteCarloJobInput {
+  double pitch_angle_rad = 1.5707963267948966;
+  Vector8d gains = Vector8d::Zero();  ///< as given (montecarlo.gains.values)
+  GainUnits gain_units = GainUnits::kReport;
+  UncertaintySpec uncertainty;
+  /// Threads (0: all cores), at most kMaxThreads.
+  int threads = 0;
+  static constexpr int kMaxThreads = 256;
+  /// Set by the job runner (not from YAML).
+  const RunControl* control = nullptr;
+
+  /// Errors name the problem-file key (montecarlo.*, uncertainty.*) first.
+  /// What needs the model (the gains' bound, the support of each
+  /// parameter) is checked when the job runs (JobInputError).
+  bool IsValid(std::string* error) const;
+};
+
+/// One member's closed loop.
+struct MemberOutcome {
+  bool evaluated = false;    ///< false: no eigenvalues (model or eigensolver failed)
+  bool stable = false;       ///< every Re lambda < 0
+  double slowest_decay_rate_per_s = std::numeric_limits<double>::quiet_NaN();  ///< -max Re lambda
+  /// min over the oscillatory modes of beta = -Re lambda / |lambda|; a
+  /// closed loop whose modes are all real has 1.
+  double least_damping_ratio = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// Order statistics of one per-member quantity over the evaluated members
+/// (linear interpolation between order statistics, NumPy's default).
+struct Percentiles {
+  double min = 0.0, p1 = 0.0, p5 = 0.0, p50 = 0.0, p95 = 0.0, p99 = 0.0, max = 0.0;
+};
+
+struct MonteCarloJobResult {
+  MonteCarloTermination termination = MonteCarloTermination::kCompleted;
+  std::string message;
+  ModelVariant variant = ModelVariant::kConsistent;
+  Vector8d gains_si = Vector8d::Zero();
+  Vector8d gains_report = Vector8d::Zero();  ///< on the nominal model
+  MemberOutcome nominal;
+  std::vector<MemberOutcome> members;        ///< by member index
+  std::int64_t evaluated = 0, stable = 0;
+  /// The stable fraction over the evaluated members and its 95 % Wilson
+  /// score interval.
+  double stable_fraction = 0.0, stable_fraction_lo = 0.0, stable_fraction_hi = 0.0;
+  Percentiles decay, damping;
+  std::int64_t worst_member = -1;  ///< least slowest decay (the most unstable)
+  int threads = 1;
+  double wall_time_s = 0.0;
+};
+
+/// The closed loop of `gains_si` on one model (eigenvalues only).
+MemberOutcome EvaluateMember(const AntennaModel& model, double pitch_angle_rad, const Vector8d& gains_si);
+
+/// 95 % Wilson score interval of a binomial proportion k / n.
+void WilsonInterval(std::int64_t k, std::int64_t n, double* lo, double* hi);
+/// Percentiles of `values` (sorted in place).
+Percentiles PercentilesOf(std::vector<double>* values);
+
+/// Runs the members of `input.uncertainty` around `nominal` (variant
+/// `variant`). Throws std::invalid_argument (message starting with the key)
+/// for a spec the nominal model cannot take (UncertaintySpec::IsValidFor)
+/// or gains out of range for it (GainsInSi): the kind checks both first.
+MonteCarloJobResult RunMonteCarloJob(const SystemParameters& nominal, ModelVariant variant,
+                                     const MonteCarloJobInput& input);
+
+}  // namespace antenna
+
+#endif  // ANTENNA_JOBS_MONTECARLO_JOB_H_

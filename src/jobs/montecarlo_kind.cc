@@ -1,0 +1,231 @@
+#include "jobs/montecarlo_kind.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "io/json_format.h"
+#include "io/problem.h"
+#include "io/problem_reading.h"
+#include "jobs/kind_support.h"
+
+namespace antenna {
+namespace {
+
+using nlohmann::json;
+
+json OutcomeJson(const MemberOutcome& m) {
+  json j;
+  j["evaluated"] = m.evaluated;
+  if (m.evaluated) {
+    j["stable"] = m.stable;
+    j["slowest_decay_rate_per_s"] = m.slowest_decay_rate_per_s;
+    j["least_damping_ratio"] = m.least_damping_ratio;
+  }
+  return j;
+}
+
+json PercentilesJson(const Percentiles& p) {
+  return {{"min", p.min}, {"p1", p.p1}, {"p5", p.p5}, {"p50", p.p50}, {"p95", p.p95}, {"p99", p.p99}, {"max", p.max}};
+}
+
+// One row per member: its index, its parameter values, its closed loop
+// (empty cells for a member that could not be evaluated).
+std::string MembersCsv(const MonteCarloJobResult& r, const UncertaintySpec& spec, const MemberSampler& sampler) {
+  std::ostringstream os;
+  os << "member";
+  for (const UncertainParameter& p : spec.parameters) os << "," << p.key;
+  os << ",stable,slowest_decay_rate_per_s,least_damping_ratio\n";
+  for (std::int64_t k = 0; k < static_cast<std::int64_t>(r.members.size()); ++k) {
+    os << k;
+    for (double v : sampler.Values(k)) os << "," << CsvNumber(v);
+    const MemberOutcome& m = r.members[static_cast<size_t>(k)];
+    if (m.evaluated) {
+      os << "," << (m.stable ? 1 : 0) << "," << CsvNumber(m.slowest_decay_rate_per_s) << ","
+         << CsvNumber(m.least_damping_ratio) << "\n";
+    } else {
+      os << ",,,\n";
+    }
+  }
+  return os.str();
+}
+
+// Histograms of the slowest decay rate and the least damping ratio over the
+// evaluated members, 50 bins each between their min and max.
+std::string HistogramCsv(const MonteCarloJobResult& r) {
+  constexpr int kBins = 50;
+  const auto histogram = [&](auto value, double lo, double hi) {
+    std::vector<std::int64_t> count(kBins, 0);
+    const double width = hi > lo ? (hi - lo) / kBins : 1.0;
+    for (const MemberOutcome& m : r.members) {
+      if (!m.evaluated) continue;
+      const int b = std::clamp(static_cast<int>((value(m) - lo) / width), 0, kBins - 1);
+      ++count[b];
+    }
+    return std::pair{count, width};
+  };
+  const auto [decay, decay_width] =
+      histogram([](const MemberOutcome& m) { return m.slowest_decay_rate_per_s; }, r.decay.min, r.decay.max);
+  const auto [damping, damping_width] =
+      histogram([](const MemberOutcome& m) { return m.least_damping_ratio; }, r.damping.min, r.damping.max);
+  std::ostringstream os;
+  os << "bin,slowest_decay_rate_per_s,members_by_decay,least_damping_ratio,members_by_damping\n";
+  for (int b = 0; b < kBins; ++b) {
+    os << b << "," << CsvNumber(r.decay.min + (b + 0.5) * decay_width) << "," << decay[b] << ","
+       << CsvNumber(r.damping.min + (b + 0.5) * damping_width) << "," << damping[b] << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace
+
+UncertaintySpec ReadUncertainty(YamlMap& top) {
+  UncertaintySpec spec;
+  YamlMap u = top.Map("uncertainty");
+  std::vector<std::string> samplings;
+  for (const auto& entry : kSamplingKindNames.entries) samplings.emplace_back(entry.second);
+  spec.sampling = *kSamplingKindNames.Parse(
+      u.Choice("sampling", samplings, kSamplingKindNames.Name(spec.sampling)));
+  spec.samples = u.Integer("samples", static_cast<int>(spec.samples));
+  spec.grid_points = u.Integer("grid_points", spec.grid_points);
+  const int seed = u.Integer("seed", static_cast<int>(spec.seed));
+  if (seed < 0) u.Fail("seed", "must be a non-negative whole number");
+  spec.seed = static_cast<std::uint64_t>(seed);
+  if (spec.sampling == SamplingKind::kCorners || spec.sampling == SamplingKind::kGrid) {
+    u.Reject("samples", std::string("the number of members follows from the parameters with ") +
+                            kSamplingKindNames.Name(spec.sampling) + " sampling");
+  }
+  if (spec.sampling != SamplingKind::kGrid) u.Reject("grid_points", "belongs to grid sampling");
+  YamlMap params = u.Map("parameters");
+  // The sections of `model:`; parameters come in the order of the model's
+  // fields (ModelParameterFields), whatever the order in the file.
+  for (const char* section : {"mast", "antenna", "gimbal"}) {
+    std::optional<YamlMap> sec = params.OptionalMap(section);
+    if (!sec) continue;
+    for (const ModelParameterField& field : ModelParameterFields()) {
+      const std::string key = field.key;
+      if (key.rfind(std::string(section) + ".", 0) != 0) continue;
+      const std::string name = key.substr(std::string(section).size() + 1);
+      std::optional<YamlMap> dist = sec->OptionalMap(name);
+      if (!dist) continue;
+      UncertainParameter p;
+      p.key = key;
+      int given = 0;
+      for (const auto& [kind, kind_name] : kDistributionKindNames.entries) {
+        const std::string k(kind_name);
+        if (!dist->Has(k)) continue;
+        ++given;
+        const bool uniform = kind == DistributionKind::kUniformFactor || kind == DistributionKind::kUniform;
+        const std::vector<double> v = dist->Numbers(k, 2, uniform ? "[lo, hi]" : "[mean, std]");
+        p.kind = kind;
+        p.a = v[0];
+        p.b = v[1];
+      }
+      if (given != 1) {
+        dist->Fail("", "give exactly one of " + kDistributionKindNames.List());
+      }
+      dist->RejectUnknownKeys();
+      spec.parameters.push_back(p);
+    }
+    sec->RejectUnknownKeys();
+  }
+  params.RejectUnknownKeys();
+  u.RejectUnknownKeys();
+  return spec;
+}
+
+MonteCarloKind::Input MonteCarloKind::Read(YamlMap& top) {
+  Input in;
+  YamlMap m = top.Map("montecarlo");
+  in.pitch_angle_rad = ReadAngleDeg(m, "pitch_angle_deg", 90.0);
+  YamlMap g = m.Map("gains");  // required: the controller under test
+  std::vector<std::string> units;
+  for (const auto& entry : kGainUnitNames.entries) units.emplace_back(entry.second);
+  in.gain_units = *kGainUnitNames.Parse(g.Choice("units", units));
+  in.gains = ReadGains(g, "values");
+  g.RejectUnknownKeys();
+  in.threads = m.Integer("threads", in.threads);
+  m.RejectUnknownKeys();
+  in.uncertainty = ReadUncertainty(top);
+  Validate(in, top);
+  return in;
+}
+
+JobOutcome MonteCarloKind::Run(const Problem& problem, const Input& input, const RunControl& control) {
+  const AntennaModel nominal = MakeModel(problem, input.pitch_angle_rad);
+  std::string error;
+  Vector8d si;
+  if (!GainsInSi(nominal, input.gains, input.gain_units, &si, &error)) {
+    throw JobInputError("montecarlo.gains.values", error);
+  }
+  if (!input.uncertainty.IsValidFor(problem.system, &error)) {
+    const size_t colon = error.find(": ");
+    throw JobInputError("uncertainty." + error.substr(0, colon),
+                        colon == std::string::npos ? error : error.substr(colon + 2));
+  }
+  Input in = input;
+  in.control = &control;
+  const MonteCarloJobResult r = RunMonteCarloJob(problem.system, problem.variant, in);
+
+  JobOutcome out;
+  json& j = out.summary;
+  j["variant"] = ToString(r.variant);
+  j["pitch_angle_rad"] = input.pitch_angle_rad;
+  j["gains"]["units_given"] = kGainUnitNames.Name(input.gain_units);
+  j["gains"]["report_units"] = VectorJson(r.gains_report);
+  j["gains"]["si"] = VectorJson(r.gains_si);
+  json params = json::array();
+  for (const UncertainParameter& p : input.uncertainty.parameters) {
+    const ModelParameterField* f = FindModelParameter(p.key);
+    params.push_back({{"key", p.key},
+                      {"unit", f->unit},
+                      {"nominal", f->get(problem.system)},
+                      {"distribution", kDistributionKindNames.Name(p.kind)},
+                      {"values", {p.a, p.b}}});
+  }
+  j["uncertainty"] = {{"sampling", kSamplingKindNames.Name(input.uncertainty.sampling)},
+                      {"members", input.uncertainty.Members()},
+                      {"seed", input.uncertainty.seed},
+                      {"parameters", params}};
+  j["nominal"] = OutcomeJson(r.nominal);
+  j["execution"] = {{"threads", r.threads}, {"ranks", 1}};
+  j["job_wall_time_s"] = r.wall_time_s;
+  j["message"] = r.message;
+  out.termination = kMonteCarloTerminationNames.Name(r.termination);
+  if (r.termination == MonteCarloTermination::kTimeLimit) {
+    out.success = false;
+    out.failure = "the Monte Carlo ended with time_limit: " + r.message;
+    return out;
+  }
+  j["members"] = static_cast<std::int64_t>(r.members.size());
+  j["evaluated"] = r.evaluated;
+  j["stable"] = r.stable;
+  j["stable_fraction"] = r.stable_fraction;
+  j["stable_fraction_ci95"] = {r.stable_fraction_lo, r.stable_fraction_hi};
+  if (r.evaluated > 0) {
+    j["slowest_decay_rate_per_s"] = PercentilesJson(r.decay);
+    j["least_damping_ratio"] = PercentilesJson(r.damping);
+    const MemberSampler sampler(input.uncertainty, problem.system);
+    json worst = OutcomeJson(r.members[static_cast<size_t>(r.worst_member)]);
+    worst["member"] = r.worst_member;
+    const std::vector<double> v = sampler.Values(r.worst_member);
+    for (size_t i = 0; i < v.size(); ++i) worst["parameters"][input.uncertainty.parameters[i].key] = v[i];
+    j["worst_member"] = worst;
+    out.tables.emplace_back("members.csv", MembersCsv(r, input.uncertainty, sampler));
+    out.tables.emplace_back("histogram.csv", HistogramCsv(r));
+    out.plot_csv = "histogram.csv";
+    out.plots = {
+        {"decay_histogram", "members by slowest decay rate -max Re lambda", "members",
+         {{3, 1.0, "members", false, true}}, 2, "slowest decay rate [1/s]"},
+        {"damping_histogram", "members by least damping ratio", "members",
+         {{5, 1.0, "members", false, true}}, 4, "least damping ratio"},
+    };
+  }
+  if (r.termination != MonteCarloTermination::kCompleted) {
+    out.success = false;
+    out.failure = "the Monte Carlo ended with " + out.termination + ": " + r.message;
+  }
+  return out;
+}
+
+}  // namespace antenna
