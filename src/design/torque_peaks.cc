@@ -27,28 +27,36 @@ bool TorquePeakOptions::IsValid(std::string* error) const {
 namespace {
 
 // exp(M dt) v by its Taylor series on the vector, for the short steps
-// inside one grid interval (|dt| <= h). With x = ||M dt||_1 the largest term
-// is about e^x / sqrt(2 pi x) while the result can be as small as e^-x, so
-// the series loses e^(2x) times the rounding: the step is split into
-// ceil(x / 4) pieces (one for the usual ||M h|| of a few units, more for a
-// stiff closed loop, e.g. a real eigenvalue at -122 1/s and h = 0.5 s).
-// Each piece sums terms until they stop changing the sum, at most 80.
+// inside one grid interval (|dt| <= h): terms until they stop changing the
+// sum. A series that has not converged in 80 terms, or that loses more than
+// 1e4 times the rounding (about largest term / result), is redone in 2, 4,
+// ... pieces: a stiff closed loop (a real eigenvalue at -122 1/s on a 0.5 s
+// grid) once gave peaks of 1e24 Nm for a stable loop. A norm bound would
+// split every step: ||A_cl||_1 is about 400 here against a spectral radius
+// of 7, so ||A_cl h||_1 = 19 at h = 0.05 s, yet the terms stay small.
 template <int N>
 Eigen::Matrix<double, N, 1> ExpTimes(const Eigen::Matrix<double, N, N>& m, double dt,
                                      const Eigen::Matrix<double, N, 1>& v) {
-  const double x = m.cwiseAbs().colwise().sum().maxCoeff() * std::abs(dt);
-  const int pieces = x > 4.0 ? static_cast<int>(std::min(std::ceil(x / 4.0), 1e6)) : 1;
-  const double step = dt / pieces;
-  Eigen::Matrix<double, N, 1> sum = v;
-  for (int p = 0; p < pieces; ++p) {
-    Eigen::Matrix<double, N, 1> term = sum;
-    for (int k = 1; k <= 80; ++k) {
-      term = (m * term) * (step / k);
-      sum += term;
-      if (term.template lpNorm<Eigen::Infinity>() <= 1e-17 * sum.template lpNorm<Eigen::Infinity>()) break;
+  constexpr double kMaxLoss = 1e4;
+  for (int pieces = 1;; pieces *= 2) {
+    const double step = dt / pieces;
+    Eigen::Matrix<double, N, 1> sum = v;
+    bool accurate = true;
+    for (int p = 0; p < pieces && accurate; ++p) {
+      Eigen::Matrix<double, N, 1> term = sum;
+      double largest = sum.template lpNorm<Eigen::Infinity>();
+      bool converged = false;
+      for (int k = 1; k <= 80 && !converged; ++k) {
+        term = (m * term) * (step / k);
+        sum += term;
+        const double size = term.template lpNorm<Eigen::Infinity>();
+        largest = std::max(largest, size);
+        converged = size <= 1e-17 * sum.template lpNorm<Eigen::Infinity>();
+      }
+      accurate = converged && largest <= kMaxLoss * sum.template lpNorm<Eigen::Infinity>();
     }
+    if (accurate || pieces >= (1 << 20)) return sum;
   }
-  return sum;
 }
 
 }  // namespace
