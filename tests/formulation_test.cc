@@ -264,10 +264,11 @@ TEST(DesignJob, MinPeakTorqueBeatsTheReportDesignAndMeetsItsConstraints) {
   for (double beta : r.closed_loop.damping_ratios) EXPECT_GE(beta, 0.1 - 1e-6);
   // The report's design needs 29.3 Nm from this state; the best before the
   // design engine was COBYLA's 20.27 Nm at its evaluation cap. 20.3 Nm is
-  // the target (design/gain-design.md has the measured 20.01).
+  // the target (design/gain-design.md has the measured value).
   EXPECT_LE(r.linear.peak_torque_Nm, 20.3);
   EXPECT_NEAR(r.objective, r.linear.peak_torque_Nm, 1e-3 * r.objective);  // fine grid vs integrator output
-  EXPECT_GT(r.objective_at_start, 29.0);
+  // Start 0 is the report's design (the EIGOP 10 % start).
+  EXPECT_GT(r.starts.at(0).objective_at_start, 29.0);
 }
 
 // A solver that stops on its budget is not converged, whatever its iterate.
