@@ -5,7 +5,7 @@ variant: consistent
 plots: true
 montecarlo:
   pitch_angle_deg: 90
-  gains: {units: report, values: [-0.2955834575, 0.2135598506, 0.002725224915, -0.00252494016, 0.01292286841, 0.02486948666, 0.01321702938, 0.005392506221]}
+  gains: {units: report, values: [-0.2443287679, 0.1772346056, 0.003094189808, 0.00390435773, 0.02432077586, 0.02750931538, 0.01319573411, 0.005856174186]}
 uncertainty:                 # +-20 % on the mast's two springs and the dish spring
   sampling: latin_hypercube
   samples: 10000

@@ -5,7 +5,7 @@ variant: report-1992
 plots: true
 montecarlo:
   pitch_angle_deg: 90
-  gains: {units: report, values: [-0.1726420819, 0.06127791809, 0.001643179637, 0.0009180028717, -0.388562921, 0.1466370859, 0.01481856327, 0.01148464008]}
+  gains: {units: report, values: [-0.07971556516, 0.02922390255, 0.001419449312, 0.0008375865894, -0.3800302969, 0.1509784021, 0.01166920063, 0.009195567038]}
 uncertainty:                 # +-20 % on the mast's two springs and the dish spring
   sampling: latin_hypercube
   samples: 10000
