@@ -20,6 +20,7 @@ add_library(antenna_core STATIC
   design/recheck.cc
   design/multi_start.cc
   robust/uncertainty.cc
+  robust/loop_margins.cc
   jobs/modes_job.cc
   jobs/maneuver_job.cc
   jobs/response_job.cc

@@ -10,10 +10,14 @@
 #include <filesystem>
 #include <set>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
 #include "drivers/run_job.h"
 #include "io/problem.h"
 #include "io/yaml_reader.h"
 #include "jobs/montecarlo_job.h"
+#include "robust/loop_margins.h"
 #include "linear/eigen_analysis.h"
 #include "linear/linearization.h"
 #include "report_values.h"
@@ -222,6 +226,101 @@ TEST(MonteCarlo, WilsonIntervalAndPercentilesHaveTheirTextbookValues) {
   EXPECT_DOUBLE_EQ(p.p95, 9.55);
   EXPECT_DOUBLE_EQ(p.min, 1.0);
   EXPECT_DOUBLE_EQ(p.max, 10.0);
+}
+
+
+DesignPlant PlantOf(ModelVariant v, const SystemParameters& p = SystemParameters{}) {
+  const AntennaModel model(p, v);
+  return {Linearize(model, M_PI / 2), model.normalization_kgm2()};
+}
+
+bool StableWith(const DesignPlant& plant, const Vector8d& g) {
+  return ClosedLoopEigenvalues(plant, g).real().maxCoeff() < 0.0;
+}
+
+// The gain margin by another route: the closed loop with every gain scaled
+// by GM (1 -+ 1e-4) is stable on one side and unstable on the other (an
+// upper margin above 1, a reduction margin below 1).
+TEST(LoopMargins, GainMarginIsWhereTheScaledLoopGoesUnstable) {
+  const DesignPlant plant = PlantOf(ModelVariant::kReport1992);
+  const Vector8d g = testing_values::ReportGainVector();
+  const LoopMargins m = ComputeLoopMargins(plant, g);
+  ASSERT_TRUE(m.closed_loop_stable);
+  ASSERT_FALSE(m.gain_margins.empty());
+  for (const auto& [w, gm] : m.gain_margins) {
+    // Each crossover is a point where the scaled loop has a pole at j w:
+    // 1 + gm L(j w) = 0.
+    EXPECT_LT(std::abs(1.0 + gm * LoopTransfer(plant, g, w)), 1e-8) << w;
+  }
+  const double gm = m.gain_margin;
+  ASSERT_TRUE(std::isfinite(gm));
+  const bool inside_below = StableWith(plant, g * gm * (1.0 - 1e-4));
+  const bool inside_above = StableWith(plant, g * gm * (1.0 + 1e-4));
+  EXPECT_NE(inside_below, inside_above) << "the stability boundary at GM = " << gm;
+  EXPECT_EQ(inside_below, gm > 1.0);
+}
+
+// The delay margin by another route: the input delayed by tau through 100
+// all-pass sections (the delay's phase to 1e-4 up to w tau = 2); with 0.99
+// tau_dm the loop is stable, with 1.01 tau_dm not.
+TEST(LoopMargins, DelayMarginIsWhereTheDelayedLoopGoesUnstable) {
+  const DesignPlant plant = PlantOf(ModelVariant::kReport1992);
+  const Vector8d g = testing_values::ReportGainVector();
+  const LoopMargins m = ComputeLoopMargins(plant, g);
+  ASSERT_TRUE(std::isfinite(m.delay_margin_s));
+  const Eigen::PartialPivLU<Matrix8d> a(plant.A());
+  const Matrix8d f = a.solve(plant.system.FirstOrderB());
+  const Vector8d d = a.solve(plant.InputColumn());
+  const Vector8d k = plant.normalization_kgm2 * g;
+  const auto stable_with_delay = [&](double tau) {
+    // exp(-s tau) as m first-order all-pass sections (1 - s/a)/(1 + s/a),
+    // a = 2m / tau: phase -2m atan(w tau / 2m), within 1e-4 of -w tau up
+    // to w tau = 2 for m = 100. Section i: x_i' = -a x_i + v_i, y_i = -v_i
+    // + 2a x_i, v_{i+1} = y_i; v_1 = -k . z; z' = f z + d y_m.
+    constexpr int sections = 100;
+    const double rate = 2.0 * sections / tau;
+    const int size = 8 + sections;
+    Eigen::MatrixXd cl = Eigen::MatrixXd::Zero(size, size);
+    Eigen::RowVectorXd v = Eigen::RowVectorXd::Zero(size);
+    v.head(8) = -k.transpose();
+    for (int i = 0; i < sections; ++i) {
+      cl.row(8 + i) = v;
+      cl(8 + i, 8 + i) -= rate;
+      Eigen::RowVectorXd y = -v;
+      y(8 + i) += 2.0 * rate;
+      v = y;
+    }
+    cl.topLeftCorner(8, 8) += f;
+    cl.topRows(8) += d * v;
+    return Eigen::EigenSolver<Eigen::MatrixXd>(cl, false).eigenvalues().real().maxCoeff() < 0.0;
+  };
+  EXPECT_TRUE(stable_with_delay(0.99 * m.delay_margin_s)) << m.delay_margin_s;
+  EXPECT_FALSE(stable_with_delay(1.01 * m.delay_margin_s)) << m.delay_margin_s;
+}
+
+// Disk margins are the more cautious: the disk gain margin is inside the
+// classical gain margins and the disk phase margin below the phase margin;
+// alpha and the disk gain margin are related as MATLAB's dm2gm has them
+// (alpha 0.6646 <-> 6 dB).
+TEST(LoopMargins, DiskMarginsAreInsideTheClassicalOnes) {
+  const DesignPlant plant = PlantOf(ModelVariant::kReport1992);
+  const LoopMargins m = ComputeLoopMargins(plant, testing_values::ReportGainVector());
+  ASSERT_GT(m.disk_alpha, 0.0);
+  for (const auto& [w, gm] : m.gain_margins) {
+    if (gm > 1.0) EXPECT_LE(m.disk_gain_margin, gm * (1 + 1e-9));
+    if (gm < 1.0) EXPECT_GE(1.0 / m.disk_gain_margin, gm * (1 - 1e-9));
+  }
+  for (const auto& [w, pm] : m.phase_margins) EXPECT_LE(m.disk_phase_margin_deg, std::abs(pm) + 1e-9);
+  EXPECT_LE(m.stability_margin, 1.0);  // |1 + L| -> 1 where L -> 0
+  const double alpha = 0.6646;
+  EXPECT_NEAR(20 * std::log10((1 + alpha / 2) / (1 - alpha / 2)), 6.0, 0.01);
+}
+
+TEST(LoopMargins, AnUnstableLoopHasNoMargins) {
+  const LoopMargins m = ComputeLoopMargins(PlantOf(ModelVariant::kConsistent), testing_values::ReportGainVector());
+  EXPECT_FALSE(m.closed_loop_stable);
+  EXPECT_TRUE(m.gain_margins.empty());
+  EXPECT_FALSE(std::isfinite(m.gain_margin));
 }
 
 // The problem file: each bad input is one line naming file, line and key.
