@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <complex>
+#include <limits>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "design/closed_loop_response.h"
 #include "design/torque_peaks.h"
@@ -85,26 +87,46 @@ double PeakTorque(const DesignPlant& plant, const Vector8d& g, const Formulation
 
 GainFormulation::GainFormulation(const DesignPlant& plant, const FormulationOptions& options,
                                  const Vector8d& start_gains)
-    : plant_(plant),
+    : GainFormulation(std::vector<FormulationMember>{{plant, options.initial_deviation, 1.0}}, options, start_gains) {}
+
+GainFormulation::GainFormulation(std::vector<FormulationMember> members, const FormulationOptions& options,
+                                 const Vector8d& start_gains)
+    : members_(std::move(members)),
       options_(options),
       blocks_(FormulationBlocks(options.kind)),
       has_slack_(options.kind != FormulationKind::kMinNorm) {
   std::string error;
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
   if (!start_gains.allFinite()) throw std::invalid_argument("start gains: must be finite");
-  for (ConstraintBlock b : blocks_) num_constraints_ += BlockRows(b, options_);
+  if (members_.empty()) throw std::invalid_argument("members: at least one model is needed");
+  for (const FormulationMember& m : members_) {
+    if (!(m.weight > 0.0 && m.weight <= 1e3)) throw std::invalid_argument("members: each weight must be in (0, 1000]");
+    if (!m.initial_deviation.allFinite()) throw std::invalid_argument("members: initial states must be finite");
+  }
+  for (ConstraintBlock b : blocks_) rows_per_member_ += BlockRows(b, options_);
+  num_constraints_ = rows_per_member_ * static_cast<int>(members_.size());
 
   const double largest = std::max(start_gains.cwiseAbs().maxCoeff(), 1e-12);
   for (int i = 0; i < 8; ++i) variable_scale_(i) = std::max(std::abs(start_gains(i)), 1e-2 * largest);
   const Vector8d xs = start_gains.cwiseQuotient(variable_scale_);
   start_.assign(xs.data(), xs.data() + 8);
-  // Throws where the start's closed loop has no eigendecomposition.
-  const ModalAnalysis a = AnalyzeModes(plant_.A(), plant_.ClosedLoopB(start_gains));
-  const double w_max = a.eigenvalues.imag().cwiseAbs().maxCoeff();
   const double h = options_.horizon_s / (options_.samples - 1);
-  torque_margin_ = options_.torque_constraint != TorqueConstraint::kSampled
-                       ? options_.torque_limit_factor
-                       : (w_max * h < 2.0 ? std::cos(0.5 * w_max * h) : 0.5) * options_.torque_limit_factor;
+  double worst_decay = std::numeric_limits<double>::infinity(), worst_peak = 0.0;
+  for (const FormulationMember& m : members_) {
+    // Throws where the start's closed loop has no eigendecomposition.
+    const ModalAnalysis a = AnalyzeModes(m.plant.A(), m.plant.ClosedLoopB(start_gains));
+    const double w_max = a.eigenvalues.imag().cwiseAbs().maxCoeff();
+    const double margin = options_.torque_constraint != TorqueConstraint::kSampled
+                              ? options_.torque_limit_factor
+                              : (w_max * h < 2.0 ? std::cos(0.5 * w_max * h) : 0.5) * options_.torque_limit_factor;
+    torque_margin_.push_back(margin);
+    worst_decay = std::min(worst_decay, (-a.eigenvalues.real()).minCoeff() / m.weight);
+    if (options_.kind == FormulationKind::kMinPeakTorque) {
+      FormulationOptions o = options_;
+      o.initial_deviation = m.initial_deviation;
+      worst_peak = std::max(worst_peak, m.weight * PeakTorque(m.plant, start_gains, o) / (options_.max_torque_Nm * margin));
+    }
+  }
   switch (options_.kind) {
     case FormulationKind::kMinNorm: {
       const Vector8d d = start_gains - options_.reference_gains;
@@ -113,15 +135,13 @@ GainFormulation::GainFormulation(const DesignPlant& plant, const FormulationOpti
       break;
     }
     case FormulationKind::kMaxDecay:
-      start_.push_back((-a.eigenvalues.real()).minCoeff());
+      start_.push_back(worst_decay);
       break;
-    case FormulationKind::kMinPeakTorque: {
-      const double peak = PeakTorque(plant_, start_gains, options_);
+    case FormulationKind::kMinPeakTorque:
       // s > 0 (its logarithm is taken); a start that needs no torque at all
       // (z0 = 0) starts at the lower bound.
-      start_.push_back(std::max(1e-6, peak / (options_.max_torque_Nm * torque_margin_)));
+      start_.push_back(std::max(1e-6, worst_peak));
       break;
-    }
   }
 }
 
@@ -198,180 +218,185 @@ void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorksp
     std::fill(jac.begin(), jac.end(), 0.0);
     w->failed = true;
   };
-  ClosedLoopEigen ce;
-  try {
-    ce = ClosedLoopEigenSensitivities(plant_, g);
-  } catch (const std::exception&) {
-    return fail();
-  }
-  if (!ce.analysis.eigenvalues.allFinite() || !ce.gradients.allFinite()) return fail();
   int row = 0;
-  using Row = std::pair<double, Eigen::Matrix<double, 1, 9>>;
-  // A block of rows sorted by value, largest first (see the file comment).
-  const auto put_sorted = [&](std::vector<Row> rows) {
-    std::stable_sort(rows.begin(), rows.end(), [](const Row& p, const Row& q) { return p.first > q.first; });
-    for (const Row& r : rows) {
-      c[row] = r.first;
-      for (int j = 0; j < n; ++j) jac[static_cast<size_t>(row) * n + j] = r.second(j);
-      ++row;
+  for (size_t mi = 0; mi < members_.size(); ++mi) {
+    const FormulationMember& member = members_[mi];
+    const DesignPlant& plant = member.plant;
+    const double weight = member.weight;
+    ClosedLoopEigen ce;
+    try {
+      ce = ClosedLoopEigenSensitivities(plant, g);
+    } catch (const std::exception&) {
+      return fail();
     }
-  };
-  const std::vector<int> oscillatory = OscillatoryByFrequency(ce.analysis);
-  const bool epigraph = options_.kind == FormulationKind::kMinPeakTorque;
-  for (ConstraintBlock block : blocks_) {
-    switch (block) {
-      case ConstraintBlock::kDecay: {
-        // One quadratic factor (y - y_i)(y - y_j) per pair of the shifted
-        // eigenvalues y = lambda + sigma: a conjugate pair, or two real
-        // eigenvalues adjacent in value. Both roots have Re y <= 0 exactly
-        // when Re(y_i + y_j)/2 <= 0 and y_i y_j >= 0 (Hurwitz for the
-        // quadratic): rows A = Re(y_i + y_j)/2, B = -Re(y_i y_j). These are
-        // the factor's coefficients, smooth where a pair coalesces and turns
-        // real (where Re lambda itself has a square-root branch point), and
-        // a conjugate pair no longer gives two equal rows.
-        const bool decay = options_.kind == FormulationKind::kMaxDecay;
-        const double sigma = decay ? x[8] : options_.min_decay_rate_per_s;
-        const Eigen::VectorXcd& l = ce.analysis.eigenvalues;
-        std::vector<std::pair<int, int>> pairs;
-        std::vector<int> reals;
-        for (int k = 0; k < kEigenvalues; ++k) {
-          if (l(k).imag() > 0.0) {
-            int partner = -1;
-            for (int j = 0; j < kEigenvalues; ++j) {
-              if (l(j).imag() < 0.0 && (partner < 0 || std::abs(l(j) - std::conj(l(k))) <
-                                                            std::abs(l(partner) - std::conj(l(k))))) {
-                partner = j;
+    if (!ce.analysis.eigenvalues.allFinite() || !ce.gradients.allFinite()) return fail();
+    using Row = std::pair<double, Eigen::Matrix<double, 1, 9>>;
+    // A block of rows sorted by value, largest first (see the file comment).
+    const auto put_sorted = [&](std::vector<Row> rows) {
+      std::stable_sort(rows.begin(), rows.end(), [](const Row& p, const Row& q) { return p.first > q.first; });
+      for (const Row& r : rows) {
+        c[row] = r.first;
+        for (int j = 0; j < n; ++j) jac[static_cast<size_t>(row) * n + j] = r.second(j);
+        ++row;
+      }
+    };
+    const std::vector<int> oscillatory = OscillatoryByFrequency(ce.analysis);
+    const bool epigraph = options_.kind == FormulationKind::kMinPeakTorque;
+    for (ConstraintBlock block : blocks_) {
+      switch (block) {
+        case ConstraintBlock::kDecay: {
+          // One quadratic factor (y - y_i)(y - y_j) per pair of the shifted
+          // eigenvalues y = lambda + sigma: a conjugate pair, or two real
+          // eigenvalues adjacent in value. Both roots have Re y <= 0 exactly
+          // when Re(y_i + y_j)/2 <= 0 and y_i y_j >= 0 (Hurwitz for the
+          // quadratic): rows A = Re(y_i + y_j)/2, B = -Re(y_i y_j). These are
+          // the factor's coefficients, smooth where a pair coalesces and turns
+          // real (where Re lambda itself has a square-root branch point), and
+          // a conjugate pair no longer gives two equal rows.
+          const bool decay = options_.kind == FormulationKind::kMaxDecay;
+          const double sigma = decay ? weight * x[8] : options_.min_decay_rate_per_s;
+          const Eigen::VectorXcd& l = ce.analysis.eigenvalues;
+          std::vector<std::pair<int, int>> pairs;
+          std::vector<int> reals;
+          for (int k = 0; k < kEigenvalues; ++k) {
+            if (l(k).imag() > 0.0) {
+              int partner = -1;
+              for (int j = 0; j < kEigenvalues; ++j) {
+                if (l(j).imag() < 0.0 && (partner < 0 || std::abs(l(j) - std::conj(l(k))) <
+                                                              std::abs(l(partner) - std::conj(l(k))))) {
+                  partner = j;
+                }
               }
+              pairs.emplace_back(k, partner);
+            } else if (l(k).imag() == 0.0) {
+              reals.push_back(k);
             }
-            pairs.emplace_back(k, partner);
-          } else if (l(k).imag() == 0.0) {
-            reals.push_back(k);
           }
-        }
-        std::sort(reals.begin(), reals.end(), [&](int i, int j) { return l(i).real() > l(j).real(); });
-        for (size_t r = 0; r + 1 < reals.size(); r += 2) pairs.emplace_back(reals[r], reals[r + 1]);
-        // A complex eigenvalue without its conjugate (cannot happen for a
-        // real matrix) would leave the factor undefined.
-        if (static_cast<int>(pairs.size()) * 2 != kEigenvalues ||
-            std::any_of(pairs.begin(), pairs.end(), [](const std::pair<int, int>& p) { return p.second < 0; })) {
-          return fail();
-        }
-        std::vector<Row> mean_rows, product_rows;
-        for (const auto& [i, j] : pairs) {
-          const std::complex<double> yi = l(i) + sigma, yj = l(j) + sigma;
-          Row a{0.5 * (yi + yj).real(), Eigen::Matrix<double, 1, 9>::Zero()};
-          Row b{-(yi * yj).real(), Eigen::Matrix<double, 1, 9>::Zero()};
-          for (int q = 0; q < 8; ++q) {
-            const std::complex<double> di = ce.gradients(i, q), dj = ce.gradients(j, q);
-            a.second(q) = 0.5 * (di + dj).real() * variable_scale_(q);
-            b.second(q) = -(yj * di + yi * dj).real() * variable_scale_(q);
+          std::sort(reals.begin(), reals.end(), [&](int i, int j) { return l(i).real() > l(j).real(); });
+          for (size_t r = 0; r + 1 < reals.size(); r += 2) pairs.emplace_back(reals[r], reals[r + 1]);
+          // A complex eigenvalue without its conjugate (cannot happen for a
+          // real matrix) would leave the factor undefined.
+          if (static_cast<int>(pairs.size()) * 2 != kEigenvalues ||
+              std::any_of(pairs.begin(), pairs.end(), [](const std::pair<int, int>& p) { return p.second < 0; })) {
+            return fail();
           }
-          if (decay) {
-            a.second(8) = 1.0;
-            b.second(8) = -(yi + yj).real();
-          }
-          mean_rows.push_back(a);
-          product_rows.push_back(b);
-        }
-        put_sorted(std::move(mean_rows));
-        put_sorted(std::move(product_rows));
-        break;
-      }
-      case ConstraintBlock::kDamping: {
-        std::vector<Row> rows;
-        for (int k = 0; k < kModes; ++k) {
-          Row r{options_.min_damping_ratio - 1.0, Eigen::Matrix<double, 1, 9>::Zero()};
-          if (k < static_cast<int>(oscillatory.size())) {
-            const std::complex<double> l = ce.analysis.eigenvalues(oscillatory[k]);
-            r.first = options_.min_damping_ratio - DampingRatio(l);
-            const Eigen::Matrix<double, 1, 8> db = DampingRatioGradient(l, ce.gradients.row(oscillatory[k]));
-            for (int j = 0; j < 8; ++j) r.second(j) = -db(j) * variable_scale_(j);
-          }
-          rows.push_back(r);
-        }
-        put_sorted(std::move(rows));
-        break;
-      }
-      case ConstraintBlock::kWindows:
-        for (int k = 0; k < kModes; ++k) {
-          const bool has = k < static_cast<int>(oscillatory.size());
-          const std::complex<double> l = has ? ce.analysis.eigenvalues(oscillatory[k]) : 0.0;
-          const double lo = options_.omega_min_rad_s[k], hi = options_.omega_max_rad_s[k];
-          for (int side = 0; side < 2; ++side, ++row) {
-            const bool active = has && (side == 0 ? lo > 0.0 : std::isfinite(hi));
-            if (!active) {
-              c[row] = has || side == 1 || lo == 0.0 ? -1.0 : lo;  // a lost mode misses its window
-              continue;
+          std::vector<Row> mean_rows, product_rows;
+          for (const auto& [i, j] : pairs) {
+            const std::complex<double> yi = l(i) + sigma, yj = l(j) + sigma;
+            Row a{0.5 * (yi + yj).real(), Eigen::Matrix<double, 1, 9>::Zero()};
+            Row b{-(yi * yj).real(), Eigen::Matrix<double, 1, 9>::Zero()};
+            for (int q = 0; q < 8; ++q) {
+              const std::complex<double> di = ce.gradients(i, q), dj = ce.gradients(j, q);
+              a.second(q) = 0.5 * (di + dj).real() * variable_scale_(q);
+              b.second(q) = -(yj * di + yi * dj).real() * variable_scale_(q);
             }
-            const double sign = side == 0 ? -1.0 : 1.0;
-            c[row] = side == 0 ? lo - l.imag() : l.imag() - hi;
-            for (int j = 0; j < 8; ++j)
-              jac[static_cast<size_t>(row) * n + j] = sign * ce.gradients(oscillatory[k], j).imag() * variable_scale_(j);
+            if (decay) {
+              a.second(8) = weight;
+              b.second(8) = -weight * (yi + yj).real();
+            }
+            mean_rows.push_back(a);
+            product_rows.push_back(b);
           }
+          put_sorted(std::move(mean_rows));
+          put_sorted(std::move(product_rows));
+          break;
         }
-        break;
-      case ConstraintBlock::kTorque: {
-        const int row_end = row + BlockRows(block, options_);
-        const double scale = 1.0 / options_.max_torque_Nm;
-        const double bound = (epigraph ? x[8] : 1.0) * torque_margin_;
-        if (options_.torque_constraint != TorqueConstraint::kSampled) {
-          // In logarithms, log(|u_k| / u_max) - log(1 or s) <= 0: the same
-          // constraint, but a closed loop that grows like exp(sigma t) gives
-          // rows of size sigma T instead of exp(sigma T), with a gradient
-          // that still points back. Peaks come largest first.
-          TorquePeakOptions o;
-          o.coarse_samples = options_.samples;
-          o.max_peaks = options_.max_peaks;
-          o.with_gradient = gradient;
-          const std::vector<TorquePeak> peaks =
-              ClosedLoopTorquePeaks(plant_, g, options_.initial_deviation, options_.horizon_s, o);
-          std::vector<Row> rows;  // p_k = log(|u_k| / u_max) - log(1 or s), largest first
-          for (const TorquePeak& p : peaks) {
-            if (!std::isfinite(p.torque_Nm) || !p.gradient.allFinite()) return fail();
-            const double magnitude = std::max(std::abs(p.torque_Nm), 1e-12 * options_.max_torque_Nm);
-            const double sign = p.torque_Nm >= 0.0 ? 1.0 : -1.0;
-            Row r{std::log(scale * magnitude) - std::log(bound), Eigen::Matrix<double, 1, 9>::Zero()};
-            if (gradient) {
-              for (int j = 0; j < 8; ++j) r.second(j) = sign * p.gradient(j) / magnitude * variable_scale_(j);
-              if (epigraph) r.second(8) = -1.0 / x[8];
+        case ConstraintBlock::kDamping: {
+          std::vector<Row> rows;
+          for (int k = 0; k < kModes; ++k) {
+            Row r{options_.min_damping_ratio - 1.0, Eigen::Matrix<double, 1, 9>::Zero()};
+            if (k < static_cast<int>(oscillatory.size())) {
+              const std::complex<double> l = ce.analysis.eigenvalues(oscillatory[k]);
+              r.first = options_.min_damping_ratio - DampingRatio(l);
+              const Eigen::Matrix<double, 1, 8> db = DampingRatioGradient(l, ce.gradients.row(oscillatory[k]));
+              for (int j = 0; j < 8; ++j) r.second(j) = -db(j) * variable_scale_(j);
             }
             rows.push_back(r);
           }
-          if (options_.torque_constraint == TorqueConstraint::kAggregated) {
-            // KS over the p_k: weights w_k = exp(rho (p_k - max p)) / sum,
-            // gradient sum w_k dp_k; no peak: the row -1.
-            Row ks{-1.0, Eigen::Matrix<double, 1, 9>::Zero()};
-            if (!rows.empty()) {
-              const double top = rows.front().first, rho = options_.aggregation_rho;
-              double sum = 0.0;
-              for (const Row& r : rows) sum += std::exp(rho * (r.first - top));
-              ks.first = top + std::log(sum) / rho;
-              for (const Row& r : rows) ks.second += std::exp(rho * (r.first - top)) / sum * r.second;
-            }
-            rows.assign(1, ks);
-          }
-          put_sorted(std::move(rows));  // already in order: |u| largest first
-          for (; row < row_end; ++row) c[row] = -1.0;  // unused peak rows
+          put_sorted(std::move(rows));
           break;
         }
-        // Torque samples: (+-u_i - U) / u_max <= 0 with U = u_max or s u_max.
-        const TorqueSamples u =
-            ClosedLoopTorque(plant_, g, options_.initial_deviation, options_.horizon_s, options_.samples, gradient);
-        for (int i = 0; i < options_.samples; ++i) {
-          if (!std::isfinite(u.torque_Nm[i]) || (gradient && !u.gradient[i].allFinite())) return fail();
-        }
-        for (int i = 0; i < options_.samples; ++i) {
-          for (int sign : {1, -1}) {
-            c[row] = std::min(1e3, scale * sign * u.torque_Nm[i] - bound);
-            if (gradient) {
+        case ConstraintBlock::kWindows:
+          for (int k = 0; k < kModes; ++k) {
+            const bool has = k < static_cast<int>(oscillatory.size());
+            const std::complex<double> l = has ? ce.analysis.eigenvalues(oscillatory[k]) : 0.0;
+            const double lo = options_.omega_min_rad_s[k], hi = options_.omega_max_rad_s[k];
+            for (int side = 0; side < 2; ++side, ++row) {
+              const bool active = has && (side == 0 ? lo > 0.0 : std::isfinite(hi));
+              if (!active) {
+                c[row] = has || side == 1 || lo == 0.0 ? -1.0 : lo;  // a lost mode misses its window
+                continue;
+              }
+              const double sign = side == 0 ? -1.0 : 1.0;
+              c[row] = side == 0 ? lo - l.imag() : l.imag() - hi;
               for (int j = 0; j < 8; ++j)
-                jac[static_cast<size_t>(row) * n + j] = scale * sign * u.gradient[i](j) * variable_scale_(j);
-              if (epigraph) jac[static_cast<size_t>(row) * n + 8] = -torque_margin_;
+                jac[static_cast<size_t>(row) * n + j] = sign * ce.gradients(oscillatory[k], j).imag() * variable_scale_(j);
             }
-            ++row;
           }
+          break;
+        case ConstraintBlock::kTorque: {
+          const int row_end = row + BlockRows(block, options_);
+          const double scale = 1.0 / options_.max_torque_Nm;
+          const double bound = epigraph ? x[8] * torque_margin_[mi] / weight : torque_margin_[mi];
+          if (options_.torque_constraint != TorqueConstraint::kSampled) {
+            // In logarithms, log(|u_k| / u_max) - log(1 or s) <= 0: the same
+            // constraint, but a closed loop that grows like exp(sigma t) gives
+            // rows of size sigma T instead of exp(sigma T), with a gradient
+            // that still points back. Peaks come largest first.
+            TorquePeakOptions o;
+            o.coarse_samples = options_.samples;
+            o.max_peaks = options_.max_peaks;
+            o.with_gradient = gradient;
+            const std::vector<TorquePeak> peaks =
+                ClosedLoopTorquePeaks(plant, g, member.initial_deviation, options_.horizon_s, o);
+            std::vector<Row> rows;  // p_k = log(|u_k| / u_max) - log(1 or s), largest first
+            for (const TorquePeak& p : peaks) {
+              if (!std::isfinite(p.torque_Nm) || !p.gradient.allFinite()) return fail();
+              const double magnitude = std::max(std::abs(p.torque_Nm), 1e-12 * options_.max_torque_Nm);
+              const double sign = p.torque_Nm >= 0.0 ? 1.0 : -1.0;
+              Row r{std::log(scale * magnitude) - std::log(bound), Eigen::Matrix<double, 1, 9>::Zero()};
+              if (gradient) {
+                for (int j = 0; j < 8; ++j) r.second(j) = sign * p.gradient(j) / magnitude * variable_scale_(j);
+                if (epigraph) r.second(8) = -1.0 / x[8];
+              }
+              rows.push_back(r);
+            }
+            if (options_.torque_constraint == TorqueConstraint::kAggregated) {
+              // KS over the p_k: weights w_k = exp(rho (p_k - max p)) / sum,
+              // gradient sum w_k dp_k; no peak: the row -1.
+              Row ks{-1.0, Eigen::Matrix<double, 1, 9>::Zero()};
+              if (!rows.empty()) {
+                const double top = rows.front().first, rho = options_.aggregation_rho;
+                double sum = 0.0;
+                for (const Row& r : rows) sum += std::exp(rho * (r.first - top));
+                ks.first = top + std::log(sum) / rho;
+                for (const Row& r : rows) ks.second += std::exp(rho * (r.first - top)) / sum * r.second;
+              }
+              rows.assign(1, ks);
+            }
+            put_sorted(std::move(rows));  // already in order: |u| largest first
+            for (; row < row_end; ++row) c[row] = -1.0;  // unused peak rows
+            break;
+          }
+          // Torque samples: (+-u_i - U) / u_max <= 0 with U = u_max or s u_max.
+          const TorqueSamples u =
+              ClosedLoopTorque(plant, g, member.initial_deviation, options_.horizon_s, options_.samples, gradient);
+          for (int i = 0; i < options_.samples; ++i) {
+            if (!std::isfinite(u.torque_Nm[i]) || (gradient && !u.gradient[i].allFinite())) return fail();
+          }
+          for (int i = 0; i < options_.samples; ++i) {
+            for (int sign : {1, -1}) {
+              c[row] = std::min(1e3, scale * sign * u.torque_Nm[i] - bound);
+              if (gradient) {
+                for (int j = 0; j < 8; ++j)
+                  jac[static_cast<size_t>(row) * n + j] = scale * sign * u.gradient[i](j) * variable_scale_(j);
+                if (epigraph) jac[static_cast<size_t>(row) * n + 8] = -torque_margin_[mi] / weight;
+              }
+              ++row;
+            }
+          }
+          break;
         }
-        break;
       }
     }
   }

@@ -142,15 +142,41 @@ struct FormulationWorkspace {
   bool failed = false;
 };
 
+/// One model of a multi-model (robust) design. Its rows are the
+/// formulation's blocks on this plant, from its own post-maneuver state; the
+/// gains are the same physical controller on every member, so every
+/// member's plant uses the nominal model's m L^3 (`normalization_kgm2`) and
+/// g is in the nominal model's report units.
+struct FormulationMember {
+  DesignPlant plant;
+  Vector8d initial_deviation = Vector8d::Zero();  ///< z0 of this member (th3 - alpha)
+  /// w > 0 on the epigraph variable: max_decay asks Re lambda + w s <= 0 of
+  /// this member (w < 1 asks it less decay), min_peak_torque w |u| <= s u_max.
+  /// Not used by min_norm, whose constraints are hard on every member.
+  double weight = 1.0;
+};
+
 class GainFormulation {
  public:
   /// Fixes the variable scaling, the objective scaling (min_norm) and the
   /// sampled-torque margin from `start_gains` (report units). Throws
   /// std::invalid_argument for invalid options.
   GainFormulation(const DesignPlant& plant, const FormulationOptions& options, const Vector8d& start_gains);
+  /// The multi-model problem (the robust formulations of design/robust.md):
+  /// the rows of every member one after the other, the objective shared:
+  /// max_decay maximizes the worst member's weighted decay, min_peak_torque
+  /// minimizes the worst weighted peak, min_norm keeps every member's
+  /// decay, damping, windows and torque. `options.initial_deviation` is not
+  /// used (each member has its own). At least one member; each weight in
+  /// (0, 1e3].
+  GainFormulation(std::vector<FormulationMember> members, const FormulationOptions& options,
+                  const Vector8d& start_gains);
 
   int num_variables() const { return has_slack_ ? 9 : 8; }
   int num_constraints() const { return num_constraints_; }
+  int num_members() const { return static_cast<int>(members_.size()); }
+  /// Member k's rows are [k rows_per_member(), (k + 1) rows_per_member()).
+  int rows_per_member() const { return rows_per_member_; }
   /// The scaled start: x for the start gains, s where the constraints are
   /// just met.
   const std::vector<double>& StartingPoint() const { return start_; }
@@ -171,8 +197,9 @@ class GainFormulation {
  private:
   void Evaluate(const double* x, bool gradient, FormulationWorkspace* w) const;
 
-  DesignPlant plant_;
+  std::vector<FormulationMember> members_;
   FormulationOptions options_;
+  int rows_per_member_ = 0;
   std::vector<ConstraintBlock> blocks_;
   bool has_slack_ = false;
   int num_constraints_ = 0;
@@ -182,7 +209,7 @@ class GainFormulation {
   /// w_max the fastest closed-loop frequency at the start): a sinusoid of
   /// frequency w_max sampled every h peaks at most 1/cos(w_max h / 2) above
   /// its largest sample, so the limit also holds between the samples.
-  double torque_margin_ = 1.0;
+  std::vector<double> torque_margin_;  ///< per member
   std::vector<double> start_;
 };
 

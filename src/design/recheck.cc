@@ -56,4 +56,31 @@ double ConstraintViolation(const DesignPlant& plant, const Vector8d& gains, cons
   return std::max(0.0, violation);
 }
 
+MembersRecheck RecheckMembers(const std::vector<FormulationMember>& members, const Vector8d& gains,
+                              const FormulationOptions& f) {
+  MembersRecheck r;
+  const Vector8d d = gains - f.reference_gains;
+  r.objective = f.kind == FormulationKind::kMaxDecay        ? std::numeric_limits<double>::infinity()
+                : f.kind == FormulationKind::kMinPeakTorque ? 0.0
+                                                            : 0.5 * d.dot(f.weights.cwiseProduct(d));
+  for (size_t k = 0; k < members.size(); ++k) {
+    const FormulationMember& m = members[k];
+    FormulationOptions o = f;
+    o.initial_deviation = m.initial_deviation;
+    const ClosedLoopReport cl = AnalyzeClosedLoop(m.plant, gains);
+    r.constraint_violation = std::max(r.constraint_violation, ConstraintViolation(m.plant, gains, o, cl));
+    if (f.kind == FormulationKind::kMaxDecay && cl.slowest_decay_rate_per_s / m.weight < r.objective) {
+      r.objective = cl.slowest_decay_rate_per_s / m.weight;
+      r.worst_member = static_cast<int>(k);
+    } else if (f.kind == FormulationKind::kMinPeakTorque) {
+      const double peak = m.weight * FinePeakTorque(m.plant, gains, o);
+      if (!(peak <= r.objective)) {  // a non-finite peak is the worst
+        r.objective = peak;
+        r.worst_member = static_cast<int>(k);
+      }
+    }
+  }
+  return r;
+}
+
 }  // namespace antenna

@@ -37,6 +37,20 @@ double FinePeakTorque(const DesignPlant& plant, const Vector8d& gains, const For
 double ConstraintViolation(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f,
                            const ClosedLoopReport& closed_loop);
 
+/// The re-check of a multi-model design: the objective in natural units of
+/// the worst member (max_decay: min over members of decay / w; the peak
+/// torque: max of w peak [Nm]; min_norm: 1/2 (g - g_ref)^T W (g - g_ref)) and
+/// the largest ConstraintViolation over the members, each from its own
+/// initial state. Throws std::runtime_error where a member's closed loop has
+/// no eigendecomposition.
+struct MembersRecheck {
+  double objective = 0.0;
+  double constraint_violation = 0.0;
+  int worst_member = 0;  ///< the member that sets the objective (max_decay, min_peak_torque)
+};
+MembersRecheck RecheckMembers(const std::vector<FormulationMember>& members, const Vector8d& gains,
+                              const FormulationOptions& f);
+
 }  // namespace antenna
 
 #endif  // ANTENNA_DESIGN_RECHECK_H_

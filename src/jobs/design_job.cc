@@ -85,6 +85,155 @@ std::optional<State> PostManeuverState(const AntennaModel& model, const DesignJo
 
 }  // namespace
 
+DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& members, const FormulationOptions& formulation,
+                                     const SolverOptions& solver, const std::vector<StartPoint>& points, int threads_wanted,
+                                     const RunControl* control) {
+  if (members.empty()) throw std::invalid_argument("members: at least one model is needed");
+  DesignStartsResult result;
+  const int count = static_cast<int>(points.size());
+  result.starts.resize(count);
+  for (int k = 0; k < count; ++k) {
+    result.starts[k].initial_gains = points[k].gains;
+    result.starts[k].origin = points[k].origin;
+  }
+  // The members with the formulation's own initial state (one member: the
+  // nominal design; its peak refinement and re-check use that state).
+  const auto fine_peak = [&](const Vector8d& g, const FormulationOptions& f) {
+    double peak = 0.0;
+    for (const FormulationMember& m : members) {
+      FormulationOptions o = f;
+      o.initial_deviation = m.initial_deviation;
+      const double p = FinePeakTorque(m.plant, g, o);
+      if (!(p <= peak)) peak = p;
+    }
+    return peak;
+  };
+  const auto solve_start = [&](DesignStart* st) {
+    const auto t0 = std::chrono::steady_clock::now();
+    FormulationOptions f = formulation;
+    st->gains = st->initial_gains;
+    // A start that ends without an evaluable design: no objective, an
+    // unbounded violation, so it is never the best start.
+    const auto give_up = [&](DesignTermination termination, const std::string& why) {
+      st->termination = termination;
+      st->message = why;
+      st->objective = std::numeric_limits<double>::quiet_NaN();
+      st->constraint_violation = std::numeric_limits<double>::infinity();
+      st->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    const std::string cannot_evaluate = "the start's closed loop cannot be evaluated: ";
+    try {
+      st->objective_at_start = RecheckMembers(members, st->initial_gains, f).objective;
+    } catch (const std::exception& e) {
+      st->objective_at_start = std::numeric_limits<double>::quiet_NaN();
+      return give_up(DesignTermination::kStartFailed, cannot_evaluate + e.what());
+    }
+    if (!std::isfinite(st->objective_at_start)) {
+      return give_up(DesignTermination::kStartFailed,
+                     "the start's closed-loop torque overflows over the horizon (an unstable start)");
+    }
+    // Solve; if the re-check finds the torque above u_max between the
+    // constraint grid points, lower the limit by the overshoot and solve
+    // again from the same start (at most kRefinements times).
+    constexpr int kRefinements = 3;
+    for (int attempt = 0;; ++attempt) {
+      std::optional<GainFormulation> problem;
+      try {
+        problem.emplace(members, f, st->initial_gains);
+      } catch (const std::invalid_argument&) {
+        throw;  // options that passed IsValid: a bug, not a failed start
+      } catch (const std::exception& e) {
+        return give_up(DesignTermination::kStartFailed, cannot_evaluate + e.what());
+      }
+      const OptimizationResult opt = SolveGainProblem(*problem, solver);
+      const std::vector<double>& x0 = problem->StartingPoint();
+      st->solver_termination = opt.termination;
+      st->iterations += opt.iterations;
+      st->evaluations += opt.evaluations;
+      st->restarts += opt.restarts;
+      st->gains = problem->Gains(opt.x.data());
+      if (!st->gains.allFinite()) {
+        st->gains = st->initial_gains;
+        return give_up(DesignTermination::kSolverFailed, "the solver returned a non-finite point");
+      }
+      bool moved = false;
+      for (size_t i = 0; i < x0.size(); ++i) {
+        if (std::abs(opt.x[i] - x0[i]) > 1e-12 * std::max(1.0, std::abs(x0[i]))) moved = true;
+      }
+      st->termination = opt.ending == SolverEnding::kBudgetExhausted ? DesignTermination::kBudgetExhausted
+                        : opt.ending == SolverEnding::kFailed        ? DesignTermination::kSolverFailed
+                        : !moved                                     ? DesignTermination::kNoProgress
+                                                                     : DesignTermination::kConverged;
+      if (control && control->TimeUp()) st->termination = DesignTermination::kTimeLimit;
+      if (st->termination != DesignTermination::kConverged) break;
+      if (f.kind == FormulationKind::kMinPeakTorque || attempt == kRefinements) break;
+      const double peak = fine_peak(st->gains, f);
+      // Inside the limit, or so far outside (an unstable iterate) that no
+      // lowered limit helps: the re-check reports it.
+      if (!(peak > f.max_torque_Nm) || !(peak < 2.0 * f.max_torque_Nm)) break;
+      // The overshoot, plus 1e-4 so that the next peak lands inside.
+      f.torque_limit_factor *= (1.0 - 1e-4) * f.max_torque_Nm / peak;
+    }
+    try {
+      const MembersRecheck check = RecheckMembers(members, st->gains, formulation);
+      st->constraint_violation = check.constraint_violation;
+      st->objective = check.objective;
+      // A start is converged only if its design also passes the re-check
+      // (feasible to 1e-6, Nm or in the damping ratio).
+      if (st->termination == DesignTermination::kConverged && st->constraint_violation > 1e-6) {
+        st->termination = DesignTermination::kRecheckFailed;
+        st->message = "the re-check finds a constraint violation of " + std::to_string(st->constraint_violation);
+      }
+    } catch (const std::exception& e) {
+      // The solver ended where the closed loop has no eigendecomposition.
+      return give_up(st->termination == DesignTermination::kConverged ? DesignTermination::kSolverFailed
+                                                                      : st->termination,
+                     std::string("the final closed loop cannot be evaluated: ") + e.what());
+    }
+    st->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  // Ipopt (MUMPS) is not safe to run in several threads at once.
+  const int hardware = std::max(1u, std::thread::hardware_concurrency());
+  const int threads = solver.algorithm == "ipopt" ? 1 : std::min(count, threads_wanted > 0 ? threads_wanted : hardware);
+  std::atomic<int> next{0};
+  std::vector<std::exception_ptr> errors(count);
+  const auto worker = [&] {
+    for (int k; (k = next.fetch_add(1)) < count;) {
+      try {
+        solve_start(&result.starts[k]);
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  // The best converged start that passes the re-check (the lowest index
+  // among equals); if none, the first start that could be evaluated, as
+  // it ended; if none could, best_start = -1.
+  const bool maximize = formulation.kind == FormulationKind::kMaxDecay;
+  for (int k = 0; k < count && result.best_start < 0; ++k) {
+    if (std::isfinite(result.starts[k].objective) && std::isfinite(result.starts[k].constraint_violation)) {
+      result.best_start = k;
+    }
+  }
+  if (result.best_start < 0) return result;
+  for (int k = 0; k < count; ++k) {
+    const DesignStart& st = result.starts[k];
+    if (st.termination != DesignTermination::kConverged || st.constraint_violation > 1e-6) continue;
+    const double best = result.starts[result.best_start].objective;
+    if (!result.found || (maximize ? st.objective > best : st.objective < best)) {
+      result.best_start = k;
+      result.found = true;
+    }
+  }
+  return result;
+}
+
 DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in) {
   std::string error;
   if (!in.IsValid(&error)) throw std::invalid_argument(error);
@@ -140,131 +289,10 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
     // The starts (design/multi_start.h): the start gains, the EIGOP family,
     // seeded random perturbations.
     const std::vector<StartPoint> points = MultiStartPoints(plant, start_gains, in.eigop, in.starts, in.seed);
-    r.starts.resize(in.starts);
-    for (int k = 0; k < in.starts; ++k) {
-      r.starts[k].initial_gains = points[k].gains;
-      r.starts[k].origin = points[k].origin;
-    }
-    const auto solve_start = [&](DesignStart* st) {
-      const auto t0 = std::chrono::steady_clock::now();
-      FormulationOptions f = *formulation;
-      // The objective in natural units (DesignStart::objective).
-      const auto natural_objective = [&](const Vector8d& g, const ClosedLoopReport& cl) {
-        const Vector8d d = g - f.reference_gains;
-        return f.kind == FormulationKind::kMaxDecay        ? cl.slowest_decay_rate_per_s
-               : f.kind == FormulationKind::kMinPeakTorque ? FinePeakTorque(plant, g, f)
-                                                           : 0.5 * d.dot(f.weights.cwiseProduct(d));
-      };
-      st->gains = st->initial_gains;
-      // A start that ends without an evaluable design: no objective, an
-      // unbounded violation, so it is never the best start.
-      const auto give_up = [&](DesignTermination termination, const std::string& why) {
-        st->termination = termination;
-        st->message = why;
-        st->objective = std::numeric_limits<double>::quiet_NaN();
-        st->constraint_violation = std::numeric_limits<double>::infinity();
-        st->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      };
-      const std::string cannot_evaluate = "the start's closed loop cannot be evaluated: ";
-      try {
-        st->objective_at_start = natural_objective(st->initial_gains, AnalyzeClosedLoop(plant, st->initial_gains));
-      } catch (const std::exception& e) {
-        st->objective_at_start = std::numeric_limits<double>::quiet_NaN();
-        return give_up(DesignTermination::kStartFailed, cannot_evaluate + e.what());
-      }
-      if (!std::isfinite(st->objective_at_start)) {
-        return give_up(DesignTermination::kStartFailed,
-                       "the start's closed-loop torque overflows over the horizon (an unstable start)");
-      }
-      // Solve; if the re-check finds the torque above u_max between the
-      // constraint grid points, lower the limit by the overshoot and solve
-      // again from the same start (at most kRefinements times).
-      constexpr int kRefinements = 3;
-      for (int attempt = 0;; ++attempt) {
-        std::optional<GainFormulation> problem;
-        try {
-          problem.emplace(plant, f, st->initial_gains);
-        } catch (const std::invalid_argument&) {
-          throw;  // options that passed IsValid: a bug, not a failed start
-        } catch (const std::exception& e) {
-          return give_up(DesignTermination::kStartFailed, cannot_evaluate + e.what());
-        }
-        const OptimizationResult opt = SolveGainProblem(*problem, solver);
-        const std::vector<double>& x0 = problem->StartingPoint();
-        st->solver_termination = opt.termination;
-        st->iterations += opt.iterations;
-        st->evaluations += opt.evaluations;
-        st->restarts += opt.restarts;
-        st->gains = problem->Gains(opt.x.data());
-        if (!st->gains.allFinite()) {
-          st->gains = st->initial_gains;
-          return give_up(DesignTermination::kSolverFailed, "the solver returned a non-finite point");
-        }
-        bool moved = false;
-        for (size_t i = 0; i < x0.size(); ++i) {
-          if (std::abs(opt.x[i] - x0[i]) > 1e-12 * std::max(1.0, std::abs(x0[i]))) moved = true;
-        }
-        st->termination = opt.ending == SolverEnding::kBudgetExhausted ? DesignTermination::kBudgetExhausted
-                          : opt.ending == SolverEnding::kFailed        ? DesignTermination::kSolverFailed
-                          : !moved                                     ? DesignTermination::kNoProgress
-                                                                       : DesignTermination::kConverged;
-        if (in.control && in.control->TimeUp()) st->termination = DesignTermination::kTimeLimit;
-        if (st->termination != DesignTermination::kConverged) break;
-        if (f.kind == FormulationKind::kMinPeakTorque || attempt == kRefinements) break;
-        const double peak = FinePeakTorque(plant, st->gains, f);
-        // Inside the limit, or so far outside (an unstable iterate) that no
-        // lowered limit helps: the re-check reports it.
-        if (!(peak > f.max_torque_Nm) || !(peak < 2.0 * f.max_torque_Nm)) break;
-        // The overshoot, plus 1e-4 so that the next peak lands inside.
-        f.torque_limit_factor *= (1.0 - 1e-4) * f.max_torque_Nm / peak;
-      }
-      f = *formulation;
-      try {
-        const ClosedLoopReport cl = AnalyzeClosedLoop(plant, st->gains);
-        st->constraint_violation = ConstraintViolation(plant, st->gains, f, cl);
-        st->objective = natural_objective(st->gains, cl);
-        // A start is converged only if its design also passes the re-check
-        // (feasible to 1e-6, Nm or in the damping ratio).
-        if (st->termination == DesignTermination::kConverged && st->constraint_violation > 1e-6) {
-          st->termination = DesignTermination::kRecheckFailed;
-          st->message = "the re-check finds a constraint violation of " + std::to_string(st->constraint_violation);
-        }
-      } catch (const std::exception& e) {
-        // The solver ended where the closed loop has no eigendecomposition.
-        return give_up(st->termination == DesignTermination::kConverged ? DesignTermination::kSolverFailed
-                                                                        : st->termination,
-                       std::string("the final closed loop cannot be evaluated: ") + e.what());
-      }
-      st->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    };
-    // Ipopt (MUMPS) is not safe to run in several threads at once.
-    const int hardware = std::max(1u, std::thread::hardware_concurrency());
-    const int threads = solver.algorithm == "ipopt" ? 1 : std::min(in.starts, in.threads > 0 ? in.threads : hardware);
-    std::atomic<int> next{0};
-    std::vector<std::exception_ptr> errors(in.starts);
-    const auto worker = [&] {
-      for (int k; (k = next.fetch_add(1)) < in.starts;) {
-        try {
-          solve_start(&r.starts[k]);
-        } catch (...) {
-          errors[k] = std::current_exception();
-        }
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (std::thread& t : pool) t.join();
-    for (const std::exception_ptr& e : errors)
-      if (e) std::rethrow_exception(e);
-    // The best converged start that passes the re-check (the lowest index
-    // among equals); if none, the first start that could be evaluated, as
-    // it ended; if none could, there is no design.
-    const bool maximize = formulation->kind == FormulationKind::kMaxDecay;
-    r.best_start = -1;
-    for (int k = 0; k < in.starts && r.best_start < 0; ++k) {
-      if (std::isfinite(r.starts[k].objective) && std::isfinite(r.starts[k].constraint_violation)) r.best_start = k;
-    }
+    const std::vector<FormulationMember> members{{plant, formulation->initial_deviation, 1.0}};
+    DesignStartsResult solved = SolveDesignStarts(members, *formulation, solver, points, in.threads, in.control);
+    r.starts = std::move(solved.starts);
+    r.best_start = solved.best_start;
     for (const DesignStart& st : r.starts) {
       r.iterations += st.iterations;
       r.evaluations += st.evaluations;
@@ -278,16 +306,6 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
       r.message = "no start could be evaluated: " + r.starts[0].message;
       r.design_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return r;
-    }
-    bool found = false;
-    for (int k = 0; k < in.starts; ++k) {
-      const DesignStart& st = r.starts[k];
-      if (st.termination != DesignTermination::kConverged || st.constraint_violation > 1e-6) continue;
-      const double best = r.starts[r.best_start].objective;
-      if (!found || (maximize ? st.objective > best : st.objective < best)) {
-        r.best_start = k;
-        found = true;
-      }
     }
     const DesignStart& best = r.starts[r.best_start];
     r.objective = best.objective;

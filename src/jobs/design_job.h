@@ -15,6 +15,7 @@
 #include "design/closed_loop.h"
 #include "design/eigop.h"
 #include "design/formulation.h"
+#include "design/multi_start.h"
 #include "design/recheck.h"
 #include "design/solve_gain_problem.h"
 #include "jobs/response_job.h"
@@ -146,6 +147,25 @@ struct DesignJobResult {
 };
 
 DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& input);
+
+/// The starts of a multi-start optimization, solved.
+struct DesignStartsResult {
+  std::vector<DesignStart> starts;  ///< one per point, in order
+  /// The best converged start that passes the re-check (the lowest index
+  /// among equals; found = true); if none, the first start that could be
+  /// evaluated (found = false); -1 if none could.
+  int best_start = -1;
+  bool found = false;
+};
+
+/// Solves the formulation from every point on `members` (one member: the
+/// nominal design; several: the robust formulations), on a thread pool of
+/// `threads` (0: all cores; Ipopt runs one start at a time). Each start is
+/// re-checked on every member (RecheckMembers); the result is the same for
+/// any thread count.
+DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& members, const FormulationOptions& formulation,
+                                     const SolverOptions& solver, const std::vector<StartPoint>& points, int threads,
+                                     const RunControl* control);
 
 }  // namespace antenna
 
