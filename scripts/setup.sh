@@ -12,6 +12,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libboost-dev libsundials-dev gnuplot-nox
   clang libclang-rt-dev python3
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

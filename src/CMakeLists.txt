@@ -46,7 +46,7 @@ find_package(NLopt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_library(antenna_solvers STATIC design/nlopt_adapter.cc design/ipopt_adapter.cc design/solve_gain_problem.cc
-            jobs/design_job.cc)
+            jobs/design_job.cc jobs/robust_design.cc)
 target_link_libraries(antenna_solvers PUBLIC antenna_core PRIVATE NLopt::nlopt PkgConfig::IPOPT)
 target_compile_options(antenna_solvers PRIVATE -Wall -Wextra)
 
@@ -74,10 +74,27 @@ add_library(antenna_io STATIC
   drivers/compare_designs.cc
   drivers/golden.cc
   drivers/benchmark.cc
+  drivers/merge.cc
+  drivers/mpi_ranks.cc
 )
 target_link_libraries(antenna_io PUBLIC antenna_core antenna_identification antenna_solvers
   yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_options(antenna_io PRIVATE -Wall -Wextra -Wpedantic)
+
+# MPI (OpenMPI from Debian): built by default when CMake finds it; only
+# drivers/mpi_ranks.cc sees it.
+option(ANTENNA_WITH_MPI "Build MPI support (mpirun -n R antenna run) when MPI is found" ON)
+if(ANTENNA_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  target_link_libraries(antenna_io PRIVATE MPI::MPI_CXX)
+  set_source_files_properties(drivers/mpi_ranks.cc PROPERTIES COMPILE_DEFINITIONS ANTENNA_WITH_MPI)
+  message(STATUS "antenna: MPI support on (${MPI_CXX_LIBRARIES})")
+else()
+  message(STATUS "antenna: MPI support off")
+endif()
+set(ANTENNA_MPI_BUILT ${MPI_CXX_FOUND} PARENT_SCOPE)
 
 add_executable(antenna cli/main.cc cli/commands.cc)
 target_link_libraries(antenna PRIVATE antenna_io CLI11::CLI11)

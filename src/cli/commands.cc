@@ -1,9 +1,13 @@
 #include "cli/commands.h"
 
+#include <cstdlib>
+#include <optional>
+
 #include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "io/cleanup.h"
@@ -15,6 +19,7 @@
 #include "drivers/benchmark.h"
 #include "drivers/compare_designs.h"
 #include "drivers/golden.h"
+#include "drivers/merge.h"
 #include "drivers/reproduce.h"
 #include "drivers/run_job.h"
 
@@ -59,31 +64,115 @@ int Run(const RunArguments& args, CleanupRegistry* cleanup) {
     if (!(args.time_limit_s >= 0.0 && args.time_limit_s <= 1e6)) {
       throw OutputFolderError("--time-limit: must be in [0, 1e6] s");
     }
+    JobDistribution distribution;
+    if (!args.shard.empty()) {
+      std::string error;
+      if (!ParseShard(args.shard, std::getenv("SLURM_ARRAY_TASK_ID"), &distribution.shard_index,
+                      &distribution.shard_count, &error)) {
+        throw OutputFolderError("--shard: " + error);
+      }
+    }
+    distribution.ranks = args.ranks;
+    const bool root = !args.ranks || args.ranks->rank() == 0;
     const Problem problem = LoadProblem(args.file, args.overrides);
-    const std::string dir = args.out_dir ? *args.out_dir : (std::filesystem::path("results") / problem.name).string();
-    OutputFolder folder(dir, cleanup);  // claimed before the job runs: a busy folder fails at once
+    if (distribution.distributed() && problem.kind() != "montecarlo") {
+      throw OutputFolderError(std::string(distribution.shard_count > 1 ? "--shard" : "mpirun") +
+                              ": only montecarlo jobs divide their members; run a " + problem.kind() +
+                              " job as one process");
+    }
+    std::string dir = args.out_dir ? *args.out_dir : (std::filesystem::path("results") / problem.name).string();
+    if (!args.out_dir && distribution.shard_count > 1) {
+      dir = (std::filesystem::path(dir) / ("shard-" + std::to_string(distribution.shard_index) + "-of-" +
+                                           std::to_string(distribution.shard_count)))
+                .string();
+    }
+    // Claimed before the job runs (a busy folder fails at once), by rank 0 only.
+    std::optional<OutputFolder> folder;
+    if (root) folder.emplace(dir, cleanup);
     RunControl control;
     control.set_time_limit_s(args.time_limit_s);
-    if (!args.quiet) {
+    control.set_distribution(distribution);
+    if (!args.quiet && root) {
       const std::string name = problem.name;
       control.set_progress([name](const std::string& line) { std::cerr << name << ": " << line << std::endl; });
     }
     const JobOutput out = RunProblem(problem, control);
+    if (!out.write || !folder) return kExitOk;  // an MPI rank other than 0: rank 0 reports
     const bool want_plots =
         args.plots == PlotChoice::kAlways || (args.plots == PlotChoice::kAsProblemSays && problem.plots);
-    WriteJobOutput(out, problem.name, want_plots, &folder);
+    WriteJobOutput(out, problem.name, want_plots, &*folder);
     const std::string plots =
         want_plots && !out.plots.empty() ? ", " + std::to_string(out.plots.size()) + " plots as PNG and SVG" : "";
     if (!out.success) {
       std::cerr << problem.name << ": " << problem.kind() << " job failed: " << out.failure << " (summary in "
-                << folder.dir() << "/summary.json)\n";
+                << folder->dir() << "/summary.json)\n";
       return kExitFailedResult;
     }
     if (!args.quiet) {
       std::cout << problem.name << ": " << problem.kind() << " job done in "
-                << Format("%.3g", out.summary.value("wall_time_s", 0.0)) << " s, wrote " << folder.dir()
+                << Format("%.3g", out.summary.value("wall_time_s", 0.0)) << " s, wrote " << folder->dir()
                 << "/summary.json" << plots << "\n";
     }
+    return kExitOk;
+  });
+}
+
+bool ParseShard(const std::string& text, const char* slurm_task_id, int* index, int* count, std::string* error) {
+  const auto whole = [](const std::string& t, long max, long* v) {
+    if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos) return false;
+    *v = std::strtol(t.c_str(), nullptr, 10);
+    return *v <= max;
+  };
+  long k = 0, n = 0;
+  const size_t slash = text.find('/');
+  const std::string n_text = slash == std::string::npos ? text : text.substr(slash + 1);
+  if (!whole(n_text, kMaxShards, &n) || n < 1) {
+    *error = "expected K/N with 1 <= N <= 100000 (or N alone, with SLURM_ARRAY_TASK_ID), got '" + Printable(text) + "'";
+    return false;
+  }
+  if (slash == std::string::npos) {
+    if (!slurm_task_id) {
+      *error = "N alone takes K from SLURM_ARRAY_TASK_ID, which is not set";
+      return false;
+    }
+    if (!whole(slurm_task_id, kMaxShards, &k)) {
+      *error = "SLURM_ARRAY_TASK_ID='" + Printable(slurm_task_id) + "' is not a shard index";
+      return false;
+    }
+  } else if (!whole(text.substr(0, slash), kMaxShards, &k)) {
+    *error = "expected K/N with whole numbers, got '" + Printable(text) + "'";
+    return false;
+  }
+  if (k >= n) {
+    *error = "shard K = " + std::to_string(k) + " must be below N = " + std::to_string(n) + " (K counts from 0)";
+    return false;
+  }
+  *index = static_cast<int>(k);
+  *count = static_cast<int>(n);
+  return true;
+}
+
+int Merge(const std::vector<std::string>& dirs, const std::optional<std::string>& out_dir, PlotChoice plots,
+          CleanupRegistry* cleanup) {
+  return Guarded("merge", [&] {
+    if (out_dir && out_dir->empty()) throw OutputFolderError("--out: the output folder must not be empty");
+    MergedJob merged;
+    try {
+      merged = MergeShards(dirs);
+    } catch (const MergeError& e) {
+      throw OutputFolderError(e.what());
+    }
+    const std::string dir = out_dir ? *out_dir : (std::filesystem::path("results") / merged.problem_name).string();
+    OutputFolder folder(dir, cleanup);
+    const bool want_plots = plots == PlotChoice::kAlways || (plots == PlotChoice::kAsProblemSays && merged.plots);
+    WriteJobOutput(merged.output, merged.problem_name, want_plots, &folder);
+    if (!merged.output.success) {
+      std::cerr << merged.problem_name << ": merged montecarlo job failed: " << merged.output.failure
+                << " (summary in " << folder.dir() << "/summary.json)\n";
+      return kExitFailedResult;
+    }
+    std::cout << merged.problem_name << ": merged " << dirs.size() << " shards, wrote " << folder.dir()
+              << "/summary.json\n";
     return kExitOk;
   });
 }

@@ -16,6 +16,7 @@
 
 namespace antenna {
 class CleanupRegistry;
+class RankGroup;
 }
 
 namespace antenna::cli {
@@ -37,8 +38,22 @@ struct RunArguments {
   PlotChoice plots = PlotChoice::kAsProblemSays;
   double time_limit_s = 0.0;  ///< 0: none
   bool quiet = false;
+  /// --shard K/N (or N, K from SLURM_ARRAY_TASK_ID); empty: the whole job.
+  std::string shard;
+  /// The MPI ranks when started by mpirun (null otherwise): every rank
+  /// computes its part, rank 0 alone claims and writes the folder.
+  const RankGroup* ranks = nullptr;
 };
 int Run(const RunArguments& args, CleanupRegistry* cleanup);
+
+/// `antenna merge DIR... [--out DIR] [--plots|--no-plots]`: MergeShards, then
+/// the merged folder (default results/<problem name>).
+int Merge(const std::vector<std::string>& dirs, const std::optional<std::string>& out_dir, PlotChoice plots,
+          CleanupRegistry* cleanup);
+
+/// Parses --shard: "K/N" or "N" with K from `slurm_task_id` (null: unset).
+/// Returns false with a one-line `error` for a malformed value or K >= N.
+bool ParseShard(const std::string& text, const char* slurm_task_id, int* index, int* count, std::string* error);
 
 /// `antenna reproduce [--problems DIR] [--out DIR]`: Reproduce, then the
 /// table; exit 1 if any checked row is outside its tolerance.

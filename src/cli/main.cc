@@ -5,14 +5,17 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
 
 #include "cli/commands.h"
+#include "drivers/mpi_ranks.h"
 #include "io/cleanup.h"
 #include "io/yaml_reader.h"
 
 namespace {
 
-constexpr const char* kVerbs[] = {"run", "reproduce", "compare", "golden", "bench"};
+constexpr const char* kVerbs[] = {"run", "merge", "reproduce", "compare", "golden", "bench"};
 
 constexpr const char* kExitCodes =
     "Exit codes (every command):\n"
@@ -41,8 +44,8 @@ int main(int argc, char** argv) {
     bool known = false;
     for (const char* verb : kVerbs) known = known || std::strcmp(argv[1], verb) == 0;
     if (!known) {
-      std::cerr << "antenna: unknown command '" << antenna::Printable(argv[1]) << "' (commands: run, reproduce, "
-                << "compare, golden, bench; see antenna --help)\n";
+      std::cerr << "antenna: unknown command '" << antenna::Printable(argv[1]) << "' (commands: run, merge, "
+                << "reproduce, compare, golden, bench; see antenna --help)\n";
       return antenna::cli::kExitBadInput;
     }
   }
@@ -62,6 +65,18 @@ int main(int argc, char** argv) {
   bool plots = false, no_plots = false;
   run->add_flag("--plots", plots, "Draw the plots even if the problem does not ask for them");
   run->add_flag("--no-plots", no_plots, "Do not draw plots");
+  run->add_option("--shard", run_args.shard,
+                  "K/N: run shard K (0-based) of N of a montecarlo job (for batch arrays; antenna merge puts "
+                  "the shards together); N alone takes K from SLURM_ARRAY_TASK_ID");
+
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  bool merge_plots = false, merge_no_plots = false;
+  CLI::App* merge = app.add_subcommand("merge", "Put the shards of one montecarlo job together (antenna run --shard)");
+  merge->add_option("dirs", merge_dirs, "The shards' output folders")->required()->expected(1, -1);
+  merge->add_option("--out", merge_out, "Output folder (default results/<problem name>)");
+  merge->add_flag("--plots", merge_plots, "Draw the plots even if the problem does not ask for them");
+  merge->add_flag("--no-plots", merge_no_plots, "Do not draw plots");
 
   std::string problems_dir = "problems/report-1992", reproduce_out;
   CLI::App* reproduce = app.add_subcommand(
@@ -105,10 +120,26 @@ int main(int argc, char** argv) {
     std::cerr << "antenna: " << antenna::Printable(e.what(), 200) << " (see antenna --help)\n";
     return antenna::cli::kExitBadInput;
   }
+  if (*merge) {
+    using antenna::cli::PlotChoice;
+    const PlotChoice choice =
+        merge_no_plots ? PlotChoice::kNever : (merge_plots ? PlotChoice::kAlways : PlotChoice::kAsProblemSays);
+    return antenna::cli::Merge(merge_dirs, merge->count("--out") ? std::optional<std::string>(merge_out) : std::nullopt,
+                               choice, &cleanup);
+  }
   if (*run) {
     using antenna::cli::PlotChoice;
     run_args.plots = no_plots ? PlotChoice::kNever : (plots ? PlotChoice::kAlways : PlotChoice::kAsProblemSays);
     if (run->count("--out")) run_args.out_dir = out_dir;
+    // Under mpirun every rank runs this; rank 0 writes (drivers/mpi_ranks.h).
+    std::unique_ptr<antenna::MpiSession> mpi;
+    try {
+      mpi = antenna::MpiSession::StartIfLaunched(&argc, &argv);
+    } catch (const std::exception& e) {
+      std::cerr << "antenna: " << e.what() << "\n";
+      return antenna::cli::kExitBadInput;
+    }
+    if (mpi) run_args.ranks = &mpi->ranks();
     return antenna::cli::Run(run_args, &cleanup);
   }
   if (*reproduce) {

@@ -9,8 +9,35 @@
 #include <functional>
 #include <mutex>
 #include <string>
+#include <vector>
 
 namespace antenna {
+
+/// A group of cooperating processes (MPI ranks: drivers/mpi_ranks.h). A
+/// job that divides its work among them calls GatherAtRoot once, on every
+/// rank, with its part.
+class RankGroup {
+ public:
+  virtual ~RankGroup() = default;
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
+  /// The ranks on this machine (they share its cores).
+  virtual int local_size() const = 0;
+  /// Every rank's `mine`, concatenated in rank order, at rank 0; empty on
+  /// the other ranks.
+  virtual std::vector<double> GatherAtRoot(const std::vector<double>& mine) const = 0;
+};
+
+/// How one job is divided among processes: shard `shard_index` of
+/// `shard_count` (antenna run --shard K/N, each process on its own), and/or
+/// the ranks of an MPI run. Only kinds that divide their members
+/// (montecarlo) accept more than one shard or rank.
+struct JobDistribution {
+  int shard_index = 0;
+  int shard_count = 1;
+  const RankGroup* ranks = nullptr;  ///< null: one process
+  bool distributed() const { return shard_count > 1 || (ranks && ranks->size() > 1); }
+};
 
 class RunControl {
  public:
@@ -38,6 +65,8 @@ class RunControl {
   /// the time left is estimated from the time since `phase_start`.
   void Report(const std::string& what, double done, double total, const char* unit,
               Clock::time_point phase_start) const;
+  void set_distribution(const JobDistribution& d) { distribution_ = d; }
+  const JobDistribution& distribution() const { return distribution_; }
 
  private:
   Clock::time_point start_;
@@ -46,6 +75,7 @@ class RunControl {
   double quiet_s_ = 2.0;
   mutable std::mutex report_mutex_;  ///< Report is called from several threads
   mutable Clock::time_point last_report_;
+  JobDistribution distribution_;
 };
 
 /// Thrown inside a computation when RunControl::TimeUp(); the job turns it

@@ -99,9 +99,17 @@ GainFormulation::GainFormulation(std::vector<FormulationMember> members, const F
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
   if (!start_gains.allFinite()) throw std::invalid_argument("start gains: must be finite");
   if (members_.empty()) throw std::invalid_argument("members: at least one model is needed");
+  bool performance = false;
   for (const FormulationMember& m : members_) {
-    if (!(m.weight > 0.0 && m.weight <= 1e3)) throw std::invalid_argument("members: each weight must be in (0, 1000]");
+    if (!(m.weight >= 0.0 && m.weight <= 1e3)) throw std::invalid_argument("members: each weight must be in [0, 1000]");
+    if (!(m.constraint_decay_rate_per_s >= 0.0 && m.constraint_decay_rate_per_s <= 10.0)) {
+      throw std::invalid_argument("members: constraint_decay_rate_per_s must be in [0, 10] 1/s");
+    }
     if (!m.initial_deviation.allFinite()) throw std::invalid_argument("members: initial states must be finite");
+    performance = performance || m.weight > 0.0;
+  }
+  if (!performance && options_.kind != FormulationKind::kMinNorm) {
+    throw std::invalid_argument("members: max_decay and min_peak_torque need a member with a weight above 0");
   }
   for (ConstraintBlock b : blocks_) rows_per_member_ += BlockRows(b, options_);
   num_constraints_ = rows_per_member_ * static_cast<int>(members_.size());
@@ -120,6 +128,7 @@ GainFormulation::GainFormulation(std::vector<FormulationMember> members, const F
                               ? options_.torque_limit_factor
                               : (w_max * h < 2.0 ? std::cos(0.5 * w_max * h) : 0.5) * options_.torque_limit_factor;
     torque_margin_.push_back(margin);
+    if (m.weight == 0.0) continue;  // a constraint member: not in the objective
     worst_decay = std::min(worst_decay, (-a.eigenvalues.real()).minCoeff() / m.weight);
     if (options_.kind == FormulationKind::kMinPeakTorque) {
       FormulationOptions o = options_;
@@ -241,8 +250,14 @@ void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorksp
       }
     };
     const std::vector<int> oscillatory = OscillatoryByFrequency(ce.analysis);
-    const bool epigraph = options_.kind == FormulationKind::kMinPeakTorque;
+    // A constraint member (w = 0): stability to its sigma and u_max only.
+    const bool constraint_member = weight == 0.0;
+    const bool epigraph = options_.kind == FormulationKind::kMinPeakTorque && !constraint_member;
     for (ConstraintBlock block : blocks_) {
+      if (constraint_member && (block == ConstraintBlock::kDamping || block == ConstraintBlock::kWindows)) {
+        for (int k = BlockRows(block, options_); k > 0; --k) c[row++] = -1.0;
+        continue;
+      }
       switch (block) {
         case ConstraintBlock::kDecay: {
           // One quadratic factor (y - y_i)(y - y_j) per pair of the shifted
@@ -254,7 +269,9 @@ void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorksp
           // real (where Re lambda itself has a square-root branch point), and
           // a conjugate pair no longer gives two equal rows.
           const bool decay = options_.kind == FormulationKind::kMaxDecay;
-          const double sigma = decay ? weight * x[8] : options_.min_decay_rate_per_s;
+          const double sigma = constraint_member ? member.constraint_decay_rate_per_s
+                               : decay           ? weight * x[8]
+                                                 : options_.min_decay_rate_per_s;
           const Eigen::VectorXcd& l = ce.analysis.eigenvalues;
           std::vector<std::pair<int, int>> pairs;
           std::vector<int> reals;

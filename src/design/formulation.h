@@ -150,10 +150,15 @@ struct FormulationWorkspace {
 struct FormulationMember {
   DesignPlant plant;
   Vector8d initial_deviation = Vector8d::Zero();  ///< z0 of this member (th3 - alpha)
-  /// w > 0 on the epigraph variable: max_decay asks Re lambda + w s <= 0 of
+  /// w on the epigraph variable: max_decay asks Re lambda + w s <= 0 of
   /// this member (w < 1 asks it less decay), min_peak_torque w |u| <= s u_max.
-  /// Not used by min_norm, whose constraints are hard on every member.
+  /// w = 0 makes a constraint member: it takes no part in the objective and
+  /// carries only Re lambda + constraint_decay_rate_per_s <= 0 and
+  /// |u| <= u_max (no damping or window rows), whatever the kind. min_norm
+  /// uses w only to tell the two apart.
   double weight = 1.0;
+  /// sigma of a constraint member (w = 0); 0 asks stability only.
+  double constraint_decay_rate_per_s = 0.0;
 };
 
 class GainFormulation {
@@ -168,7 +173,7 @@ class GainFormulation {
   /// minimizes the worst weighted peak, min_norm keeps every member's
   /// decay, damping, windows and torque. `options.initial_deviation` is not
   /// used (each member has its own). At least one member; each weight in
-  /// (0, 1e3].
+  /// [0, 1e3], and for max_decay and min_peak_torque at least one above 0.
   GainFormulation(std::vector<FormulationMember> members, const FormulationOptions& options,
                   const Vector8d& start_gains);
 

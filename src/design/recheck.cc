@@ -68,6 +68,13 @@ MembersRecheck RecheckMembers(const std::vector<FormulationMember>& members, con
     FormulationOptions o = f;
     o.initial_deviation = m.initial_deviation;
     const ClosedLoopReport cl = AnalyzeClosedLoop(m.plant, gains);
+    if (m.weight == 0.0) {  // a constraint member: its sigma and u_max only
+      double v = std::max(m.constraint_decay_rate_per_s - cl.slowest_decay_rate_per_s,
+                          FinePeakTorque(m.plant, gains, o) - f.max_torque_Nm);
+      if (!cl.stable) v = std::max(v, -cl.slowest_decay_rate_per_s);
+      r.constraint_violation = std::max(r.constraint_violation, v);
+      continue;
+    }
     r.constraint_violation = std::max(r.constraint_violation, ConstraintViolation(m.plant, gains, o, cl));
     if (f.kind == FormulationKind::kMaxDecay && cl.slowest_decay_rate_per_s / m.weight < r.objective) {
       r.objective = cl.slowest_decay_rate_per_s / m.weight;

@@ -41,7 +41,8 @@ double ConstraintViolation(const DesignPlant& plant, const Vector8d& gains, cons
 /// the worst member (max_decay: min over members of decay / w; the peak
 /// torque: max of w peak [Nm]; min_norm: 1/2 (g - g_ref)^T W (g - g_ref)) and
 /// the largest ConstraintViolation over the members, each from its own
-/// initial state. Throws std::runtime_error where a member's closed loop has
+/// initial state. A constraint member (weight 0) is not in the objective;
+/// its violation is max(0, its sigma - decay, peak - u_max). Throws std::runtime_error where a member's closed loop has
 /// no eigendecomposition.
 struct MembersRecheck {
   double objective = 0.0;

@@ -21,7 +21,14 @@ JobOutput RunProblem(const Problem& problem, const RunControl& control) {
   } catch (const JobInputError& e) {
     problem.Fail(e.key(), e.what());
   }
+  return FinishJobOutput(problem, std::move(outcome),
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+JobOutput FinishJobOutput(const Problem& problem, JobOutcome outcome, double wall_time_s) {
   JobOutput out;
+  out.write = outcome.write;
+  if (!outcome.write) return out;
   out.summary = nlohmann::json::object();
   out.summary["problem"] = problem.name;
   out.summary["file"] = Printable(problem.file, 400);
@@ -31,7 +38,7 @@ JobOutput RunProblem(const Problem& problem, const RunControl& control) {
   if (!outcome.success) out.summary["failure"] = outcome.failure;
   if (!problem.overrides.empty()) out.summary["overrides"] = problem.overrides;
   out.summary.update(outcome.summary);
-  out.summary["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.summary["wall_time_s"] = wall_time_s;
   RequireFinite(out.summary);
   out.files.emplace_back("summary.json", out.summary.dump(2) + "\n");
   for (auto& table : outcome.tables) out.files.push_back(std::move(table));

@@ -24,6 +24,7 @@ struct JobOutput {
   std::vector<PlotSpec> plots;
   bool success = true;     ///< summary's `success`
   std::string failure;     ///< one line, when not a success
+  bool write = true;       ///< false: an MPI rank other than 0 (JobOutcome::write)
 };
 
 /// Runs `problem`'s job through its kind (std::visit over Problem::input).
@@ -32,6 +33,10 @@ struct JobOutput {
 /// is a ProblemError at its key's line; a summary with a non-finite number
 /// is an internal error (std::logic_error), never written.
 JobOutput RunProblem(const Problem& problem, const RunControl& control = RunControl());
+
+/// The JobOutput of `outcome` with the common fields (RunProblem's second
+/// half; antenna merge uses it for the merged job).
+JobOutput FinishJobOutput(const Problem& problem, JobOutcome outcome, double wall_time_s);
 
 /// Writes `out` (files and, if `plots`, its diagrams) into `folder`'s
 /// staging directory and commits it: the folder appears whole or not at all.

@@ -47,6 +47,13 @@ std::string CsvNumber(double v) {
   return buf;
 }
 
+std::string CsvExact(double v) {
+  if (!std::isfinite(v)) throw std::logic_error("a non-finite number in a CSV table");
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 void RequireFinite(const json& j, const std::string& path) {
   if (j.is_number_float() && !std::isfinite(j.get<double>())) {
     throw std::logic_error("summary value " + (path.empty() ? std::string("/") : path) + " is not finite");

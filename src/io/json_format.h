@@ -24,6 +24,9 @@ nlohmann::json IntegratorJson(const IntegratorOptions& o, const IntegrationResul
 
 /// "%.12g"; throws std::logic_error for NaN or infinity.
 std::string CsvNumber(double v);
+/// 17 significant digits: the double itself, read back exactly (tables that
+/// antenna merge reads).
+std::string CsvExact(double v);
 
 /// Throws std::logic_error naming the first non-finite number's JSON
 /// pointer: results must say "absent", never write NaN.

@@ -36,9 +36,11 @@ std::string Script(const std::string& csv_name, const std::string& title_prefix,
   std::ostringstream gp;
   gp << "set datafile separator ','\nset grid\nset key outside bottom center horizontal\n"
      << "set format y '%g'\nset autoscale xfix\n";
-  const std::string data = Quote(csv_name);
   for (const PlotSpec& p : plots) {
+    const std::string data = Quote(p.csv.empty() ? csv_name : p.csv);
     std::ostringstream cmd;
+    cmd << (p.log_x ? "set logscale x\n" : "unset logscale x\n")
+        << (p.parametric ? "set autoscale x\nset size ratio -1\n" : "set autoscale xfix\nset size noratio\n");
     cmd << "plot ";
     for (size_t i = 0; i < p.series.size(); ++i) {
       const PlotSeries& s = p.series[i];

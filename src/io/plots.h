@@ -27,6 +27,11 @@ struct PlotSpec {
   std::vector<PlotSeries> series;
   int x_column = 1;                 ///< 1-based CSV column of the abscissa
   std::string xlabel = "time [s]";
+  /// The table of this plot ("": the job's plot table).
+  std::string csv{};
+  bool log_x = false;  ///< logarithmic abscissa (Bode plots)
+  /// A curve in the plane: x from x_column, no autoscale-fix on x (Nyquist).
+  bool parametric = false;
 };
 
 /// Writes STEM.png and STEM.svg into `directory` (a job's staging folder)

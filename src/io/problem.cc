@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 
@@ -212,12 +214,28 @@ void Problem::Fail(const std::string& key, const std::string& problem) const {
 }
 
 Problem LoadProblem(const std::string& file, const std::vector<std::string>& overrides) {
-  return ReadProblem(LoadYamlMap(file, overrides), overrides);
+  return ParseProblem(ReadProblemText(file), file, overrides);
 }
 
 Problem ParseProblem(const std::string& text, const std::string& file,
                      const std::vector<std::string>& overrides) {
-  return ReadProblem(ParseYamlMap(text, file, overrides), overrides);
+  Problem p = ReadProblem(ParseYamlMap(text, file, overrides), overrides);
+  p.text = text;
+  return p;
+}
+
+std::string JobId(const Problem& problem) {
+  // FNV-1a, 64 bits, over the text and each override (0-separated).
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  const auto add = [&h](const std::string& s) {
+    for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ull;
+    h = (h ^ 0u) * 0x100000001b3ull;
+  };
+  add(problem.text);
+  for (const std::string& o : problem.overrides) add(o);
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
 }
 
 }  // namespace antenna

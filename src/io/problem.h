@@ -80,6 +80,7 @@ struct Problem {
   std::vector<PublishedValue> published;
   std::vector<std::string> overrides;  ///< the --set items, as given
   JobInput input;
+  std::string text;  ///< the problem file's text, as read
   /// The parsed file, for errors found when the job runs (JobInputError).
   std::shared_ptr<const YamlMap> source;
 
@@ -101,6 +102,10 @@ Problem LoadProblem(const std::string& file, const std::vector<std::string>& ove
 /// The same from a text (`file` names it in errors): the fuzz target's entry.
 Problem ParseProblem(const std::string& text, const std::string& file,
                      const std::vector<std::string>& overrides = {});
+
+/// The identity of a job: a 64-bit FNV-1a hash (16 hex digits) of the
+/// problem text and the overrides. Shards of one job share it (antenna merge).
+std::string JobId(const Problem& problem);
 
 /// The *.yaml files of `directory`, sorted. A missing directory, a file
 /// instead of one, and a directory without problem files are ProblemErrors.

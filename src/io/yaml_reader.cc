@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -191,13 +192,24 @@ int YamlMap::LineOf(const std::string& dotted) const {
   std::size_t start = 0;
   while (start <= dotted.size()) {
     const std::size_t dot = dotted.find('.', start);
-    const std::string key = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    std::string key = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    // "key[i]": element i of the list under key.
+    long index = -1;
+    if (const std::size_t open = key.find('['); open != std::string::npos && key.back() == ']') {
+      index = std::strtol(key.c_str() + open + 1, nullptr, 10);
+      key.resize(open);
+    }
     if (!current.IsMap()) return line;
     bool found = false;
     for (auto it = current.begin(); it != current.end(); ++it) {
       if (it->first.IsScalar() && it->first.Scalar() == key) {
         line = it->first.Mark().line + 1;
         YAML::Node next = it->second;
+        if (index >= 0 && next.IsSequence() && index < static_cast<long>(next.size())) {
+          YAML::Node element = next[static_cast<std::size_t>(index)];
+          line = element.Mark().line + 1;
+          next.reset(element);
+        }
         current.reset(next);
         found = true;
         break;
@@ -464,7 +476,7 @@ YamlMap ParseYamlMap(const std::string& text, const std::string& file,
   return YamlMap(root, origin, "");
 }
 
-YamlMap LoadYamlMap(const std::string& file, const std::vector<std::string>& overrides) {
+std::string ReadProblemText(const std::string& file) {
   struct stat st {};
   if (::stat(file.c_str(), &st) != 0) {
     ThrowProblemError(file, 0, "", std::string("cannot read the problem file: ") + std::strerror(errno));
@@ -484,7 +496,11 @@ YamlMap LoadYamlMap(const std::string& file, const std::vector<std::string>& ove
       ThrowProblemError(file, 0, "", "larger than " + std::to_string(kMaxProblemFileBytes) + " bytes");
     }
   }
-  return ParseYamlMap(text, file, overrides);
+  return text;
+}
+
+YamlMap LoadYamlMap(const std::string& file, const std::vector<std::string>& overrides) {
+  return ParseYamlMap(ReadProblemText(file), file, overrides);
 }
 
 }  // namespace antenna

@@ -123,6 +123,8 @@ void Validate(const T& value, const YamlMap& map) {
 /// Reads a file (a directory, a missing or unreadable file, and one larger
 /// than kMaxProblemFileBytes are errors) and parses it with ParseYamlMap.
 YamlMap LoadYamlMap(const std::string& file, const std::vector<std::string>& overrides = {});
+/// The text of a problem file, with LoadYamlMap's checks (ProblemError).
+std::string ReadProblemText(const std::string& file);
 
 /// Parses `text` as one YAML map, with the checks above, then applies
 /// `overrides` ("path.to.key=value", value in YAML flow syntax; missing

@@ -55,15 +55,18 @@ bool DesignJobInput::IsValid(std::string* error) const {
   if (!(v.saturation_Nm > 0.0 && v.saturation_Nm <= kMaxTorqueNm)) return fail("verification.saturation_Nm: must be in (0, 1e4] Nm");
   if (!v.integrator.IsValid(&inner)) return fail("integrator." + inner);
   if (starts < 1 || starts > kMaxStarts) return fail("design.starts: must be between 1 and 256");
+  if (robust) {
+    if (method == "eigop") return fail("design.method: a robust design (models, uncertainty, robust) needs an optimization method, not eigop");
+    if (!robust->IsValid(&inner)) return fail(inner);
+    if (robust->member_state == MemberStateSource::kOwnManeuver && !v.from_own_maneuver) {
+      return fail("robust.member_state: own_maneuver needs verification.initial_state: own_maneuver (or member_state: nominal)");
+    }
+  }
   if (threads < 0 || threads > 64) return fail("design.threads: must be between 0 (all cores) and 64");
   return true;
 }
 
-namespace {
-
-// The verification's initial state: given, or the model's own bang-bang
-// maneuver's state at tau2 (unset if that simulation did not complete).
-std::optional<State> PostManeuverState(const AntennaModel& model, const DesignJobInput& in,
+std::optional<State> DesignPostManeuverState(const AntennaModel& model, const DesignJobInput& in,
                                        std::string* why) {
   if (!in.verification.from_own_maneuver) return in.verification.initial_deviation;
   ManeuverJobInput maneuver;
@@ -83,7 +86,60 @@ std::optional<State> PostManeuverState(const AntennaModel& model, const DesignJo
   return z;
 }
 
+namespace {
+
+// The margins and L(j w) of a stable design.
+void AddLoopMargins(const DesignPlant& plant, DesignJobResult* r) {
+  if (!r->closed_loop.stable) return;
+  r->margins = ComputeLoopMargins(plant, r->gains_report);
+  r->loop_response = LoopFrequencyResponse(plant, r->gains_report);
+}
+
 }  // namespace
+
+void VerifyDesign(const AntennaModel& model, const DesignJobInput& in, const FormulationOptions* formulation,
+                  DesignJobResult* r) {
+  // Verification by simulation from the post-maneuver state.
+  ResponseJobInput check;
+  check.pitch_angle_rad = in.pitch_angle_rad;
+  check.initial_deviation = r->initial_deviation;
+  check.horizon_s = in.verification.horizon_s;
+  check.output_points = in.verification.output_points;
+  check.integrator = in.verification.integrator;
+  check.integrator.control = in.control;
+  check.gains_si = r->gains_si;
+  check.plant = ResponseJobInput::Plant::kLinear;
+  r->linear = RunResponseJob(model, check);
+  check.plant = ResponseJobInput::Plant::kNonlinear;
+  check.saturation_Nm = in.verification.saturation_Nm;
+  r->nonlinear = RunResponseJob(model, check);
+  r->verified = true;
+  if (!formulation) {
+    r->constraint_violation = std::max(0.0, r->linear.peak_torque_Nm - in.verification.saturation_Nm);
+  }
+  const auto fail_verification = [&](const std::string& what) {
+    if (r->termination != DesignTermination::kConverged) return;
+    r->termination = DesignTermination::kVerificationFailed;
+    r->message += "; verification: " + what;
+  };
+  for (const ResponseJobResult* v : {&r->linear, &r->nonlinear}) {
+    const IntegrationResult& traj = v->simulation.integration;
+    if (traj.termination == IntegrationTermination::kTimeLimit) {
+      r->termination = DesignTermination::kTimeLimit;
+      r->message += "; the verification reached the time limit";
+    } else if (!traj.completed()) {
+      fail_verification(std::string(v == &r->linear ? "linear" : "nonlinear") + " simulation " +
+                        ToString(traj.termination) + ": " + traj.message);
+    }
+  }
+  if (formulation && formulation->kind != FormulationKind::kMinPeakTorque &&
+      r->linear.peak_torque_Nm > formulation->max_torque_Nm * (1.0 + 1e-6)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "the linear closed loop needs %.4g Nm over %.4g s, above max_torque_Nm = %.4g",
+                  r->linear.peak_torque_Nm, in.verification.horizon_s, formulation->max_torque_Nm);
+    fail_verification(buf);
+  }
+}
 
 DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& members, const FormulationOptions& formulation,
                                      const SolverOptions& solver, const std::vector<StartPoint>& points, int threads_wanted,
@@ -237,12 +293,27 @@ DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& membe
 DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in) {
   std::string error;
   if (!in.IsValid(&error)) throw std::invalid_argument(error);
+  if (in.robust) {
+    DesignJobResult r = RunRobustDesignJob(model, in);
+    if (!r.has_gains) return r;
+    const DesignPlant plant{Linearize(model, in.pitch_angle_rad), model.normalization_kgm2()};
+    r.gains_si = model.normalization_kgm2() * r.gains_report;
+    r.closed_loop = AnalyzeClosedLoop(plant, r.gains_report);
+    AddLoopMargins(plant, &r);
+    FormulationOptions f = in.formulation;
+    f.kind = in.method == "min_norm"    ? FormulationKind::kMinNorm
+             : in.method == "max_decay" ? FormulationKind::kMaxDecay
+                                        : FormulationKind::kMinPeakTorque;
+    VerifyDesign(model, in, &f, &r);
+    r.success = r.termination == DesignTermination::kConverged;
+    return r;
+  }
   DesignJobResult r;
   r.variant = model.variant();
   r.method = in.method;
   const DesignPlant plant{Linearize(model, in.pitch_angle_rad), model.normalization_kgm2()};
   std::string why;
-  const std::optional<State> z0 = PostManeuverState(model, in, &why);
+  const std::optional<State> z0 = DesignPostManeuverState(model, in, &why);
   if (!z0) {
     r.termination = DesignTermination::kStartFailed;
     r.message = why;
@@ -324,6 +395,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
   r.design_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.gains_si = model.normalization_kgm2() * r.gains_report;
   r.closed_loop = AnalyzeClosedLoop(plant, r.gains_report);
+  AddLoopMargins(plant, &r);
 
   // The re-check (design/recheck.h, computed for every start), never the
   // solver's code, decides.
@@ -335,46 +407,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
     }
   }
 
-  // Verification by simulation from the post-maneuver state.
-  ResponseJobInput check;
-  check.pitch_angle_rad = in.pitch_angle_rad;
-  check.initial_deviation = *z0;
-  check.horizon_s = in.verification.horizon_s;
-  check.output_points = in.verification.output_points;
-  check.integrator = in.verification.integrator;
-  check.integrator.control = in.control;
-  check.gains_si = r.gains_si;
-  check.plant = ResponseJobInput::Plant::kLinear;
-  r.linear = RunResponseJob(model, check);
-  check.plant = ResponseJobInput::Plant::kNonlinear;
-  check.saturation_Nm = in.verification.saturation_Nm;
-  r.nonlinear = RunResponseJob(model, check);
-  r.verified = true;
-  if (!formulation) {
-    r.constraint_violation = std::max(0.0, r.linear.peak_torque_Nm - in.verification.saturation_Nm);
-  }
-  const auto fail_verification = [&](const std::string& what) {
-    if (r.termination != DesignTermination::kConverged) return;
-    r.termination = DesignTermination::kVerificationFailed;
-    r.message += "; verification: " + what;
-  };
-  for (const ResponseJobResult* v : {&r.linear, &r.nonlinear}) {
-    const IntegrationResult& traj = v->simulation.integration;
-    if (traj.termination == IntegrationTermination::kTimeLimit) {
-      r.termination = DesignTermination::kTimeLimit;
-      r.message += "; the verification reached the time limit";
-    } else if (!traj.completed()) {
-      fail_verification(std::string(v == &r.linear ? "linear" : "nonlinear") + " simulation " +
-                        ToString(traj.termination) + ": " + traj.message);
-    }
-  }
-  if (formulation && formulation->kind != FormulationKind::kMinPeakTorque &&
-      r.linear.peak_torque_Nm > formulation->max_torque_Nm * (1.0 + 1e-6)) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "the linear closed loop needs %.4g Nm over %.4g s, above max_torque_Nm = %.4g",
-                  r.linear.peak_torque_Nm, in.verification.horizon_s, formulation->max_torque_Nm);
-    fail_verification(buf);
-  }
+  VerifyDesign(model, in, formulation ? &*formulation : nullptr, &r);
   r.success = r.termination == DesignTermination::kConverged;
   return r;
 }

@@ -19,6 +19,7 @@
 #include "design/recheck.h"
 #include "design/solve_gain_problem.h"
 #include "jobs/response_job.h"
+#include "jobs/robust_design.h"
 #include "model/antenna_model.h"
 
 namespace antenna {
@@ -86,6 +87,9 @@ struct DesignJobInput {
   /// Threads for the starts (0: all cores). Ipopt starts run one at a time.
   int threads = 0;
   static constexpr int kMaxStarts = 256;
+  /// A robust design (jobs/robust_design.h): set by `models:`,
+  /// `uncertainty:` or `robust:` in the problem file.
+  std::optional<RobustDesignOptions> robust;
   /// Set by the job runner: the time limit and progress (not from YAML).
   const RunControl* control = nullptr;
 
@@ -144,9 +148,30 @@ struct DesignJobResult {
   std::vector<DesignStart> starts;  ///< every start (optimization methods)
   int best_start = -1;              ///< the start the design is taken from
   State initial_deviation{};          ///< the verification's initial state
+  /// Loop margins at the motor input on the (nominal) model, and L(j w) for
+  /// the Bode and Nyquist plots; only for a stable closed loop.
+  std::optional<LoopMargins> margins;
+  std::vector<LoopFrequencyPoint> loop_response;
+  /// The model set, the refinement and the dense check (robust designs).
+  std::optional<RobustDesignResult> robust;
 };
 
 DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& input);
+
+/// The verification's initial state: given, or the model's own bang-bang
+/// maneuver's state at tau2 (unset, with the reason in `why`, if that
+/// simulation did not complete).
+std::optional<State> DesignPostManeuverState(const AntennaModel& model, const DesignJobInput& in, std::string* why);
+
+/// The robust design (jobs/robust_design.h) up to the gains: the design
+/// set, the refinement, the members at the design and the dense check.
+/// RunDesignJob adds the closed loop and the verification on the nominal.
+DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobInput& in);
+
+/// The verification of a design (r->gains_si, r->initial_deviation) by the
+/// linear and the clipped nonlinear simulation on `model`.
+void VerifyDesign(const AntennaModel& model, const DesignJobInput& in, const FormulationOptions* formulation,
+                  DesignJobResult* r);
 
 /// The starts of a multi-start optimization, solved.
 struct DesignStartsResult {

@@ -8,6 +8,7 @@
 #include "io/problem.h"
 #include "io/problem_reading.h"
 #include "jobs/kind_support.h"
+#include "jobs/montecarlo_kind.h"
 
 namespace antenna {
 namespace {
@@ -92,6 +93,172 @@ json Verification(const ResponseJobResult& r) {
   return j;
 }
 
+
+json ValuesJson(const std::vector<std::string>& keys, const std::vector<double>& values) {
+  json j = json::object();
+  for (size_t i = 0; i < values.size() && i < keys.size(); ++i) j[keys[i]] = values[i];
+  return j;
+}
+
+json EvaluationJson(const MemberEvaluation& e) {
+  json j;
+  j["evaluated"] = e.evaluated;
+  if (!e.evaluated) {
+    j["message"] = e.message;
+    return j;
+  }
+  j["stable"] = e.closed_loop.stable;
+  j["slowest_decay_rate_per_s"] = e.closed_loop.slowest_decay_rate_per_s;
+  j["least_damping_ratio"] = e.least_damping_ratio;
+  if (std::isfinite(e.peak_torque_Nm)) {
+    j["peak_torque_Nm"] = e.peak_torque_Nm;
+  } else {
+    j["peak_torque_unbounded"] = true;
+  }
+  j["shortfall"] = e.shortfall;
+  return j;
+}
+
+json RobustJson(const DesignJobResult& r) {
+  const RobustDesignResult& rr = *r.robust;
+  json j;
+  j["member_state"] = kMemberStateSourceNames.Name(rr.member_state);
+  j["objective"] = kRobustObjectiveNames.Name(rr.objective);
+  j["worst_case_objective"] = r.objective;
+  json members = json::array();
+  for (const RobustMember& m : rr.members) {
+    json row = {{"origin", m.origin}, {"variant", ToString(m.variant)}, {"weight", m.weight}};
+    if (!m.values.empty()) row["parameters"] = ValuesJson(rr.uncertain_keys, m.values);
+    row["at_design"] = EvaluationJson(m.at_design);
+    row["initial_state"] = m.at_design.initial_deviation;
+    if (m.margins.closed_loop_stable) row["loop_margins"] = LoopMarginsJson(m.margins);
+    members.push_back(row);
+  }
+  j["members"] = members;
+  json steps = json::array();
+  for (const RefinementStep& st : rr.refinement) {
+    steps.push_back({{"iteration", st.iteration},
+                     {"members", st.members},
+                     {"objective", st.objective},
+                     {"termination", st.termination},
+                     {"candidates", st.candidates},
+                     {"worst_shortfall", st.worst_shortfall},
+                     {"worst_parameters", ValuesJson(rr.uncertain_keys, st.worst_values)},
+                     {"added", st.added},
+                     {"wall_time_s", st.wall_time_s}});
+  }
+  j["refinement"] = {{"converged", rr.refinement_converged}, {"steps", steps}};
+  if (rr.check) {
+    const DenseCheck& c = *rr.check;
+    const auto percentiles = [](const Percentiles& p) {
+      return json{{"min", p.min}, {"p1", p.p1}, {"p5", p.p5}, {"p50", p.p50}, {"p95", p.p95}, {"p99", p.p99},
+                  {"max", p.max}};
+    };
+    json check = {{"samples", c.samples},
+                  {"evaluated", c.evaluated},
+                  {"stable", c.stable},
+                  {"stable_fraction", c.stable_fraction},
+                  {"stable_fraction_ci95", {c.stable_fraction_lo, c.stable_fraction_hi}},
+                  {"within_torque", c.within_torque},
+                  {"within_torque_fraction", c.within_torque_fraction},
+                  {"max_shortfall", c.max_shortfall},
+                  {"wall_time_s", c.wall_time_s}};
+    if (c.evaluated > 0) {
+      check["slowest_decay_rate_per_s"] = percentiles(c.decay);
+      check["least_damping_ratio"] = percentiles(c.damping);
+      check["peak_torque_Nm"] = percentiles(c.peak_torque);
+      const DenseCheckMember& wd = c.members[static_cast<size_t>(c.worst_decay_member)];
+      const DenseCheckMember& wp = c.members[static_cast<size_t>(c.worst_peak_member)];
+      check["worst_decay_member"] = {{"member", c.worst_decay_member},
+                                     {"parameters", ValuesJson(rr.uncertain_keys, wd.values)},
+                                     {"slowest_decay_rate_per_s", wd.slowest_decay_rate_per_s}};
+      check["worst_peak_member"] = {{"member", c.worst_peak_member},
+                                    {"parameters", ValuesJson(rr.uncertain_keys, wp.values)},
+                                    {"peak_torque_Nm", wp.peak_torque_Nm}};
+    }
+    j["check"] = check;
+  }
+  return j;
+}
+
+// The design set at the design, one row per member.
+std::string RobustMembersCsv(const RobustDesignResult& rr) {
+  std::ostringstream os;
+  os << "member,origin,variant,weight";
+  for (const std::string& k : rr.uncertain_keys) os << "," << k;
+  os << ",stable,slowest_decay_rate_per_s,least_damping_ratio,peak_torque_Nm,shortfall,gain_margin,phase_margin_deg,"
+        "delay_margin_s,disk_alpha\n";
+  const auto cell = [](double v) { return std::isfinite(v) ? CsvNumber(v) : std::string(); };
+  for (size_t i = 0; i < rr.members.size(); ++i) {
+    const RobustMember& m = rr.members[i];
+    os << i << "," << m.origin << "," << ToString(m.variant) << "," << CsvNumber(m.weight);
+    for (size_t k = 0; k < rr.uncertain_keys.size(); ++k) os << "," << (k < m.values.size() ? CsvNumber(m.values[k]) : "");
+    const MemberEvaluation& e = m.at_design;
+    if (e.evaluated) {
+      os << "," << (e.closed_loop.stable ? 1 : 0) << "," << cell(e.closed_loop.slowest_decay_rate_per_s) << ","
+         << cell(e.least_damping_ratio) << "," << cell(e.peak_torque_Nm) << "," << cell(e.shortfall);
+    } else {
+      os << ",,,,,";
+    }
+    const LoopMargins& g = m.margins;
+    if (g.closed_loop_stable) {
+      os << "," << cell(g.gain_margin) << "," << cell(g.phase_margin_deg) << "," << cell(g.delay_margin_s) << ","
+         << cell(g.disk_alpha) << "\n";
+    } else {
+      os << ",,,,\n";
+    }
+  }
+  return os.str();
+}
+
+// Every member of the dense check (its parameters, so that any one can be
+// run alone).
+std::string CheckCsv(const RobustDesignResult& rr) {
+  std::ostringstream os;
+  os << "member";
+  for (const std::string& k : rr.uncertain_keys) os << "," << k;
+  os << ",stable,slowest_decay_rate_per_s,least_damping_ratio,peak_torque_Nm,shortfall\n";
+  const DenseCheck& c = *rr.check;
+  for (size_t i = 0; i < c.members.size(); ++i) {
+    const DenseCheckMember& m = c.members[i];
+    os << i;
+    for (double v : m.values) os << "," << CsvNumber(v);
+    if (m.evaluated) {
+      os << "," << (m.stable ? 1 : 0) << "," << CsvNumber(m.slowest_decay_rate_per_s) << ","
+         << CsvNumber(m.least_damping_ratio) << "," << CsvNumber(m.peak_torque_Nm) << "," << CsvNumber(m.shortfall)
+         << "\n";
+    } else {
+      os << ",,,,,\n";
+    }
+  }
+  return os.str();
+}
+
+// Histograms of the check's slowest decay and peak torque, 50 bins each.
+std::string CheckHistogramCsv(const DenseCheck& c) {
+  constexpr int kBins = 50;
+  const auto histogram = [&](auto value, double lo, double hi) {
+    std::vector<std::int64_t> count(kBins, 0);
+    const double width = hi > lo ? (hi - lo) / kBins : 1.0;
+    for (const DenseCheckMember& m : c.members) {
+      if (!m.evaluated) continue;
+      ++count[std::clamp(static_cast<int>((value(m) - lo) / width), 0, kBins - 1)];
+    }
+    return std::pair{count, width};
+  };
+  const auto [decay, dw] = histogram([](const DenseCheckMember& m) { return m.slowest_decay_rate_per_s; },
+                                     c.decay.min, c.decay.max);
+  const auto [peak, pw] =
+      histogram([](const DenseCheckMember& m) { return m.peak_torque_Nm; }, c.peak_torque.min, c.peak_torque.max);
+  std::ostringstream os;
+  os << "bin,slowest_decay_rate_per_s,members_by_decay,peak_torque_Nm,members_by_peak\n";
+  for (int b = 0; b < kBins; ++b) {
+    os << b << "," << CsvNumber(c.decay.min + (b + 0.5) * dw) << "," << decay[b] << ","
+       << CsvNumber(c.peak_torque.min + (b + 0.5) * pw) << "," << peak[b] << "\n";
+  }
+  return os.str();
+}
+
 json Summary(const DesignJobResult& r) {
   json j;
   j["variant"] = ToString(r.variant);
@@ -153,6 +320,8 @@ json Summary(const DesignJobResult& r) {
     j["verification"]["linear"] = Verification(r.linear);
     j["verification"]["nonlinear_clipped"] = Verification(r.nonlinear);
   }
+  if (r.margins) j["loop_margins"] = LoopMarginsJson(*r.margins);
+  if (r.robust) j["robust"] = RobustJson(r);
   if (r.method == "eigop") {
     json steps = json::array();
     for (const EigopStep& s : r.eigop.history) {
@@ -193,6 +362,78 @@ std::vector<PlotSpec> Plots() {
       {"torque", "gimbal motor torque", "torque [Nm]", {{3, 1.0, "linear"}, {6, 1.0, "nonlinear, clipped", true}}},
       {"energy", "total energy T + V", "energy [J]", {{4, 1.0, "linear"}, {7, 1.0, "nonlinear, clipped", true}}},
   };
+}
+
+
+// `models:`, `uncertainty:` and `robust:` of a robust design.
+RobustDesignOptions ReadRobust(YamlMap& top) {
+  RobustDesignOptions o;
+  if (top.Has("models")) {
+    std::vector<YamlMap> list = top.MapList("models");
+    if (list.empty()) top.Fail("models", "the model set is empty: give at least one model or leave the key out");
+    int i = 0;
+    for (YamlMap& m : list) {
+      ModelSetEntry e;
+      e.name = m.String("name", "model " + std::to_string(i++));
+      if (e.name.size() > 200) m.Fail("name", "longer than 200 characters");
+      if (m.Has("variant")) {
+        e.variant = m.Choice("variant", {"report-1992", "consistent"}) == "report-1992" ? ModelVariant::kReport1992
+                                                                                       : ModelVariant::kConsistent;
+      }
+      e.weight = m.Number("weight", e.weight);
+      if (std::optional<YamlMap> model = m.OptionalMap("model")) {
+        for (const char* section : {"mast", "antenna", "gimbal"}) {
+          std::optional<YamlMap> sec = model->OptionalMap(section);
+          if (!sec) continue;
+          for (const ModelParameterField& field : ModelParameterFields()) {
+            const std::string key = field.key;
+            if (key.rfind(std::string(section) + ".", 0) != 0) continue;
+            const std::string name = key.substr(std::string(section).size() + 1);
+            if (sec->Has(name)) e.values.emplace_back(key, sec->Number(name));
+          }
+          sec->RejectUnknownKeys();
+        }
+        model->RejectUnknownKeys();
+      }
+      m.RejectUnknownKeys();
+      o.models.push_back(std::move(e));
+    }
+  }
+  if (top.Has("uncertainty")) {
+    o.uncertainty = ReadUncertainty(top);
+  } else {  // no box to search or check: those defaults step aside (given values are validated)
+    o.refinement_iterations = 0;
+    o.check_samples = 0;
+  }
+  if (std::optional<YamlMap> r = top.OptionalMap("robust")) {
+    std::vector<std::string> objectives;
+    for (const auto& entry : kRobustObjectiveNames.entries) objectives.emplace_back(entry.second);
+    o.objective = *kRobustObjectiveNames.Parse(r->Choice("objective", objectives, kRobustObjectiveNames.Name(o.objective)));
+    o.min_decay_rate_per_s = r->Number("min_decay_rate_per_s", o.min_decay_rate_per_s);
+    o.include_nominal = r->Boolean("include_nominal", o.include_nominal);
+    o.nominal_weight = r->Number("nominal_weight", o.nominal_weight);
+    std::vector<std::string> states;
+    for (const auto& entry : kMemberStateSourceNames.entries) states.emplace_back(entry.second);
+    o.member_state = *kMemberStateSourceNames.Parse(
+        r->Choice("member_state", states, kMemberStateSourceNames.Name(o.member_state)));
+    if (std::optional<YamlMap> f = r->OptionalMap("refinement")) {
+      o.refinement_iterations = f->Integer("iterations", o.refinement_iterations);
+      o.search_samples = f->Integer("search_samples", o.search_samples);
+      o.local_evaluations = f->Integer("local_evaluations", o.local_evaluations);
+      o.refinement_tolerance = f->Number("tolerance", o.refinement_tolerance);
+      o.refinement_starts = f->Integer("starts", o.refinement_starts);
+      f->RejectUnknownKeys();
+    }
+    if (std::optional<YamlMap> c = r->OptionalMap("check")) {
+      o.check_samples = c->Integer("samples", static_cast<int>(o.check_samples));
+      const int seed = c->Integer("seed", static_cast<int>(o.check_seed));
+      if (seed < 0) c->Fail("seed", "must be a non-negative whole number");
+      o.check_seed = static_cast<std::uint64_t>(seed);
+      c->RejectUnknownKeys();
+    }
+    r->RejectUnknownKeys();
+  }
+  return o;
 }
 
 }  // namespace
@@ -268,6 +509,7 @@ DesignKind::Input DesignKind::Read(YamlMap& top) {
     ver.saturation_Nm = v->Number("saturation_Nm", ver.saturation_Nm);
     v->RejectUnknownKeys();
   }
+  if (top.Has("models") || top.Has("uncertainty") || top.Has("robust")) in.robust = ReadRobust(top);
   Validate(in, top);
   return in;
 }
@@ -283,6 +525,28 @@ JobOutcome DesignKind::Run(const Problem& problem, const Input& input, const Run
   if (r.verified) {
     out.plot_csv = "closed_loop.csv";
     out.plots = Plots();
+  }
+  if (!r.loop_response.empty()) {
+    out.tables.emplace_back("loop.csv", LoopResponseCsv(r.loop_response));
+    for (PlotSpec& p : LoopPlots("loop.csv")) out.plots.push_back(p);
+    if (out.plot_csv.empty()) out.plot_csv = "loop.csv";
+  }
+  if (r.robust) {
+    out.tables.emplace_back("members.csv", RobustMembersCsv(*r.robust));
+    if (r.robust->check) {
+      out.tables.emplace_back("check.csv", CheckCsv(*r.robust));
+      if (r.robust->check->evaluated > 0) {
+        out.tables.emplace_back("check_histogram.csv", CheckHistogramCsv(*r.robust->check));
+        PlotSpec decay{"check_decay_histogram", "dense check: members by slowest decay rate", "members",
+                       {{3, 1.0, "members", false, true}}, 2, "slowest decay rate [1/s]"};
+        PlotSpec peak{"check_peak_torque_histogram", "dense check: members by peak torque", "members",
+                      {{5, 1.0, "members", false, true}}, 4, "peak torque [Nm]"};
+        decay.csv = peak.csv = "check_histogram.csv";
+        out.plots.push_back(decay);
+        out.plots.push_back(peak);
+        if (out.plot_csv.empty()) out.plot_csv = "check_histogram.csv";
+      }
+    }
   }
   out.success = r.success;
   out.termination = ToString(r.termination);

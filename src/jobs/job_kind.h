@@ -40,6 +40,9 @@ struct JobOutcome {
   bool success = true;          ///< false: exit code 3, summary with success: false
   std::string termination = "completed";  ///< the typed termination's name
   std::string failure;          ///< one line: why it is not a success
+  /// False on the MPI ranks other than 0: they computed their part and
+  /// write nothing.
+  bool write = true;
 };
 
 /// A problem-file value that the job finds it cannot use only when it runs

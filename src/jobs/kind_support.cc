@@ -1,9 +1,13 @@
 #include "jobs/kind_support.h"
 
-#include <Eigen/Eigenvalues>
+#include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
+
+#include "io/json_format.h"
 #include "jobs/job_kind.h"
 #include "linear/linearization.h"
 
@@ -35,6 +39,62 @@ void SetIntegrationEnding(const IntegrationResult& integration, const std::strin
     out->success = false;
     out->failure = what + " ended with " + out->termination + ": " + integration.message;
   }
+}
+
+nlohmann::json LoopMarginsJson(const LoopMargins& m) {
+  nlohmann::json j;
+  j["closed_loop_stable"] = m.closed_loop_stable;
+  if (!m.closed_loop_stable) return j;
+  const auto put = [&](const char* key, double value) {
+    if (std::isfinite(value)) j[key] = value;
+  };
+  put("gain_margin", m.gain_margin);
+  if (std::isfinite(m.gain_margin) && m.gain_margin > 0.0) j["gain_margin_dB"] = 20.0 * std::log10(m.gain_margin);
+  put("phase_crossover_rad_s", m.phase_crossover_rad_s);
+  put("phase_margin_deg", m.phase_margin_deg);
+  put("gain_crossover_rad_s", m.gain_crossover_rad_s);
+  put("delay_margin_s", m.delay_margin_s);
+  put("delay_crossover_rad_s", m.delay_crossover_rad_s);
+  put("stability_margin", m.stability_margin);
+  put("stability_frequency_rad_s", m.stability_frequency_rad_s);
+  put("disk_alpha", m.disk_alpha);
+  put("disk_gain_margin", m.disk_gain_margin);
+  if (std::isfinite(m.disk_gain_margin) && m.disk_gain_margin > 0.0) {
+    j["disk_gain_margin_dB"] = 20.0 * std::log10(m.disk_gain_margin);
+  }
+  put("disk_phase_margin_deg", m.disk_phase_margin_deg);
+  put("disk_frequency_rad_s", m.disk_frequency_rad_s);
+  nlohmann::json gm = nlohmann::json::array(), pm = nlohmann::json::array();
+  for (const auto& [w, v] : m.gain_margins) gm.push_back({{"omega_rad_s", w}, {"gain_margin", v}});
+  for (const auto& [w, v] : m.phase_margins) pm.push_back({{"omega_rad_s", w}, {"phase_margin_deg", v}});
+  j["phase_crossovers"] = gm;
+  j["gain_crossovers"] = pm;
+  return j;
+}
+
+std::string LoopResponseCsv(const std::vector<LoopFrequencyPoint>& points) {
+  std::ostringstream os;
+  os << "omega_rad_s,magnitude_dB,phase_deg,real,imag\n";
+  for (const LoopFrequencyPoint& p : points) {
+    const double mag = std::abs(p.value);
+    os << CsvNumber(p.omega_rad_s) << "," << CsvNumber(mag > 0.0 ? 20.0 * std::log10(mag) : -400.0) << ","
+       << CsvNumber(std::arg(p.value) * 180.0 / 3.141592653589793) << "," << CsvNumber(p.value.real()) << ","
+       << CsvNumber(p.value.imag()) << "\n";
+  }
+  return os.str();
+}
+
+std::vector<PlotSpec> LoopPlots(const std::string& csv) {
+  PlotSpec magnitude{"bode_magnitude", "loop at the motor input L(jw) = k^T (jwI - F)^-1 d: magnitude", "|L| [dB]",
+                     {{2, 1.0, "|L(jw)|"}}, 1, "frequency [rad/s]"};
+  PlotSpec phase{"bode_phase", "loop at the motor input: phase", "arg L [deg]", {{3, 1.0, "arg L(jw)"}}, 1,
+                 "frequency [rad/s]"};
+  PlotSpec nyquist{"nyquist", "Nyquist plot of L(jw), w > 0 (the critical point is -1)", "Im L",
+                   {{5, 1.0, "L(jw)"}}, 4, "Re L"};
+  for (PlotSpec* p : {&magnitude, &phase, &nyquist}) p->csv = csv;
+  magnitude.log_x = phase.log_x = true;
+  nyquist.parametric = true;
+  return {magnitude, phase, nyquist};
 }
 
 }  // namespace antenna

@@ -5,7 +5,10 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "io/problem.h"
+#include "robust/loop_margins.h"
 #include "model/antenna_model.h"
 
 namespace antenna {
@@ -19,6 +22,15 @@ AntennaModel MakeModel(const Problem& problem, double pitch_angle_rad);
 /// The outcome of a job whose result is one integration: its termination,
 /// and a failure unless it completed ("WHAT ended with max_steps: ...").
 void SetIntegrationEnding(const IntegrationResult& integration, const std::string& what, JobOutcome* out);
+
+/// The loop margins as JSON: a margin without its crossover is absent
+/// (python-control reports inf there; JSON has no infinity).
+nlohmann::json LoopMarginsJson(const LoopMargins& m);
+
+/// omega, |L| [dB], phase [deg], Re L, Im L: the Bode and Nyquist table.
+std::string LoopResponseCsv(const std::vector<LoopFrequencyPoint>& points);
+/// The Bode magnitude and phase and the Nyquist plot of loop.csv.
+std::vector<PlotSpec> LoopPlots(const std::string& csv);
 
 }  // namespace antenna
 

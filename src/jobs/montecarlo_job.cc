@@ -23,6 +23,9 @@ bool MonteCarloJobInput::IsValid(std::string* error) const {
   }
   if (!gains.allFinite()) return fail("montecarlo.gains.values: must be finite");
   if (threads < 0 || threads > kMaxThreads) return fail("montecarlo.threads: must be between 0 and 256 (0: all cores)");
+  if (first_member < 0 || (end_member >= 0 && end_member < first_member)) {
+    return fail("montecarlo: the member slice must have 0 <= first <= end");
+  }
   std::string why;
   if (!uncertainty.IsValid(&why)) return fail("uncertainty." + why);
   return true;
@@ -94,10 +97,15 @@ MonteCarloJobResult RunMonteCarloJob(const SystemParameters& nominal, ModelVaria
   const MemberSampler sampler(input.uncertainty, nominal);  // throws if not IsValidFor(nominal)
   r.nominal = EvaluateMember(nominal_model, input.pitch_angle_rad, r.gains_si);
 
-  const std::int64_t n = sampler.size();
+  const std::int64_t total = sampler.size();
+  r.member_count = total;
+  const std::int64_t first = std::min(input.first_member, total);
+  const std::int64_t last = input.end_member < 0 ? total : std::min(input.end_member, total);
+  r.first_member = first;
+  const std::int64_t n = std::max<std::int64_t>(0, last - first);
   r.members.assign(static_cast<size_t>(n), MemberOutcome{});
   const int hardware = std::max(1u, std::thread::hardware_concurrency());
-  r.threads = static_cast<int>(std::min<std::int64_t>(n, input.threads > 0 ? input.threads : hardware));
+  r.threads = static_cast<int>(std::max<std::int64_t>(1, std::min<std::int64_t>(n, input.threads > 0 ? input.threads : hardware)));
   // Members in chunks from a shared counter; each member writes only its
   // own slot, so the result does not depend on the thread count.
   constexpr std::int64_t kChunk = 256;
@@ -111,10 +119,10 @@ MonteCarloJobResult RunMonteCarloJob(const SystemParameters& nominal, ModelVaria
         return;
       }
       const std::int64_t end = std::min(n, begin + kChunk);
-      for (std::int64_t k = begin; k < end; ++k) {
+      for (std::int64_t i = begin; i < end; ++i) {
         try {
-          const AntennaModel model(sampler.Member(k), variant);
-          r.members[static_cast<size_t>(k)] = EvaluateMember(model, input.pitch_angle_rad, r.gains_si);
+          const AntennaModel model(sampler.Member(first + i), variant);
+          r.members[static_cast<size_t>(i)] = EvaluateMember(model, input.pitch_angle_rad, r.gains_si);
         } catch (const std::exception&) {
           // A member whose model or eigensolution fails stays unevaluated.
         }
@@ -132,7 +140,21 @@ MonteCarloJobResult RunMonteCarloJob(const SystemParameters& nominal, ModelVaria
     r.message = "the time limit passed before every member was evaluated";
     return r;
   }
+  SummarizeMembers(&r);
+  return r;
+}
 
+void ShardSlice(std::int64_t n, int index, int count, std::int64_t* first, std::int64_t* end) {
+  const std::int64_t base = n / count, extra = n % count;
+  *first = index * base + std::min<std::int64_t>(index, extra);
+  *end = *first + base + (index < extra ? 1 : 0);
+}
+
+void SummarizeMembers(MonteCarloJobResult* result) {
+  MonteCarloJobResult& r = *result;
+  const std::int64_t n = static_cast<std::int64_t>(r.members.size());
+  r.evaluated = r.stable = 0;
+  r.worst_member = -1;
   std::vector<double> decay, damping;
   decay.reserve(static_cast<size_t>(n));
   damping.reserve(static_cast<size_t>(n));
@@ -146,7 +168,7 @@ MonteCarloJobResult RunMonteCarloJob(const SystemParameters& nominal, ModelVaria
     damping.push_back(m.least_damping_ratio);
     if (m.slowest_decay_rate_per_s < worst) {
       worst = m.slowest_decay_rate_per_s;
-      r.worst_member = k;
+      r.worst_member = r.first_member + k;
     }
   }
   r.stable_fraction = r.evaluated > 0 ? static_cast<double>(r.stable) / static_cast<double>(r.evaluated) : 0.0;
@@ -158,9 +180,9 @@ MonteCarloJobResult RunMonteCarloJob(const SystemParameters& nominal, ModelVaria
     r.message = std::to_string(n - r.evaluated) + " of " + std::to_string(n) +
                 " members could not be evaluated (no model or no eigenvalues)";
   } else {
+    r.termination = MonteCarloTermination::kCompleted;
     r.message = "all " + std::to_string(n) + " members evaluated";
   }
-  return r;
 }
 
 }  // namespace antenna

@@ -46,6 +46,9 @@ struct MonteCarloJobInput {
   /// Threads (0: all cores), at most kMaxThreads.
   int threads = 0;
   static constexpr int kMaxThreads = 256;
+  /// The members to evaluate, [first_member, end_member) (-1: to the last):
+  /// a shard's or a rank's slice. Set by the kind (not from YAML).
+  std::int64_t first_member = 0, end_member = -1;
   /// Set by the job runner (not from YAML).
   const RunControl* control = nullptr;
 
@@ -78,7 +81,9 @@ struct MonteCarloJobResult {
   Vector8d gains_si = Vector8d::Zero();
   Vector8d gains_report = Vector8d::Zero();  ///< on the nominal model
   MemberOutcome nominal;
-  std::vector<MemberOutcome> members;        ///< by member index
+  std::int64_t member_count = 0;             ///< in the whole set
+  std::int64_t first_member = 0;             ///< members[i] is member first_member + i
+  std::vector<MemberOutcome> members;        ///< the evaluated slice, by member index
   std::int64_t evaluated = 0, stable = 0;
   /// The stable fraction over the evaluated members and its 95 % Wilson
   /// score interval.
@@ -88,6 +93,16 @@ struct MonteCarloJobResult {
   int threads = 1;
   double wall_time_s = 0.0;
 };
+
+/// The statistics of `r->members` (evaluated, stable, the fraction and its
+/// interval, percentiles, worst member, termination and message): what the
+/// job does after the members, and what a merge or an MPI root does with
+/// the members of every slice.
+void SummarizeMembers(MonteCarloJobResult* r);
+
+/// The slice [first, end) of shard `index` of `count` over n members: the
+/// members in equal parts, the first n % count slices one longer.
+void ShardSlice(std::int64_t n, int index, int count, std::int64_t* first, std::int64_t* end);
 
 /// The closed loop of `gains_si` on one model (eigenvalues only).
 MemberOutcome EvaluateMember(const AntennaModel& model, double pitch_angle_rad, const Vector8d& gains_si);

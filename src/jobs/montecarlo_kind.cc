@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <thread>
 
 #include "io/json_format.h"
 #include "io/problem.h"
@@ -37,12 +38,12 @@ std::string MembersCsv(const MonteCarloJobResult& r, const UncertaintySpec& spec
   for (const UncertainParameter& p : spec.parameters) os << "," << p.key;
   os << ",stable,slowest_decay_rate_per_s,least_damping_ratio\n";
   for (std::int64_t k = 0; k < static_cast<std::int64_t>(r.members.size()); ++k) {
-    os << k;
-    for (double v : sampler.Values(k)) os << "," << CsvNumber(v);
+    os << r.first_member + k;
+    for (double v : sampler.Values(r.first_member + k)) os << "," << CsvExact(v);
     const MemberOutcome& m = r.members[static_cast<size_t>(k)];
     if (m.evaluated) {
-      os << "," << (m.stable ? 1 : 0) << "," << CsvNumber(m.slowest_decay_rate_per_s) << ","
-         << CsvNumber(m.least_damping_ratio) << "\n";
+      os << "," << (m.stable ? 1 : 0) << "," << CsvExact(m.slowest_decay_rate_per_s) << ","
+         << CsvExact(m.least_damping_ratio) << "\n";
     } else {
       os << ",,,\n";
     }
@@ -151,6 +152,14 @@ MonteCarloKind::Input MonteCarloKind::Read(YamlMap& top) {
   return in;
 }
 
+namespace {
+
+// Member outcomes as doubles for the gather: evaluated, stable, decay,
+// damping (NaN where not evaluated).
+constexpr int kPacked = 4;
+
+}  // namespace
+
 JobOutcome MonteCarloKind::Run(const Problem& problem, const Input& input, const RunControl& control) {
   const AntennaModel nominal = MakeModel(problem, input.pitch_angle_rad);
   std::string error;
@@ -163,10 +172,73 @@ JobOutcome MonteCarloKind::Run(const Problem& problem, const Input& input, const
     throw JobInputError("uncertainty." + error.substr(0, colon),
                         colon == std::string::npos ? error : error.substr(colon + 2));
   }
+  // The slice of this process: the shard's, then this rank's part of it.
+  const JobDistribution& d = control.distribution();
+  const int ranks = d.ranks ? d.ranks->size() : 1, rank = d.ranks ? d.ranks->rank() : 0;
+  std::int64_t shard_first, shard_end, rank_first, rank_end;
+  ShardSlice(input.uncertainty.Members(), d.shard_index, d.shard_count, &shard_first, &shard_end);
+  ShardSlice(shard_end - shard_first, rank, ranks, &rank_first, &rank_end);
   Input in = input;
   in.control = &control;
-  const MonteCarloJobResult r = RunMonteCarloJob(problem.system, problem.variant, in);
+  // All cores by default: shared by the ranks on this machine.
+  if (in.threads == 0 && d.ranks) {
+    in.threads = std::max(1, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) / d.ranks->local_size());
+  }
+  in.first_member = shard_first + rank_first;
+  in.end_member = shard_first + rank_end;
+  MonteCarloJobResult r = RunMonteCarloJob(problem.system, problem.variant, in);
+  if (ranks > 1) {
+    // Every rank sends [time_up, wall time, its members]; rank 0 puts the
+    // shard together in member order and summarizes it.
+    std::vector<double> mine{r.termination == MonteCarloTermination::kTimeLimit ? 1.0 : 0.0, r.wall_time_s};
+    for (const MemberOutcome& m : r.members) {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      mine.insert(mine.end(), {m.evaluated ? 1.0 : 0.0, m.stable ? 1.0 : 0.0,
+                               m.evaluated ? m.slowest_decay_rate_per_s : nan, m.evaluated ? m.least_damping_ratio : nan});
+    }
+    const std::vector<double> all = d.ranks->GatherAtRoot(mine);
+    if (rank != 0) {
+      JobOutcome out;
+      out.write = false;
+      return out;
+    }
+    r.first_member = shard_first;
+    r.members.clear();
+    bool time_up = false;
+    size_t at = 0;
+    for (int q = 0; q < ranks; ++q) {
+      std::int64_t a, b;
+      ShardSlice(shard_end - shard_first, q, ranks, &a, &b);
+      time_up = time_up || all.at(at) != 0.0;
+      r.wall_time_s = std::max(r.wall_time_s, all.at(at + 1));
+      at += 2;
+      for (std::int64_t k = a; k < b; ++k, at += kPacked) {
+        MemberOutcome m;
+        m.evaluated = all.at(at) != 0.0;
+        m.stable = all.at(at + 1) != 0.0;
+        m.slowest_decay_rate_per_s = all.at(at + 2);
+        m.least_damping_ratio = all.at(at + 3);
+        r.members.push_back(m);
+      }
+    }
+    if (time_up) {
+      r.termination = MonteCarloTermination::kTimeLimit;
+      r.message = "the time limit passed before every member was evaluated";
+    } else {
+      SummarizeMembers(&r);
+    }
+  }
+  MonteCarloExecution execution;
+  execution.ranks = ranks;
+  execution.shard_index = d.shard_index;
+  execution.shard_count = d.shard_count;
+  execution.first_member = shard_first;
+  execution.end_member = shard_end;
+  return MonteCarloOutcome(problem, input, r, execution);
+}
 
+JobOutcome MonteCarloOutcome(const Problem& problem, const MonteCarloJobInput& input, const MonteCarloJobResult& r,
+                             const MonteCarloExecution& execution) {
   JobOutcome out;
   json& j = out.summary;
   j["variant"] = ToString(r.variant);
@@ -188,7 +260,17 @@ JobOutcome MonteCarloKind::Run(const Problem& problem, const Input& input, const
                       {"seed", input.uncertainty.seed},
                       {"parameters", params}};
   j["nominal"] = OutcomeJson(r.nominal);
-  j["execution"] = {{"threads", r.threads}, {"ranks", 1}};
+  j["execution"] = {{"threads", r.threads}, {"ranks", execution.ranks}};
+  if (execution.merged_shards > 0) j["execution"]["merged_shards"] = execution.merged_shards;
+  j["job_id"] = JobId(problem);
+  if (execution.shard_count > 1) {
+    j["shard"] = {{"index", execution.shard_index},
+                  {"count", execution.shard_count},
+                  {"first_member", execution.first_member},
+                  {"end_member", execution.end_member}};
+    // What antenna merge needs to rebuild the job: the problem as given.
+    out.tables.emplace_back("problem.yaml", problem.text);
+  }
   j["job_wall_time_s"] = r.wall_time_s;
   j["message"] = r.message;
   out.termination = kMonteCarloTerminationNames.Name(r.termination);
@@ -206,7 +288,7 @@ JobOutcome MonteCarloKind::Run(const Problem& problem, const Input& input, const
     j["slowest_decay_rate_per_s"] = PercentilesJson(r.decay);
     j["least_damping_ratio"] = PercentilesJson(r.damping);
     const MemberSampler sampler(input.uncertainty, problem.system);
-    json worst = OutcomeJson(r.members[static_cast<size_t>(r.worst_member)]);
+    json worst = OutcomeJson(r.members[static_cast<size_t>(r.worst_member - r.first_member)]);
     worst["member"] = r.worst_member;
     const std::vector<double> v = sampler.Values(r.worst_member);
     for (size_t i = 0; i < v.size(); ++i) worst["parameters"][input.uncertainty.parameters[i].key] = v[i];

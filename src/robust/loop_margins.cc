@@ -93,6 +93,24 @@ Complex LoopTransfer(const DesignPlant& plant, const Vector8d& gains, double ome
   return MakeLoop(plant, gains).At(omega_rad_s);
 }
 
+std::vector<LoopFrequencyPoint> LoopFrequencyResponse(const DesignPlant& plant, const Vector8d& gains,
+                                                      const LoopMarginOptions& o, int points_per_decade) {
+  std::string error;
+  if (!o.IsValid(&error)) throw std::invalid_argument(error);
+  if (points_per_decade < 1 || points_per_decade > 10000) {
+    throw std::invalid_argument("points_per_decade: must be between 1 and 10000");
+  }
+  const Loop loop = MakeLoop(plant, gains);
+  const double decades = std::log10(o.max_frequency_rad_s / o.min_frequency_rad_s);
+  const int n = static_cast<int>(std::ceil(decades * points_per_decade)) + 1;
+  std::vector<LoopFrequencyPoint> out(n);
+  for (int i = 0; i < n; ++i) {
+    out[i].omega_rad_s = o.min_frequency_rad_s * std::pow(10.0, decades * i / (n - 1));
+    out[i].value = loop.At(out[i].omega_rad_s);
+  }
+  return out;
+}
+
 LoopMargins ComputeLoopMargins(const DesignPlant& plant, const Vector8d& gains, const LoopMarginOptions& o) {
   std::string error;
   if (!o.IsValid(&error)) throw std::invalid_argument(error);

@@ -64,6 +64,17 @@ struct LoopMargins {
 /// L(j w) for gains in report units.
 std::complex<double> LoopTransfer(const DesignPlant& plant, const Vector8d& gains, double omega_rad_s);
 
+/// L(j w) at `points_per_decade` logarithmically spaced frequencies over
+/// [min_frequency_rad_s, max_frequency_rad_s] of `options` (Bode and
+/// Nyquist plots).
+struct LoopFrequencyPoint {
+  double omega_rad_s = 0.0;
+  std::complex<double> value;
+};
+std::vector<LoopFrequencyPoint> LoopFrequencyResponse(const DesignPlant& plant, const Vector8d& gains,
+                                                      const LoopMarginOptions& options = {},
+                                                      int points_per_decade = 100);
+
 /// The margins of the loop at the motor of `plant` closed by `gains`
 /// (report units). Throws std::invalid_argument for invalid options.
 LoopMargins ComputeLoopMargins(const DesignPlant& plant, const Vector8d& gains,

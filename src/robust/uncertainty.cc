@@ -212,6 +212,16 @@ SystemParameters MemberSampler::Apply(const std::vector<double>& values) const {
   return q;
 }
 
+std::vector<double> MemberSampler::ValuesAtUnit(const std::vector<double>& u) const {
+  if (u.size() != fields_.size()) throw std::invalid_argument("MemberSampler: one coordinate per uncertain parameter");
+  std::vector<double> values(u.size());
+  for (size_t axis = 0; axis < u.size(); ++axis) {
+    if (!(u[axis] >= 0.0 && u[axis] <= 1.0)) throw std::invalid_argument("MemberSampler: unit coordinates are in [0, 1]");
+    values[axis] = Quantile(static_cast<int>(axis), u[axis]);
+  }
+  return values;
+}
+
 SystemParameters MemberSampler::Member(std::int64_t index) const { return Apply(Values(index)); }
 
 }  // namespace antenna

@@ -108,6 +108,11 @@ class MemberSampler {
   /// The nominal parameters with member `index`'s values set.
   SystemParameters Member(std::int64_t index) const;
   SystemParameters Apply(const std::vector<double>& values) const;
+  /// The values at unit coordinates u in [0, 1]^p: each axis's quantile
+  /// (uniform kinds: lo + u (hi - lo); normal kinds: the truncated
+  /// normal's), so that the unit cube covers the whole support; the
+  /// robust design's worst-case search moves in these coordinates.
+  std::vector<double> ValuesAtUnit(const std::vector<double>& u) const;
   std::int64_t size() const { return members_; }
 
  private:
