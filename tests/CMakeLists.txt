@@ -13,6 +13,7 @@ add_executable(antenna_tests
   problem_test.cc
   reproduce_test.cc
   robust_test.cc
+  robust_design_test.cc
   simulation_test.cc
   torque_peaks_test.cc
 )
@@ -29,3 +30,12 @@ add_test(NAME KillTest.OutputFolderIsAlwaysWhole
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/kill-test.sh 50)
 set_tests_properties(KillTest.OutputFolderIsAlwaysWhole PROPERTIES
   ENVIRONMENT "ANTENNA=$<TARGET_FILE:antenna>" TIMEOUT 300)
+
+# A Monte Carlo across 2 MPI ranks equals the serial run (scripts/mpi-test.sh);
+# where MPI is built, outside the sanitizer build (OpenMPI's own allocations
+# are not ours to check).
+if(ANTENNA_MPI_BUILT AND NOT ANTENNA_SANITIZE)
+  add_test(NAME Mpi.TwoRanksEqualTheSerialRun COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/mpi-test.sh)
+  set_tests_properties(Mpi.TwoRanksEqualTheSerialRun PROPERTIES
+    ENVIRONMENT "ANTENNA=$<TARGET_FILE:antenna>" TIMEOUT 300)
+endif()

@@ -300,8 +300,8 @@ TEST(LoopMargins, DelayMarginIsWhereTheDelayedLoopGoesUnstable) {
 
 // Disk margins are the more cautious: the disk gain margin is inside the
 // classical gain margins and the disk phase margin below the phase margin;
-// alpha and the disk gain margin are related as MATLAB's dm2gm has them
-// (alpha 0.6646 <-> 6 dB).
+// the disk gain and phase margins follow from alpha as MATLAB's dm2gm has
+// them (skew 0).
 TEST(LoopMargins, DiskMarginsAreInsideTheClassicalOnes) {
   const DesignPlant plant = PlantOf(ModelVariant::kReport1992);
   const LoopMargins m = ComputeLoopMargins(plant, testing_values::ReportGainVector());
@@ -312,8 +312,8 @@ TEST(LoopMargins, DiskMarginsAreInsideTheClassicalOnes) {
   }
   for (const auto& [w, pm] : m.phase_margins) EXPECT_LE(m.disk_phase_margin_deg, std::abs(pm) + 1e-9);
   EXPECT_LE(m.stability_margin, 1.0);  // |1 + L| -> 1 where L -> 0
-  const double alpha = 0.6646;
-  EXPECT_NEAR(20 * std::log10((1 + alpha / 2) / (1 - alpha / 2)), 6.0, 0.01);
+  EXPECT_NEAR(m.disk_gain_margin, (1 + m.disk_alpha / 2) / (1 - m.disk_alpha / 2), 1e-12);
+  EXPECT_NEAR(m.disk_phase_margin_deg, 2 * std::atan(m.disk_alpha / 2) * 180 / M_PI, 1e-9);
 }
 
 TEST(LoopMargins, AnUnstableLoopHasNoMargins) {
@@ -367,6 +367,13 @@ TEST(MonteCarlo, BadInputIsOneLineAtItsKey) {
   EXPECT_NE(ErrorOf(with("base_stiffness_Nm_per_rad", "base_stifness_Nm_per_rad")).find("unknown key"),
             std::string::npos);
   EXPECT_NE(ErrorOf(with("factor: [0.8, 1.2]", "factor: [-0.8, 1.2]")).find("reaches an impossible model"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf(with("samples: 10", "seed: -1")), "mc.yaml:7: uncertainty.seed: must be a non-negative whole number");
+  EXPECT_NE(ErrorOf(with("sampling: random\n  samples: 10", "sampling: grid\n  grid_points: 1")).find("grid_points"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(with("sampling: random", "sampling: random\n  grid_points: 3")).find("belongs to grid sampling"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(with("  gains:", "  threads: 1000\n  gains:")).find("montecarlo.threads: must be between 0 and 256"),
             std::string::npos);
 }
 

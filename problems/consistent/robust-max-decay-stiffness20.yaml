@@ -28,5 +28,5 @@ uncertainty:
 robust:
   objective: nominal             # the nominal's decay; the other members: stable, |u| <= 30 Nm
   member_state: own_maneuver
-  refinement: {iterations: 24, search_samples: 128, local_evaluations: 60, tolerance: 1.0e-3, starts: 4}
+  refinement: {iterations: 30, search_samples: 2000, members_per_iteration: 4, local_evaluations: 40, tolerance: 1.0e-3, starts: 4}
   check: {samples: 10000, seed: 2}

@@ -117,41 +117,6 @@ int Run(const RunArguments& args, CleanupRegistry* cleanup) {
   });
 }
 
-bool ParseShard(const std::string& text, const char* slurm_task_id, int* index, int* count, std::string* error) {
-  const auto whole = [](const std::string& t, long max, long* v) {
-    if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos) return false;
-    *v = std::strtol(t.c_str(), nullptr, 10);
-    return *v <= max;
-  };
-  long k = 0, n = 0;
-  const size_t slash = text.find('/');
-  const std::string n_text = slash == std::string::npos ? text : text.substr(slash + 1);
-  if (!whole(n_text, kMaxShards, &n) || n < 1) {
-    *error = "expected K/N with 1 <= N <= 100000 (or N alone, with SLURM_ARRAY_TASK_ID), got '" + Printable(text) + "'";
-    return false;
-  }
-  if (slash == std::string::npos) {
-    if (!slurm_task_id) {
-      *error = "N alone takes K from SLURM_ARRAY_TASK_ID, which is not set";
-      return false;
-    }
-    if (!whole(slurm_task_id, kMaxShards, &k)) {
-      *error = "SLURM_ARRAY_TASK_ID='" + Printable(slurm_task_id) + "' is not a shard index";
-      return false;
-    }
-  } else if (!whole(text.substr(0, slash), kMaxShards, &k)) {
-    *error = "expected K/N with whole numbers, got '" + Printable(text) + "'";
-    return false;
-  }
-  if (k >= n) {
-    *error = "shard K = " + std::to_string(k) + " must be below N = " + std::to_string(n) + " (K counts from 0)";
-    return false;
-  }
-  *index = static_cast<int>(k);
-  *count = static_cast<int>(n);
-  return true;
-}
-
 int Merge(const std::vector<std::string>& dirs, const std::optional<std::string>& out_dir, PlotChoice plots,
           CleanupRegistry* cleanup) {
   return Guarded("merge", [&] {

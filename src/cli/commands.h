@@ -51,10 +51,6 @@ int Run(const RunArguments& args, CleanupRegistry* cleanup);
 int Merge(const std::vector<std::string>& dirs, const std::optional<std::string>& out_dir, PlotChoice plots,
           CleanupRegistry* cleanup);
 
-/// Parses --shard: "K/N" or "N" with K from `slurm_task_id` (null: unset).
-/// Returns false with a one-line `error` for a malformed value or K >= N.
-bool ParseShard(const std::string& text, const char* slurm_task_id, int* index, int* count, std::string* error);
-
 /// `antenna reproduce [--problems DIR] [--out DIR]`: Reproduce, then the
 /// table; exit 1 if any checked row is outside its tolerance.
 int ReproduceReport(const std::string& problems_dir, const std::string& out_dir, CleanupRegistry* cleanup);

@@ -34,6 +34,11 @@ struct MergedJob {
 MergedJob MergeShards(const std::vector<std::string>& dirs);
 inline constexpr int kMaxShards = 100000;
 
+/// Parses --shard: "K/N" or "N" with K from `slurm_task_id` (null: unset;
+/// the SLURM_ARRAY_TASK_ID of a Slurm job array). Returns false with a
+/// one-line `error` for a malformed value or K >= N.
+bool ParseShard(const std::string& text, const char* slurm_task_id, int* index, int* count, std::string* error);
+
 }  // namespace antenna
 
 #endif  // ANTENNA_DRIVERS_MERGE_H_

@@ -39,8 +39,13 @@ std::string Script(const std::string& csv_name, const std::string& title_prefix,
   for (const PlotSpec& p : plots) {
     const std::string data = Quote(p.csv.empty() ? csv_name : p.csv);
     std::ostringstream cmd;
-    cmd << (p.log_x ? "set logscale x\n" : "unset logscale x\n")
-        << (p.parametric ? "set autoscale x\nset size ratio -1\n" : "set autoscale xfix\nset size noratio\n");
+    cmd << (p.log_x ? "set logscale x\n" : "unset logscale x\n");
+    if (p.parametric) {
+      cmd << "set size ratio -1\nset xrange [" << p.x_min << ":" << p.x_max << "]\nset yrange [" << p.y_min << ":"
+          << p.y_max << "]\n";
+    } else {
+      cmd << "set size noratio\nset autoscale x\nset autoscale xfix\nset autoscale y\n";
+    }
     cmd << "plot ";
     for (size_t i = 0; i < p.series.size(); ++i) {
       const PlotSeries& s = p.series[i];

@@ -30,8 +30,10 @@ struct PlotSpec {
   /// The table of this plot ("": the job's plot table).
   std::string csv{};
   bool log_x = false;  ///< logarithmic abscissa (Bode plots)
-  /// A curve in the plane: x from x_column, no autoscale-fix on x (Nyquist).
+  /// A curve in the plane: equal scales on both axes, inside the fixed
+  /// ranges below (Nyquist: the region around -1).
   bool parametric = false;
+  double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;  ///< parametric: the ranges
 };
 
 /// Writes STEM.png and STEM.svg into `directory` (a job's staging folder)

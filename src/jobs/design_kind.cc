@@ -145,6 +145,7 @@ json RobustJson(const DesignJobResult& r) {
                      {"worst_shortfall", st.worst_shortfall},
                      {"worst_parameters", ValuesJson(rr.uncertain_keys, st.worst_values)},
                      {"added", st.added},
+                     {"added_members", st.added_members},
                      {"wall_time_s", st.wall_time_s}});
   }
   j["refinement"] = {{"converged", rr.refinement_converged}, {"steps", steps}};
@@ -422,6 +423,7 @@ RobustDesignOptions ReadRobust(YamlMap& top) {
       o.local_evaluations = f->Integer("local_evaluations", o.local_evaluations);
       o.refinement_tolerance = f->Number("tolerance", o.refinement_tolerance);
       o.refinement_starts = f->Integer("starts", o.refinement_starts);
+      o.members_per_iteration = f->Integer("members_per_iteration", o.members_per_iteration);
       f->RejectUnknownKeys();
     }
     if (std::optional<YamlMap> c = r->OptionalMap("check")) {

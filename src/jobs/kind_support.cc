@@ -89,8 +89,12 @@ std::vector<PlotSpec> LoopPlots(const std::string& csv) {
                      {{2, 1.0, "|L(jw)|"}}, 1, "frequency [rad/s]"};
   PlotSpec phase{"bode_phase", "loop at the motor input: phase", "arg L [deg]", {{3, 1.0, "arg L(jw)"}}, 1,
                  "frequency [rad/s]"};
-  PlotSpec nyquist{"nyquist", "Nyquist plot of L(jw), w > 0 (the critical point is -1)", "Im L",
+  PlotSpec nyquist{"nyquist", "Nyquist plot of L(jw), w > 0, around the critical point -1", "Im L",
                    {{5, 1.0, "L(jw)"}}, 4, "Re L"};
+  nyquist.x_min = -3.0;
+  nyquist.x_max = 2.0;
+  nyquist.y_min = -2.5;
+  nyquist.y_max = 2.5;
   for (PlotSpec* p : {&magnitude, &phase, &nyquist}) p->csv = csv;
   magnitude.log_x = phase.log_x = true;
   nyquist.parametric = true;

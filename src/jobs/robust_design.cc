@@ -49,10 +49,11 @@ bool RobustDesignOptions::IsValid(std::string* error) const {
   if (uncertainty && !uncertainty->IsValid(&why)) return fail("uncertainty." + why);
   const std::int64_t set = (include_nominal ? 1 : 0) + static_cast<std::int64_t>(models.size()) +
                            (uncertainty ? uncertainty->Members() : 0);
-  if (set < 1) return fail("models: the model set is empty (no models, no uncertainty, include_nominal false)");
-  if (set + refinement_iterations > kMaxDesignMembers) {
-    return fail("uncertainty: the design set (" + std::to_string(set) + " members plus " +
-                std::to_string(refinement_iterations) + " refinements) exceeds 256 members; use corners or fewer samples");
+  if (set < 1) return fail("robust.include_nominal: the model set is empty (no models, no uncertainty, include_nominal false)");
+  if (set + static_cast<std::int64_t>(refinement_iterations) * members_per_iteration > kMaxDesignMembers) {
+    return fail("uncertainty: the design set (" + std::to_string(set) + " members plus up to " +
+                std::to_string(refinement_iterations * members_per_iteration) +
+                " from the refinement) exceeds 256 members; use corners or fewer samples or refinements");
   }
   if (refinement_iterations < 0 || refinement_iterations > kMaxRefinementIterations) {
     return fail("robust.refinement.iterations: must be between 0 and 50");
@@ -67,6 +68,9 @@ bool RobustDesignOptions::IsValid(std::string* error) const {
     return fail("robust.refinement.tolerance: must be in (0, 1]");
   }
   if (refinement_starts < 1 || refinement_starts > 256) return fail("robust.refinement.starts: must be between 1 and 256");
+  if (members_per_iteration < 1 || members_per_iteration > 16) {
+    return fail("robust.refinement.members_per_iteration: must be between 1 and 16");
+  }
   if (check_samples < 0 || check_samples > UncertaintySpec::kMaxMembers) {
     return fail("robust.check.samples: must be between 0 and 1000000");
   }
@@ -335,8 +339,8 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
     box.emplace(BoxSampler(*o.uncertainty, p0));
   }
   std::vector<PreparedMember> prepared;
-  const auto add_member = [&](RobustMember m) {
-    prepared.push_back(Prepare(m.parameters, m.variant, normalization, *z0, in));
+  const auto add_member = [&](RobustMember m, const PreparedMember* ready = nullptr) {
+    prepared.push_back(ready ? *ready : Prepare(m.parameters, m.variant, normalization, *z0, in));
     if (!prepared.back().ok) {
       throw std::runtime_error("member " + m.origin + ": " + prepared.back().message);
     }
@@ -411,7 +415,19 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
   };
   SetDesign design = design_on_set(points);
 
-  // Worst-case refinement.
+  // Worst-case refinement. The search pool (Latin-hypercube members of the
+  // box) is prepared once: a member's post-maneuver state does not depend on
+  // the gains, so each search costs eigenvalues and torques only.
+  std::vector<std::vector<double>> pool_u;
+  std::vector<PreparedMember> pool;
+  if (o.uncertainty && o.refinement_iterations > 0) {
+    const int p = static_cast<int>(o.uncertainty->parameters.size());
+    pool_u = UnitLatinHypercube(o.search_samples, p, in.seed, 1);
+    pool.resize(pool_u.size());
+    ParallelFor(static_cast<std::int64_t>(pool_u.size()), threads, in.control, [&](std::int64_t k) {
+      pool[k] = Prepare(box->Apply(box->ValuesAtUnit(pool_u[k])), nominal.variant(), normalization, *z0, in);
+    });
+  }
   for (int it = 0; o.uncertainty && it < o.refinement_iterations; ++it) {
     if (!design.has_gains || !design.starts.found) break;
     if (in.control && in.control->TimeUp()) break;
@@ -422,20 +438,19 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
     step.objective = design.objective;
     step.termination = ToString(design.termination);
     const int p = static_cast<int>(o.uncertainty->parameters.size());
-    const std::vector<std::vector<double>> u =
-        UnitLatinHypercube(o.search_samples, p, in.seed, 1 + static_cast<std::uint64_t>(it));
-    std::vector<double> shortfall(u.size(), kUnbounded);
-    ParallelFor(static_cast<std::int64_t>(u.size()), threads, in.control, [&](std::int64_t k) {
-      const std::vector<double> v = box->ValuesAtUnit(u[k]);
-      const PreparedMember pm = Prepare(box->Apply(v), nominal.variant(), normalization, *z0, in);
-      shortfall[k] = Evaluate(pm, design.gains, formulation, design.objective, member_weight, o.min_decay_rate_per_s).shortfall;
+    std::vector<double> shortfall(pool.size(), kUnbounded);
+    ParallelFor(static_cast<std::int64_t>(pool.size()), threads, in.control, [&](std::int64_t k) {
+      shortfall[k] =
+          Evaluate(pool[k], design.gains, formulation, design.objective, member_weight, o.min_decay_rate_per_s).shortfall;
     });
-    step.candidates = static_cast<int>(u.size());
-    size_t worst = 0;
-    for (size_t k = 1; k < u.size(); ++k)
-      if (shortfall[k] > shortfall[worst]) worst = k;
-    std::vector<double> worst_u = u[worst];
+    step.candidates = static_cast<int>(pool.size());
+    std::vector<size_t> order(pool.size());
+    for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](size_t i, size_t j) { return shortfall[i] > shortfall[j]; });
+    const size_t worst = order.front();
+    std::vector<double> worst_u = pool_u[worst];
     double worst_value = shortfall[worst];
+    std::optional<PreparedMember> local_best;
     // Local search from the worst candidate (BOBYQA; COBYLA for one axis,
     // which BOBYQA does not take), maximizing the shortfall in the unit cube.
     if (o.local_evaluations > 0 && worst_value < kUnbounded) {
@@ -445,17 +460,19 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
       const std::function<double(const std::vector<double>&)> objective = [&](const std::vector<double>& x) {
         ++step.candidates;
         const std::vector<double> v = box->ValuesAtUnit(x);
-        const PreparedMember pm = Prepare(box->Apply(v), nominal.variant(), normalization, *z0, in);
-        const double s = Evaluate(pm, design.gains, formulation, design.objective, member_weight, o.min_decay_rate_per_s).shortfall;
+        PreparedMember pm = Prepare(box->Apply(v), nominal.variant(), normalization, *z0, in);
+        const double s =
+            Evaluate(pm, design.gains, formulation, design.objective, member_weight, o.min_decay_rate_per_s).shortfall;
         if (s > worst_value) {
           worst_value = s;
           worst_u = x;
+          local_best = std::move(pm);
         }
         return s;
       };
       Context ctx{&objective};
       nlopt_opt opt = nlopt_create(p >= 2 ? NLOPT_LN_BOBYQA : NLOPT_LN_COBYLA, static_cast<unsigned>(p));
-      std::vector<double> lo(p, 0.0), hi(p, 1.0), x = worst_u, step0(p, 0.05);
+      std::vector<double> lo(p, 0.0), hi(p, 1.0), x = worst_u, step0(p, 0.02);
       nlopt_set_lower_bounds(opt, lo.data());
       nlopt_set_upper_bounds(opt, hi.data());
       nlopt_set_initial_step(opt, step0.data());
@@ -465,9 +482,8 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
           opt,
           [](unsigned n, const double* xx, double*, void* data) {
             const auto* c = static_cast<Context*>(data);
-            const std::vector<double> point(xx, xx + n);
-            // Clamp: NLopt keeps the iterates inside the bounds, rounding aside.
-            std::vector<double> inside(point);
+            // NLopt keeps the iterates inside the bounds, rounding aside.
+            std::vector<double> inside(xx, xx + n);
             for (double& q : inside) q = std::clamp(q, 0.0, 1.0);
             return (*c->f)(inside);
           },
@@ -485,12 +501,23 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
       rr.refinement.push_back(step);
       break;
     }
-    try {
-      add_member({"refinement " + std::to_string(it + 1), nominal.variant(), box->Apply(step.worst_values),
-                  step.worst_values, member_weight, {}, {}});
-    } catch (const std::exception& e) {
-      // The worst member cannot be designed for (its maneuver failed): it
-      // stays out of the set; the check reports it.
+    // The worst member found, then the next worst of the pool (each short by
+    // more than the tolerance), at most members_per_iteration.
+    std::vector<std::pair<std::vector<double>, const PreparedMember*>> adds;
+    adds.emplace_back(step.worst_values, local_best ? &*local_best : &pool[worst]);
+    for (size_t r = local_best ? 0 : 1; r < order.size() && static_cast<int>(adds.size()) < o.members_per_iteration;
+         ++r) {
+      if (!(shortfall[order[r]] > o.refinement_tolerance)) break;
+      adds.emplace_back(box->ValuesAtUnit(pool_u[order[r]]), &pool[order[r]]);
+    }
+    for (size_t a = 0; a < adds.size(); ++a) {
+      if (!adds[a].second->ok) continue;  // no maneuver there: the check reports it
+      add_member({"refinement " + std::to_string(it + 1) + (a ? "." + std::to_string(a) : ""), nominal.variant(),
+                  box->Apply(adds[a].first), adds[a].first, member_weight, {}, {}},
+                 adds[a].second);
+      ++step.added_members;
+    }
+    if (step.added_members == 0) {
       step.added = false;
       step.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       rr.refinement.push_back(step);

@@ -13,12 +13,14 @@
 //                the worst member, min_norm and min_peak_torque with decay,
 //                damping and torque on every member
 //   refinement   search the uncertainty box for the member the design does
-//                worst on: `search_samples` Latin-hypercube candidates, then
-//                BOBYQA (NLopt) from the worst of them in the unit cube of
-//                the box; if that member falls short of what the design set
-//                promises by more than `tolerance` (Shortfall below), add it
-//                and redesign from the current gains; at most `iterations`
-//                times
+//                worst on: a pool of `search_samples` Latin-hypercube members
+//                (prepared once: a member's post-maneuver state does not
+//                depend on the gains), then BOBYQA (NLopt) from the worst of
+//                them in the unit cube of the box; if that member falls short
+//                of what the design set promises by more than `tolerance`
+//                (MemberEvaluation::shortfall), add it (and the next worst of
+//                the pool, up to members_per_iteration) and redesign from the
+//                current gains; at most `iterations` times
 //   check        the final gains on a dense Latin-hypercube sample of the box
 //                (`check_samples`, its own seed): eigenvalues and the peak
 //                torque from each member's own state
@@ -89,7 +91,12 @@ struct RobustDesignOptions {
   /// Worst-case refinement (needs `uncertainty`): at most this many members
   /// added; 0: none.
   int refinement_iterations = 6;
-  int search_samples = 64;        ///< Latin-hypercube candidates per search
+  /// The search pool: Latin-hypercube members of the box (seed: design.seed),
+  /// prepared once (own maneuvers) and searched at every iteration.
+  int search_samples = 256;
+  /// Members added per iteration: the worst found, then the next worst of
+  /// the pool that are short by more than the tolerance.
+  int members_per_iteration = 1;
   int local_evaluations = 60;     ///< BOBYQA evaluations from the worst candidate
   /// A member whose Shortfall exceeds this is added (relative: 1e-3 is a
   /// decay 0.1 % below the design's worst case, or 0.03 Nm over 30 Nm).
@@ -157,6 +164,7 @@ struct RefinementStep {
   double worst_shortfall = 0.0;
   std::vector<double> worst_values;
   bool added = false;
+  int added_members = 0;
   double wall_time_s = 0.0;
 };
 
