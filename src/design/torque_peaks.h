@@ -16,7 +16,10 @@
 //
 // which with W = dz/dg (8 x 8) solves W' = A_cl W - N d z^T, W(0) = 0:
 // W(t) is the upper-right block of exp([[A_cl, -N d z0^T], [0, A_cl^T]] t)
-// (Van Loan), one 16 x 16 exponential per peak; d = A^-1 [0; b]. A peak at
+// (Van Loan); d = A^-1 [0; b]. Only the row g^T W is needed: one 16 x 16
+// exponential exp(M h) per call propagates it over the grid, and a Taylor
+// series on the vector carries it from the grid point below each peak to
+// the peak (redone in 2, 4, ... pieces where it would not converge). A peak at
 // t = 0 or t = T (an end of the interval) is a row too, with the same
 // formula at its fixed t.
 // The maximum over the rows equals max |u| over [0, T] wherever the coarse
