@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "jobs/design_job.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -37,7 +39,11 @@ TEST(Reproduce, EveryPublishedNumberOfTheReportIsInsideItsTolerance) {
 TEST(Reproduce, ConsistentProblemsRun) {
   for (const auto& entry : fs::directory_iterator(kConsistentProblems)) {
     if (entry.path().extension() != ".yaml") continue;
-    const JobOutput out = RunProblem(LoadProblem(entry.path().string()));
+    const Problem p = LoadProblem(entry.path().string());
+    // A robust design runs for minutes: RobustDesign.CommittedProblemsRun
+    // runs it with a smaller search and check.
+    if (std::holds_alternative<DesignJobInput>(p.input) && std::get<DesignJobInput>(p.input).robust) continue;
+    const JobOutput out = RunProblem(p);
     ASSERT_TRUE(out.summary.contains("kind")) << entry.path();
     if (out.summary.contains("success")) {
       EXPECT_TRUE(out.summary["success"].get<bool>()) << entry.path();

@@ -250,6 +250,29 @@ robust:
   EXPECT_EQ(r1.robust->check->stable, c.stable);
 }
 
+// The committed robust design problems load and run, with a smaller search
+// and check (the committed settings take minutes: design/robust.md); the
+// cross-variant design converges on both models.
+TEST(RobustDesign, CommittedProblemsRun) {
+  const std::vector<std::string> smaller = {"robust.refinement.iterations=1", "robust.refinement.search_samples=8",
+                                            "robust.refinement.local_evaluations=4", "robust.check.samples=8",
+                                            "design.starts=2"};
+  const Problem a = LoadProblem(std::string(ANTENNA_SOURCE_DIR) + "/problems/consistent/robust-max-decay-stiffness20.yaml",
+                                smaller);
+  const JobOutput ra = RunProblem(a);
+  ASSERT_TRUE(ra.summary.contains("robust"));
+  EXPECT_GE(ra.summary["robust"]["members"].size(), 9u);  // the nominal and 8 corners
+  EXPECT_EQ(ra.summary["robust"]["check"]["samples"], 8);
+  const Problem b = LoadProblem(std::string(ANTENNA_SOURCE_DIR) + "/problems/robust/both-variants.yaml", {"design.starts=4"});
+  const JobOutput rb = RunProblem(b);
+  EXPECT_TRUE(rb.success) << rb.failure;
+  ASSERT_EQ(rb.summary["robust"]["members"].size(), 2u);
+  for (const auto& m : rb.summary["robust"]["members"]) {
+    EXPECT_TRUE(m["at_design"]["stable"].get<bool>());
+    EXPECT_LE(m["at_design"]["peak_torque_Nm"].get<double>(), 30.0 * (1 + 1e-6));
+  }
+}
+
 // Bad input of a robust design: one line at its key, exit 2.
 std::string ErrorOf(const std::string& text) {
   try {
@@ -349,6 +372,19 @@ TEST(Shards, MergedShardsEqualTheSingleRun) {
   for (auto* j : {&whole, &merged})
     for (const char* k : {"execution", "wall_time_s", "job_wall_time_s"}) j->erase(k);
   EXPECT_EQ(whole, merged);
+  // With the nonlinear check of every member (4 members, 30 s): the same.
+  const std::string sim = " --set 'montecarlo.simulation={horizon_s: 30, output_points: 301}' --set uncertainty.samples=4";
+  ASSERT_EQ(Cli("run " + problem + sim + " --no-plots --quiet --out " + d + "/sim"), 0);
+  for (int k = 0; k < 2; ++k) {
+    ASSERT_EQ(Cli("run " + problem + sim + " --no-plots --quiet --shard " + std::to_string(k) + "/2 --out " + d +
+                  "/sim" + std::to_string(k)),
+              0);
+  }
+  ASSERT_EQ(Cli("merge " + d + "/sim0 " + d + "/sim1 --no-plots --out " + d + "/simmerged"), 0);
+  EXPECT_EQ(Slurp(dir / "sim/members.csv"), Slurp(dir / "simmerged/members.csv"));
+  const auto sim_summary = nlohmann::json::parse(Slurp(dir / "sim/summary.json"));
+  EXPECT_EQ(sim_summary["simulation"]["simulated"], 4);
+  EXPECT_LE(sim_summary["simulation"]["peak_torque_Nm"]["max"].get<double>(), 30.0);  // clipped at saturation_Nm
   // Bad merges: exit 2, nothing written.
   EXPECT_EQ(Cli("merge " + d + "/s0 " + d + "/s1 --out " + d + "/m2"), 2);               // shard 2 missing
   EXPECT_EQ(Cli("merge " + d + "/s0 " + d + "/s0 " + d + "/s1 --out " + d + "/m2"), 2);  // shard 0 twice

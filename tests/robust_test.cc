@@ -381,7 +381,7 @@ TEST(MonteCarlo, BadInputIsOneLineAtItsKey) {
 TEST(MonteCarlo, CommittedProblemsRun) {
   int n = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(ANTENNA_SOURCE_DIR) + "/problems/robust")) {
-    if (entry.path().extension() != ".yaml") continue;
+    if (entry.path().extension() != ".yaml" || entry.path().filename().string().rfind("mc-", 0) != 0) continue;
     Problem p = LoadProblem(entry.path().string());
     p.plots = false;
     const JobOutput out = RunProblem(p);

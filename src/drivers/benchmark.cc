@@ -53,7 +53,8 @@ std::vector<BenchmarkVariant> EnumerateBenchmarkVariants(const BenchmarkOptions&
             integrator.absolute_tolerance = o.maneuver_atol;
           });
         }
-      } else if (std::holds_alternative<DesignJobInput>(p.input)) {
+      } else if (std::holds_alternative<DesignJobInput>(p.input) && !std::get<DesignJobInput>(p.input).robust) {
+        // (A robust design is measured by its own summary: design/robust.md.)
         const std::string method = std::get<DesignJobInput>(p.input).method;
         if (method == "eigop") {
           for (int n1 : {3, 5, 10, 20, 30}) {

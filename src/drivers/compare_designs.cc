@@ -17,6 +17,9 @@ nlohmann::json CompareDesigns(const std::string& directory) {
   for (const std::string& file : files) {
     const Problem p = LoadProblem(file);
     if (!std::holds_alternative<DesignJobInput>(p.input)) continue;
+    // Robust designs (minutes each, own maneuvers of every member) are
+    // compared in results/robust/comparison.md (design/robust.md).
+    if (std::get<DesignJobInput>(p.input).robust) continue;
     const JobOutput out = RunProblem(p);
     const nlohmann::json& s = out.summary;
     if (!s.contains("gains")) {  // no design came out

@@ -183,9 +183,10 @@ MergedJob MergeShards(const std::vector<std::string>& dirs) {
       std::vector<std::string> cells;
       std::stringstream ls(line);
       for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
-      while (static_cast<int>(cells.size()) < parameters + 4) cells.emplace_back();
+      const int columns = parameters + (r.simulation ? 7 : 4);
+      while (static_cast<int>(cells.size()) < columns) cells.emplace_back();
       const std::string where = s.dir + "/members.csv: member " + std::to_string(expect);
-      if (static_cast<int>(cells.size()) != parameters + 4 || Cell(cells[0], where) != static_cast<double>(expect)) {
+      if (static_cast<int>(cells.size()) != columns || Cell(cells[0], where) != static_cast<double>(expect)) {
         throw MergeError(where + ": the row does not belong to this shard");
       }
       MemberOutcome& m = r.members[static_cast<size_t>(expect)];
@@ -196,12 +197,26 @@ MergedJob MergeShards(const std::vector<std::string>& dirs) {
         m.slowest_decay_rate_per_s = Cell(cells[parameters + 2], where);
         m.least_damping_ratio = Cell(cells[parameters + 3], where);
       }
+      if (r.simulation && !cells[parameters + 4].empty()) {
+        m.simulated = true;
+        m.peak_torque_Nm = Cell(cells[parameters + 4], where);
+        m.saturated = Cell(cells[parameters + 5], where) != 0.0;
+        if (!cells[parameters + 6].empty()) m.settling_time_s = Cell(cells[parameters + 6], where);
+      }
       ++expect;
     }
     if (expect != b) throw MergeError(s.dir + "/members.csv: " + std::to_string(expect - a) + " rows, the shard has " +
                                       std::to_string(b - a) + " members");
   }
-  SummarizeMembers(&r);
+  double simulation_s = 0.0;
+  for (const Shard& s : shards) {
+    if (s.summary.contains("simulation")) {
+      simulation_s += s.summary["simulation"].value("seconds_per_member_one_thread", 0.0) *
+                      static_cast<double>(s.end - s.first);
+    }
+  }
+  SummarizeMembers(&r, r.simulation);
+  if (total > 0) r.simulation_s_per_member = simulation_s / static_cast<double>(total);
   MonteCarloExecution execution;
   execution.ranks = ranks;
   execution.merged_shards = count;

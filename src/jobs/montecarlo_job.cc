@@ -9,9 +9,27 @@
 #include <thread>
 
 #include "linear/eigen_analysis.h"
+#include "jobs/maneuver_job.h"
 #include "linear/linearization.h"
 
 namespace antenna {
+
+bool MemberSimulationOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& what) {
+    if (error) *error = what;
+    return false;
+  };
+  if (!(horizon_s > 0.0 && horizon_s <= kMaxSimulatedTimeS)) return fail("montecarlo.simulation.horizon_s: must be in (0, 1e5] s");
+  if (output_points < 2 || output_points > kMaxOutputPoints) {
+    return fail("montecarlo.simulation.output_points: must be between 2 and 100000");
+  }
+  if (!(saturation_Nm > 0.0 && saturation_Nm <= kMaxTorqueNm)) {
+    return fail("montecarlo.simulation.saturation_Nm: must be in (0, 1e4] Nm");
+  }
+  std::string inner;
+  if (!integrator.IsValid(&inner)) return fail("integrator." + inner);
+  return true;
+}
 
 bool MonteCarloJobInput::IsValid(std::string* error) const {
   auto fail = [error](const std::string& what) {
@@ -28,6 +46,42 @@ bool MonteCarloJobInput::IsValid(std::string* error) const {
   }
   std::string why;
   if (!uncertainty.IsValid(&why)) return fail("uncertainty." + why);
+  if (simulation) {
+    if (!(pitch_angle_rad > 0.0)) {
+      return fail("montecarlo.pitch_angle_deg: the simulation slews from 0 to the pitch angle, which must be positive");
+    }
+    if (!simulation->IsValid(&why)) return fail(why);
+  }
+  return true;
+}
+
+bool SimulateMember(const AntennaModel& model, double pitch_angle_rad, const Vector8d& gains_si,
+                    const MemberSimulationOptions& o, const RunControl* control, MemberOutcome* m) {
+  ManeuverJobInput maneuver;
+  maneuver.profile.angle_rad = pitch_angle_rad;
+  maneuver.free_time_s = 0.0;
+  maneuver.output_points = 2;
+  maneuver.integrator = o.integrator;
+  maneuver.integrator.control = control;
+  const ManeuverJobResult man = RunManeuverJob(model, maneuver);
+  if (!man.at_tau2 || !man.simulation.integration.completed()) return false;
+  ResponseJobInput check;
+  check.plant = ResponseJobInput::Plant::kNonlinear;
+  check.pitch_angle_rad = pitch_angle_rad;
+  check.initial_deviation = *man.at_tau2;
+  check.initial_deviation[2] -= pitch_angle_rad;
+  check.horizon_s = o.horizon_s;
+  check.output_points = o.output_points;
+  check.integrator = o.integrator;
+  check.integrator.control = control;
+  check.gains_si = gains_si;
+  check.saturation_Nm = o.saturation_Nm;
+  const ResponseJobResult r = RunResponseJob(model, check);
+  if (!r.completed()) return false;
+  m->simulated = true;
+  m->peak_torque_Nm = r.peak_torque_Nm;
+  m->saturated = r.saturated;
+  m->settling_time_s = r.settling_time_s >= 0.0 ? r.settling_time_s : std::numeric_limits<double>::quiet_NaN();
   return true;
 }
 
@@ -99,6 +153,7 @@ MonteCarloJobResult RunMonteCarloJob(const SystemParameters& nominal, ModelVaria
 
   const std::int64_t total = sampler.size();
   r.member_count = total;
+  r.simulation = input.simulation.has_value();
   const std::int64_t first = std::min(input.first_member, total);
   const std::int64_t last = input.end_member < 0 ? total : std::min(input.end_member, total);
   r.first_member = first;
@@ -111,6 +166,7 @@ MonteCarloJobResult RunMonteCarloJob(const SystemParameters& nominal, ModelVaria
   constexpr std::int64_t kChunk = 256;
   std::atomic<std::int64_t> next{0};
   std::atomic<bool> time_up{false};
+  std::atomic<long long> simulation_ns{0};
   const auto phase = std::chrono::steady_clock::now();
   const auto worker = [&] {
     for (std::int64_t begin; (begin = next.fetch_add(kChunk)) < n;) {
@@ -122,7 +178,13 @@ MonteCarloJobResult RunMonteCarloJob(const SystemParameters& nominal, ModelVaria
       for (std::int64_t i = begin; i < end; ++i) {
         try {
           const AntennaModel model(sampler.Member(first + i), variant);
-          r.members[static_cast<size_t>(i)] = EvaluateMember(model, input.pitch_angle_rad, r.gains_si);
+          MemberOutcome& m = r.members[static_cast<size_t>(i)];
+          m = EvaluateMember(model, input.pitch_angle_rad, r.gains_si);
+          if (input.simulation && m.evaluated) {
+            const auto t0 = std::chrono::steady_clock::now();
+            SimulateMember(model, input.pitch_angle_rad, r.gains_si, *input.simulation, input.control, &m);
+            simulation_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+          }
         } catch (const std::exception&) {
           // A member whose model or eigensolution fails stays unevaluated.
         }
@@ -135,12 +197,13 @@ MonteCarloJobResult RunMonteCarloJob(const SystemParameters& nominal, ModelVaria
   worker();
   for (std::thread& t : pool) t.join();
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (time_up) {
+  if (time_up || (input.control && input.control->TimeUp())) {
     r.termination = MonteCarloTermination::kTimeLimit;
     r.message = "the time limit passed before every member was evaluated";
     return r;
   }
-  SummarizeMembers(&r);
+  if (input.simulation && n > 0) r.simulation_s_per_member = 1e-9 * static_cast<double>(simulation_ns.load()) / n;
+  SummarizeMembers(&r, input.simulation.has_value());
   return r;
 }
 
@@ -150,7 +213,7 @@ void ShardSlice(std::int64_t n, int index, int count, std::int64_t* first, std::
   *end = *first + base + (index < extra ? 1 : 0);
 }
 
-void SummarizeMembers(MonteCarloJobResult* result) {
+void SummarizeMembers(MonteCarloJobResult* result, bool simulated) {
   MonteCarloJobResult& r = *result;
   const std::int64_t n = static_cast<std::int64_t>(r.members.size());
   r.evaluated = r.stable = 0;
@@ -175,6 +238,27 @@ void SummarizeMembers(MonteCarloJobResult* result) {
   WilsonInterval(r.stable, r.evaluated, &r.stable_fraction_lo, &r.stable_fraction_hi);
   r.decay = PercentilesOf(&decay);
   r.damping = PercentilesOf(&damping);
+  std::vector<double> peak, settle;
+  r.simulated = r.saturated = r.not_settled = 0;
+  for (const MemberOutcome& m : r.members) {
+    if (!m.simulated) continue;
+    ++r.simulated;
+    r.saturated += m.saturated;
+    peak.push_back(m.peak_torque_Nm);
+    if (std::isnan(m.settling_time_s)) {
+      ++r.not_settled;
+    } else {
+      settle.push_back(m.settling_time_s);
+    }
+  }
+  r.peak_torque = PercentilesOf(&peak);
+  r.settling_time = PercentilesOf(&settle);
+  if (simulated && r.simulated < r.evaluated) {
+    r.termination = MonteCarloTermination::kMemberFailed;
+    r.message = std::to_string(r.evaluated - r.simulated) + " of " + std::to_string(n) +
+                " members' maneuver or nonlinear closed loop did not complete";
+    return;
+  }
   if (r.evaluated < n) {
     r.termination = MonteCarloTermination::kMemberFailed;
     r.message = std::to_string(n - r.evaluated) + " of " + std::to_string(n) +

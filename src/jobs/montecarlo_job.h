@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,8 +39,23 @@ inline constexpr EnumNames<MonteCarloTermination, 3> kMonteCarloTerminationNames
     {MonteCarloTermination::kTimeLimit, "time_limit"},
 }}};
 
+/// The optional nonlinear check of every member (montecarlo.simulation):
+/// the member's own bang-bang maneuver (30 Nm, 0 to the pitch angle) to its
+/// last switch, then the nonlinear closed loop from that state with the
+/// motor clipped at saturation_Nm.
+struct MemberSimulationOptions {
+  double horizon_s = 120.0;
+  int output_points = 1201;
+  double saturation_Nm = 30.0;
+  IntegratorOptions integrator;
+  /// Errors name the problem-file key (montecarlo.simulation.*) first.
+  bool IsValid(std::string* error) const;
+};
+
 struct MonteCarloJobInput {
   double pitch_angle_rad = 1.5707963267948966;
+  /// Unset: eigenvalues only.
+  std::optional<MemberSimulationOptions> simulation;
   Vector8d gains = Vector8d::Zero();  ///< as given (montecarlo.gains.values)
   GainUnits gain_units = GainUnits::kReport;
   UncertaintySpec uncertainty;
@@ -66,6 +82,12 @@ struct MemberOutcome {
   /// min over the oscillatory modes of beta = -Re lambda / |lambda|; a
   /// closed loop whose modes are all real has 1.
   double least_damping_ratio = std::numeric_limits<double>::quiet_NaN();
+  /// The nonlinear check (montecarlo.simulation): it ran and completed.
+  bool simulated = false;
+  double peak_torque_Nm = std::numeric_limits<double>::quiet_NaN();  ///< the motor's, clipped at saturation_Nm
+  bool saturated = false;                                            ///< the motor hit its limit
+  /// The dish angle's 1 % settling time; NaN if it does not settle in the horizon.
+  double settling_time_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Order statistics of one per-member quantity over the evaluated members
@@ -89,6 +111,13 @@ struct MonteCarloJobResult {
   /// score interval.
   double stable_fraction = 0.0, stable_fraction_lo = 0.0, stable_fraction_hi = 0.0;
   Percentiles decay, damping;
+  /// Over the simulated members (montecarlo.simulation): the peak torque,
+  /// the settling time (over those that settle), how many saturated or did
+  /// not settle, and the simulation's wall time per member on one thread.
+  bool simulation = false;  ///< montecarlo.simulation was given
+  std::int64_t simulated = 0, saturated = 0, not_settled = 0;
+  Percentiles peak_torque, settling_time;
+  double simulation_s_per_member = 0.0;
   std::int64_t worst_member = -1;  ///< least slowest decay (the most unstable)
   int threads = 1;
   double wall_time_s = 0.0;
@@ -98,7 +127,7 @@ struct MonteCarloJobResult {
 /// interval, percentiles, worst member, termination and message): what the
 /// job does after the members, and what a merge or an MPI root does with
 /// the members of every slice.
-void SummarizeMembers(MonteCarloJobResult* r);
+void SummarizeMembers(MonteCarloJobResult* r, bool simulated = false);
 
 /// The slice [first, end) of shard `index` of `count` over n members: the
 /// members in equal parts, the first n % count slices one longer.
@@ -106,6 +135,10 @@ void ShardSlice(std::int64_t n, int index, int count, std::int64_t* first, std::
 
 /// The closed loop of `gains_si` on one model (eigenvalues only).
 MemberOutcome EvaluateMember(const AntennaModel& model, double pitch_angle_rad, const Vector8d& gains_si);
+/// The nonlinear check of one member (MemberSimulationOptions) into `m`;
+/// false if the maneuver or the closed-loop run did not complete.
+bool SimulateMember(const AntennaModel& model, double pitch_angle_rad, const Vector8d& gains_si,
+                    const MemberSimulationOptions& options, const RunControl* control, MemberOutcome* m);
 
 /// 95 % Wilson score interval of a binomial proportion k / n.
 void WilsonInterval(std::int64_t k, std::int64_t n, double* lo, double* hi);

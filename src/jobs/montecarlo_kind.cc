@@ -36,17 +36,29 @@ std::string MembersCsv(const MonteCarloJobResult& r, const UncertaintySpec& spec
   std::ostringstream os;
   os << "member";
   for (const UncertainParameter& p : spec.parameters) os << "," << p.key;
-  os << ",stable,slowest_decay_rate_per_s,least_damping_ratio\n";
+  os << ",stable,slowest_decay_rate_per_s,least_damping_ratio";
+  const bool simulated = r.simulation;
+  if (simulated) os << ",peak_torque_Nm,saturated,settling_time_s";
+  os << "\n";
   for (std::int64_t k = 0; k < static_cast<std::int64_t>(r.members.size()); ++k) {
     os << r.first_member + k;
     for (double v : sampler.Values(r.first_member + k)) os << "," << CsvExact(v);
     const MemberOutcome& m = r.members[static_cast<size_t>(k)];
     if (m.evaluated) {
       os << "," << (m.stable ? 1 : 0) << "," << CsvExact(m.slowest_decay_rate_per_s) << ","
-         << CsvExact(m.least_damping_ratio) << "\n";
+         << CsvExact(m.least_damping_ratio);
     } else {
-      os << ",,,\n";
+      os << ",,,";
     }
+    if (simulated) {
+      if (m.simulated) {
+        os << "," << CsvExact(m.peak_torque_Nm) << "," << (m.saturated ? 1 : 0) << ","
+           << (std::isnan(m.settling_time_s) ? std::string() : CsvExact(m.settling_time_s));
+      } else {
+        os << ",,,";
+      }
+    }
+    os << "\n";
   }
   return os.str();
 }
@@ -146,6 +158,15 @@ MonteCarloKind::Input MonteCarloKind::Read(YamlMap& top) {
   in.gains = ReadGains(g, "values");
   g.RejectUnknownKeys();
   in.threads = m.Integer("threads", in.threads);
+  if (std::optional<YamlMap> sim = m.OptionalMap("simulation")) {
+    MemberSimulationOptions o;
+    o.integrator = ReadIntegrator(top);
+    o.horizon_s = sim->Number("horizon_s", o.horizon_s);
+    o.output_points = sim->Integer("output_points", o.output_points);
+    o.saturation_Nm = sim->Number("saturation_Nm", o.saturation_Nm);
+    sim->RejectUnknownKeys();
+    in.simulation = o;
+  }
   m.RejectUnknownKeys();
   in.uncertainty = ReadUncertainty(top);
   Validate(in, top);
@@ -155,8 +176,9 @@ MonteCarloKind::Input MonteCarloKind::Read(YamlMap& top) {
 namespace {
 
 // Member outcomes as doubles for the gather: evaluated, stable, decay,
-// damping (NaN where not evaluated).
-constexpr int kPacked = 4;
+// damping (NaN where not evaluated), simulated, peak torque, saturated,
+// settling time (NaN: none).
+constexpr int kPacked = 8;
 
 }  // namespace
 
@@ -190,11 +212,13 @@ JobOutcome MonteCarloKind::Run(const Problem& problem, const Input& input, const
   if (ranks > 1) {
     // Every rank sends [time_up, wall time, its members]; rank 0 puts the
     // shard together in member order and summarizes it.
-    std::vector<double> mine{r.termination == MonteCarloTermination::kTimeLimit ? 1.0 : 0.0, r.wall_time_s};
+    std::vector<double> mine{r.termination == MonteCarloTermination::kTimeLimit ? 1.0 : 0.0, r.wall_time_s,
+                             r.simulation_s_per_member * static_cast<double>(r.members.size())};
     for (const MemberOutcome& m : r.members) {
       const double nan = std::numeric_limits<double>::quiet_NaN();
       mine.insert(mine.end(), {m.evaluated ? 1.0 : 0.0, m.stable ? 1.0 : 0.0,
-                               m.evaluated ? m.slowest_decay_rate_per_s : nan, m.evaluated ? m.least_damping_ratio : nan});
+                               m.evaluated ? m.slowest_decay_rate_per_s : nan, m.evaluated ? m.least_damping_ratio : nan,
+                               m.simulated ? 1.0 : 0.0, m.peak_torque_Nm, m.saturated ? 1.0 : 0.0, m.settling_time_s});
     }
     const std::vector<double> all = d.ranks->GatherAtRoot(mine);
     if (rank != 0) {
@@ -205,19 +229,25 @@ JobOutcome MonteCarloKind::Run(const Problem& problem, const Input& input, const
     r.first_member = shard_first;
     r.members.clear();
     bool time_up = false;
+    double simulation_s = 0.0;
     size_t at = 0;
     for (int q = 0; q < ranks; ++q) {
       std::int64_t a, b;
       ShardSlice(shard_end - shard_first, q, ranks, &a, &b);
       time_up = time_up || all.at(at) != 0.0;
       r.wall_time_s = std::max(r.wall_time_s, all.at(at + 1));
-      at += 2;
+      simulation_s += all.at(at + 2);
+      at += 3;
       for (std::int64_t k = a; k < b; ++k, at += kPacked) {
         MemberOutcome m;
         m.evaluated = all.at(at) != 0.0;
         m.stable = all.at(at + 1) != 0.0;
         m.slowest_decay_rate_per_s = all.at(at + 2);
         m.least_damping_ratio = all.at(at + 3);
+        m.simulated = all.at(at + 4) != 0.0;
+        m.peak_torque_Nm = all.at(at + 5);
+        m.saturated = all.at(at + 6) != 0.0;
+        m.settling_time_s = all.at(at + 7);
         r.members.push_back(m);
       }
     }
@@ -225,7 +255,8 @@ JobOutcome MonteCarloKind::Run(const Problem& problem, const Input& input, const
       r.termination = MonteCarloTermination::kTimeLimit;
       r.message = "the time limit passed before every member was evaluated";
     } else {
-      SummarizeMembers(&r);
+      SummarizeMembers(&r, input.simulation.has_value());
+      if (!r.members.empty()) r.simulation_s_per_member = simulation_s / static_cast<double>(r.members.size());
     }
   }
   MonteCarloExecution execution;
@@ -287,6 +318,17 @@ JobOutcome MonteCarloOutcome(const Problem& problem, const MonteCarloJobInput& i
   if (r.evaluated > 0) {
     j["slowest_decay_rate_per_s"] = PercentilesJson(r.decay);
     j["least_damping_ratio"] = PercentilesJson(r.damping);
+    if (input.simulation) {
+      json sim = {{"horizon_s", input.simulation->horizon_s},
+                  {"saturation_Nm", input.simulation->saturation_Nm},
+                  {"simulated", r.simulated},
+                  {"saturated", r.saturated},
+                  {"not_settled", r.not_settled},
+                  {"seconds_per_member_one_thread", r.simulation_s_per_member}};
+      if (r.simulated > 0) sim["peak_torque_Nm"] = PercentilesJson(r.peak_torque);
+      if (r.simulated > r.not_settled) sim["settling_time_s"] = PercentilesJson(r.settling_time);
+      j["simulation"] = sim;
+    }
     const MemberSampler sampler(input.uncertainty, problem.system);
     json worst = OutcomeJson(r.members[static_cast<size_t>(r.worst_member - r.first_member)]);
     worst["member"] = r.worst_member;
