@@ -11,3 +11,4 @@ for f in problems/report-1992/*.yaml problems/consistent/*.yaml problems/robust/
 done
 ./build/src/antenna compare problems/report-1992 > /dev/null
 ./build/src/antenna compare problems/consistent > /dev/null
+python3 scripts/robust-table.py
