@@ -25,8 +25,11 @@ uncertainty:
       joint_stiffness_Nm_per_rad: {factor: [0.8, 1.2]}   # lambda2
     antenna:
       dish_stiffness_Nm_per_rad: {factor: [0.8, 1.2]}    # lambda4
+# Every member flies its own maneuver (10,000 search members, 10,000 check
+# members, about 0.1 s each): rtol 1e-9 is ample for a post-maneuver state.
+integrator: {rtol: 1.0e-9, atol: 1.0e-11}
 robust:
   objective: nominal             # the nominal's decay; the other members: stable, |u| <= 30 Nm
   member_state: own_maneuver
-  refinement: {iterations: 30, search_samples: 2000, members_per_iteration: 4, local_evaluations: 40, tolerance: 1.0e-3, starts: 4}
+  refinement: {iterations: 40, search_samples: 10000, members_per_iteration: 4, local_evaluations: 40, tolerance: 1.0e-3, starts: 4}
   check: {samples: 10000, seed: 2}
