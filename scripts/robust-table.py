@@ -61,8 +61,8 @@ def main():
         if m is not None:
             lo, hi = m["stable_fraction_ci95"]
             row += ["%.2f %% [%.2f, %.2f]" % (100 * m["stable_fraction"], 100 * lo, 100 * hi),
-                    fmt(m["slowest_decay_rate_per_s"]["min"]), fmt(m["slowest_decay_rate_per_s"]["p50"]),
-                    fmt(m["least_damping_ratio"]["min"])]
+                    fmt(m["slowest_decay_rate_per_s"]["min"], ".3g"), fmt(m["slowest_decay_rate_per_s"]["p50"]),
+                    fmt(m["least_damping_ratio"]["min"], ".3g")]
         else:
             row += ["not run"] * 4
         out.append("| " + " | ".join(row) + " |")
