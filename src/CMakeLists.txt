@@ -50,6 +50,20 @@ add_library(antenna_solvers STATIC design/nlopt_adapter.cc design/ipopt_adapter.
 target_link_libraries(antenna_solvers PUBLIC antenna_core PRIVATE NLopt::nlopt PkgConfig::IPOPT)
 target_compile_options(antenna_solvers PRIVATE -Wall -Wextra)
 
+# The finite-element mast (fe/): sparse M, K with Eigen, the lowest modes by
+# Spectra's shift-invert Lanczos on a SuiteSparse CHOLMOD factor, and the
+# jobs that use them. Only fe/sparse_modes.cc sees CHOLMOD and Spectra.
+find_package(spectra REQUIRED CONFIG)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSE_CONFIG_LIBRARY suitesparseconfig REQUIRED)
+add_library(antenna_fe STATIC fe/beam.cc fe/sparse_modes.cc fe/fe_system.cc fe/fe_analysis.cc
+            jobs/fe_modes_job.cc)
+target_link_libraries(antenna_fe PUBLIC antenna_core PRIVATE Spectra::Spectra ${CHOLMOD_LIBRARY}
+  ${SUITESPARSE_CONFIG_LIBRARY})
+target_include_directories(antenna_fe PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_compile_options(antenna_fe PRIVATE -Wall -Wextra)
+
 # Problem files in, summaries out: the only code that touches files.
 # (and each job kind's reader, summary, tables and plots: jobs/*_kind.cc);
 # drivers/ run problems and write folders.
@@ -69,6 +83,7 @@ add_library(antenna_io STATIC
   jobs/response_kind.cc
   jobs/design_kind.cc
   jobs/montecarlo_kind.cc
+  jobs/fe_modes_kind.cc
   drivers/run_job.cc
   drivers/reproduce.cc
   drivers/compare_designs.cc
@@ -77,7 +92,7 @@ add_library(antenna_io STATIC
   drivers/merge.cc
   drivers/mpi_ranks.cc
 )
-target_link_libraries(antenna_io PUBLIC antenna_core antenna_identification antenna_solvers
+target_link_libraries(antenna_io PUBLIC antenna_core antenna_identification antenna_solvers antenna_fe
   yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_options(antenna_io PRIVATE -Wall -Wextra -Wpedantic)
 

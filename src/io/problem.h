@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "jobs/design_kind.h"
+#include "jobs/fe_modes_kind.h"
 #include "jobs/identify_kind.h"
 #include "jobs/maneuver_kind.h"
 #include "jobs/modes_kind.h"
@@ -29,7 +30,8 @@ template <class... Kinds>
 struct KindList {
   using Input = std::variant<typename Kinds::Input...>;
 };
-using JobKinds = KindList<IdentifyKind, ModesKind, ManeuverKind, ResponseKind, DesignKind, MonteCarloKind>;
+using JobKinds =
+    KindList<IdentifyKind, ModesKind, ManeuverKind, ResponseKind, DesignKind, MonteCarloKind, FeModesKind>;
 using JobInput = JobKinds::Input;
 
 /// The kind whose Input is `Input` (void if none).

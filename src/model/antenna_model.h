@@ -202,24 +202,34 @@ Matrix4T<S> SpringStiffness(const S& lambda1, const S& lambda2, const S& lambda3
   return k;
 }
 
+/// The antenna's share of M(q) [kg m^2]: the boom mass M3 and the dish mass
+/// M4 from their velocities (3.2.a), (3.4.a). It depends on q through the
+/// pitch Phi = th2 + th3 and Psi = Phi + th4. With the geometry L1 = 1,
+/// L2 = 0 the first two coordinates become the mast-top lateral
+/// displacement and slope: the finite-element model (fe/fe_system.h)
+/// attaches the antenna to its top node with this same function.
+template <typename S>
+Matrix4T<S> AntennaMassMatrix(const ModelGeometry<S>& g, const AntennaParameters& antenna,
+                              const Vector4T<S>& q) {
+  // Jacobians dv/dq' of the antenna masses, column j = velocity at q' = e_j.
+  Eigen::Matrix<S, 2, 4> j_m3, j_m4;
+  for (int j = 0; j < 4; ++j) {
+    const BodyVelocities<S> v = ConsistentVelocities(g, q, Vector4T<S>::Unit(j).eval());
+    j_m3.col(j) = v.boom_mass;
+    j_m4.col(j) = v.dish_mass;
+  }
+  return antenna.boom_mass_kg * j_m3.transpose() * j_m3 + antenna.dish_mass_kg * j_m4.transpose() * j_m4;
+}
+
 template <typename S>
 Matrix4T<S> AntennaModel::MassMatrix(const Vector4T<S>& q) const {
   if (variant_ == ModelVariant::kReport1992) {
     return MassMatrixFromCoefficients(listing_, q);
   }
   const ModelGeometry<S> g = geometry_.template Cast<S>();
-  // Jacobians dv/dq' of the antenna masses, column j = velocity at q' = e_j.
-  Eigen::Matrix<S, 2, 4> j_m3, j_m4;
-  for (int j = 0; j < 4; ++j) {
-    const BodyVelocities<S> v =
-        ConsistentVelocities(g, q, Vector4T<S>::Unit(j).eval());
-    j_m3.col(j) = v.boom_mass;
-    j_m4.col(j) = v.dish_mass;
-  }
   return MastMassMatrix(g, parameters_.mast.mass_per_length_kg_per_m,
                         parameters_.mast.tip_mass_kg) +
-         parameters_.antenna.boom_mass_kg * j_m3.transpose() * j_m3 +
-         parameters_.antenna.dish_mass_kg * j_m4.transpose() * j_m4;
+         AntennaMassMatrix(g, parameters_.antenna, q);
 }
 
 }  // namespace antenna

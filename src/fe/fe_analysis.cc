@@ -1,0 +1,127 @@
+#include "fe/fe_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Eigenvalues>
+
+namespace antenna {
+
+BeamMatrices AssembleCantilever(const CantileverBeam& beam, int elements) {
+  BeamMesh mesh;
+  mesh.length_m = beam.length_m;
+  mesh.bending_stiffness_Nm2 = beam.bending_stiffness_Nm2;
+  mesh.mass_per_length_kg_per_m = beam.mass_per_length_kg_per_m;
+  mesh.elements = elements;
+  BeamMatrices b = AssembleClampedBeam(mesh);
+  b.mass.coeffRef(DeflectionIndex(elements), DeflectionIndex(elements)) += beam.tip.mass_kg;
+  b.mass.coeffRef(SlopeIndex(elements), SlopeIndex(elements)) += beam.tip.inertia_kgm2;
+  return b;
+}
+
+double CrossoverOfShape(const BeamMesh& mesh, const Eigen::VectorXd& shape) {
+  const double h = mesh.element_length_m();
+  // The deflection leaves the clamp as x^2: its sign there is that of the
+  // first node's deflection.
+  const double sign0 = shape(DeflectionIndex(1)) >= 0.0 ? 1.0 : -1.0;
+  for (int el = 0; el < mesh.elements; ++el) {
+    const Eigen::Vector4d nodal(el == 0 ? 0.0 : shape(DeflectionIndex(el)), el == 0 ? 0.0 : shape(SlopeIndex(el)),
+                                shape(DeflectionIndex(el + 1)), shape(SlopeIndex(el + 1)));
+    auto w = [&](double xi) { return sign0 * HermiteShape(xi, h).dot(nodal); };
+    // Sample the cubic inside the element: it may cross and recross between nodes.
+    constexpr int kSamples = 16;
+    double lo = el == 0 ? 1.0 / kSamples : 0.0;
+    for (int s = 1; s <= kSamples; ++s) {
+      const double hi = static_cast<double>(s) / kSamples;
+      if (hi <= lo) continue;
+      if (w(hi) < 0.0) {
+        double a = lo, b = hi;
+        for (int it = 0; it < 200 && b - a > 1e-15; ++it) {
+          const double mid = 0.5 * (a + b);
+          (w(mid) < 0.0 ? b : a) = mid;
+        }
+        return (el + 0.5 * (a + b)) * h / mesh.length_m;
+      }
+      lo = hi;
+    }
+  }
+  return -1.0;
+}
+
+FeCantileverModes SolveFeCantilever(const CantileverBeam& beam, int elements, int modes) {
+  const BeamMatrices b = AssembleCantilever(beam, elements);
+  SparseModesOptions options;
+  options.modes = modes;
+  FeCantileverModes out;
+  out.modes = LowestModes(b.stiffness, b.mass, options);
+  if (!out.modes.success())
+    throw std::runtime_error(std::string("FE cantilever: the eigen-solution ended with ") +
+                             ToString(out.modes.termination));
+  for (int i = 0; i < modes; ++i) out.omega_rad_s.push_back(std::sqrt(std::max(0.0, out.modes.eigenvalues(i))));
+  if (modes >= 2) {
+    BeamMesh mesh;
+    mesh.length_m = beam.length_m;
+    mesh.elements = elements;
+    out.crossover_x_over_L = CrossoverOfShape(mesh, out.modes.vectors.col(1));
+  }
+  return out;
+}
+
+FeModalModel FeModalModel::Truncated(int r) const {
+  if (r < 1 || r > modes()) throw std::invalid_argument("modal model: truncation outside 1..modes");
+  FeModalModel t;
+  t.omega2 = omega2.head(r);
+  t.damping = damping.topLeftCorner(r, r);
+  t.input = input.head(r);
+  t.sensors = sensors.leftCols(r);
+  return t;
+}
+
+FeModalModel ReduceToModes(const FeSystem& s, const Eigen::VectorXd& omega2, const Eigen::MatrixXd& shapes,
+                           const Eigen::MatrixXd& sensors) {
+  if (shapes.rows() != s.size() || sensors.cols() != s.size() || sensors.rows() != 4 ||
+      omega2.size() != shapes.cols())
+    throw std::invalid_argument("modal reduction: sizes do not match the system");
+  FeModalModel m;
+  m.omega2 = omega2;
+  m.damping = shapes.transpose() * (s.damping * shapes);
+  m.input = shapes.transpose() * s.input;
+  m.sensors = sensors * shapes;
+  return m;
+}
+
+void AddModalDamping(double zeta, FeModalModel* m) {
+  if (!(zeta >= 0.0 && zeta < 1.0)) throw std::invalid_argument("modal damping: the ratio must be in [0, 1)");
+  for (int i = 0; i < m->modes(); ++i) m->damping(i, i) += 2.0 * zeta * std::sqrt(std::max(0.0, m->omega2(i)));
+}
+
+Eigen::MatrixXd ModalStateMatrix(const FeModalModel& m, const Vector8d* gains_si) {
+  const int r = m.modes();
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * r, 2 * r);
+  a.topRightCorner(r, r).setIdentity();
+  a.bottomLeftCorner(r, r).diagonal() = -m.omega2;
+  a.bottomRightCorner(r, r) = -m.damping;
+  if (gains_si) {
+    const Eigen::Vector4d kd = gains_si->head<4>(), kv = gains_si->tail<4>();
+    a.bottomLeftCorner(r, r) -= m.input * (kd.transpose() * m.sensors);
+    a.bottomRightCorner(r, r) -= m.input * (kv.transpose() * m.sensors);
+  }
+  return a;
+}
+
+Eigen::VectorXcd EigenvaluesByModulus(const Eigen::MatrixXd& a) {
+  Eigen::EigenSolver<Eigen::MatrixXd> es(a, false);
+  if (es.info() != Eigen::Success) throw std::runtime_error("eigenvalues: the QR iteration did not converge");
+  Eigen::VectorXcd v = es.eigenvalues();
+  std::vector<std::complex<double>> sorted(v.data(), v.data() + v.size());
+  std::sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) {
+    const double ax = std::abs(x), ay = std::abs(y);
+    if (std::abs(ax - ay) > 1e-12 * std::max(1.0, std::max(ax, ay))) return ax < ay;
+    return x.imag() < y.imag();
+  });
+  for (size_t i = 0; i < sorted.size(); ++i) v(static_cast<Eigen::Index>(i)) = sorted[i];
+  return v;
+}
+
+}  // namespace antenna

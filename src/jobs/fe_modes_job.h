@@ -1,0 +1,126 @@
+#ifndef ANTENNA_JOBS_FE_MODES_JOB_H_
+#define ANTENNA_JOBS_FE_MODES_JOB_H_
+
+// Job "fe_modes": the system on the finite-element mast (fe/fe_system.h),
+// open loop and with the 4-DOF designs' gains applied through the sensors
+// of appendix C and the motor: where the 4-DOF reduction holds, and what the
+// controllers do to the modes it leaves out (control and observation
+// spillover). Also the FE cantilever of section 2.2 against the analytic
+// one (table 2.2, the crossover point, the mesh convergence).
+
+#include <complex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "design/closed_loop.h"
+#include "fe/fe_analysis.h"
+#include "jobs/modes_job.h"
+#include "jobs/response_job.h"
+#include "model/antenna_model.h"
+
+namespace antenna {
+
+/// Bound on the controllers of one job.
+inline constexpr int kMaxFeControllers = 64;
+
+/// A gain vector designed on a 4-DOF variant. Its sensors reconstruct
+/// th1, th2 with that variant's L1, L2 (appendix C).
+struct FeController {
+  std::string name;
+  ModelVariant designed_on = ModelVariant::kConsistent;
+  Vector8d gains = Vector8d::Zero();  ///< as given
+  GainUnits units = GainUnits::kReport;
+};
+
+struct FeModesJobInput {
+  double pitch_angle_rad = 1.5707963267948966;  ///< fe_modes.pitch_angle_deg
+  /// fe_modes.mesh: elements, EI; the length is the model's L.
+  int elements = 200;
+  double bending_stiffness_Nm2 = 32.39e6;
+  /// Unset: the 4-DOF model's m (2.12).
+  std::optional<double> mass_per_length_kg_per_m;
+  /// fe_modes.modes: the lowest FE modes of the modal reduction (r). The
+  /// default 60 moves the eight lowest closed-loop eigenvalues of every
+  /// committed design by less than 1e-6 1/s when 10 modes are added
+  /// (measured on 200 elements: 7.8e-7 at most; 1.8e-5 with 30 modes).
+  int modes = 60;
+  /// fe_modes.convergence_modes: the closed loop is solved again on
+  /// r + this many modes; the change of its eight lowest eigenvalues is
+  /// reported (the reduction's truncation check).
+  int convergence_modes = 10;
+  /// fe_modes.shift_rad2_per_s2 and the Lanczos settings (modes is set from
+  /// the two counts above).
+  SparseModesOptions eigen;
+  /// fe_modes.structural_damping_ratio: modal damping zeta of every FE mode,
+  /// [0, 0.2]. The report's model has none (0, the default).
+  double structural_damping_ratio = 0.0;
+  /// fe_modes.cantilever_check: the FE cantilever of table 2.2 at this mesh
+  /// and its convergence on 2, 4, ..., 256 elements.
+  bool cantilever_check = true;
+  std::vector<FeController> controllers;
+
+  /// Errors name the problem-file key (fe_modes.*) first.
+  bool IsValid(std::string* error) const;
+};
+
+/// One row of table 2.2 on the FE mast.
+struct FeTipCase {
+  TipLoad tip;
+  double omega1_rad_s = 0.0, omega2_rad_s = 0.0;                  ///< FE (m1 and m2 beams)
+  double analytic_omega1_rad_s = 0.0, analytic_omega2_rad_s = 0.0; ///< (2.8)
+  double crossover_x_over_L = -1.0, analytic_crossover_x_over_L = -1.0;  ///< second mode
+};
+
+/// FE error of the both-tips case against (2.8) on a mesh.
+struct FeConvergenceRow {
+  int elements = 0;
+  /// eps n^4: the rounding of K's entries (EI/h^3) in the lowest
+  /// eigenvalues, which overtakes the h^4 discretization error near 64
+  /// elements (design/fe-model.md).
+  double rounding_floor = 0.0;
+  double omega1_relative_error = 0.0, omega2_relative_error = 0.0;
+};
+
+struct FeControllerResult {
+  FeController controller;
+  Vector8d gains_si = Vector8d::Zero();
+  Vector8d gains_report = Vector8d::Zero();
+  /// The FE closed loop on r modes, by modulus (2r).
+  Eigen::VectorXcd eigenvalues;
+  /// The 4-DOF closed loop of the variant it was designed on, by modulus (8).
+  Eigen::VectorXcd four_dof_eigenvalues;
+  /// Largest change of the eight lowest FE eigenvalues from r to
+  /// r + convergence_modes modes [1/s].
+  double truncation_change = 0.0;
+};
+
+struct FeModesJobResult {
+  FeSystem system;  ///< matrices at the pitch angle
+  SparseModes modes;  ///< r + convergence_modes lowest modes
+  double crossover_m = 0.0;  ///< kL of the sensors
+  /// Open loop on r modes (with the gimbal damper), by modulus (2r).
+  Eigen::VectorXcd open_loop_eigenvalues;
+  /// The 4-DOF variants at the same parameters and pitch angle.
+  ModesJobResult consistent, report1992;
+  std::vector<FeTipCase> cantilever;
+  std::vector<FeConvergenceRow> convergence;
+  std::vector<FeControllerResult> controllers;
+};
+
+/// Thrown when the input is fine in itself but not for this model (a
+/// shift on an eigenvalue, more modes than coordinates, gains out of range):
+/// `key` is the problem-file key.
+struct FeModesInputError : std::invalid_argument {
+  FeModesInputError(std::string k, const std::string& what) : std::invalid_argument(what), key(std::move(k)) {}
+  std::string key;
+};
+
+/// Runs the job. `parameters` are the 4-DOF model's (the FE mast replaces
+/// its two links and springs). Throws FeModesInputError (see above) and
+/// std::runtime_error if an eigen-solution fails to converge.
+FeModesJobResult RunFeModesJob(const SystemParameters& parameters, const FeModesJobInput& input);
+
+}  // namespace antenna
+
+#endif  // ANTENNA_JOBS_FE_MODES_JOB_H_

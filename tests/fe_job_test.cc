@@ -1,0 +1,108 @@
+// The fe_modes job: its committed problems, its truncation check, and its
+// bad-input contract (one line, exit code 2, nothing written).
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "drivers/run_job.h"
+#include "io/problem.h"
+
+namespace antenna {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kFeProblems = std::string(ANTENNA_SOURCE_DIR) + "/problems/fe";
+
+TEST(FeModesJob, DefaultReductionMovesTheLowestEightEigenvaluesByLessThan1e6) {
+  for (const char* name : {"spillover-free-gimbal.yaml", "spillover-free-gimbal-damped.yaml"}) {
+    const Problem p = LoadProblem(kFeProblems + "/" + name);
+    const JobOutput out = RunProblem(p);
+    ASSERT_TRUE(out.summary["success"].get<bool>()) << name;
+    ASSERT_GE(out.summary["controllers"].size(), 9u) << name;
+    for (const auto& c : out.summary["controllers"]) {
+      EXPECT_LT(c["fe"]["truncation_change_per_s"].get<double>(), 1e-6) << name << " " << c["name"];
+    }
+  }
+}
+
+TEST(FeModesJob, SystemFrequenciesConvergeWithTheMesh) {
+  // 100 and 200 elements: the system's six lowest frequencies agree to the
+  // h^4 error of the coarser mesh (about 1e-8 relative for these modes).
+  std::vector<double> coarse, fine;
+  for (int n : {100, 200}) {
+    const Problem p = LoadProblem(kFeProblems + "/spillover-free-gimbal.yaml",
+                                  {"fe_modes.mesh.elements=" + std::to_string(n), "fe_modes.cantilever_check=false",
+                                   "plots=false"});
+    const JobOutput out = RunProblem(p);
+    auto& target = n == 100 ? coarse : fine;
+    for (int i = 0; i < 6; ++i) target.push_back(out.summary["frequencies"]["fe_rad_s"][i].get<double>());
+  }
+  EXPECT_LT(std::abs(coarse[0]), 1e-4);  // the free gimbal's rigid-body mode
+  for (int i = 1; i < 6; ++i) EXPECT_NEAR(coarse[i] / fine[i], 1.0, 1e-6) << i;
+}
+
+class FeCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("antenna-fe-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  // Runs a problem with `body` after the common head; returns the exit code.
+  int Run(const std::string& body) {
+    std::ofstream(dir_ / "p.yaml") << "name: t/fe\nkind: fe_modes\nfe_modes:\n" << body;
+    const std::string cmd = std::string(ANTENNA_CLI) + " run " + (dir_ / "p.yaml").string() + " --out " +
+                            (dir_ / "out").string() + " > " + (dir_ / "stdout").string() + " 2> " +
+                            (dir_ / "stderr").string() + " < /dev/null";
+    return WEXITSTATUS(std::system(cmd.c_str()));
+  }
+  std::string Stderr() {
+    std::ifstream in(dir_ / "stderr");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  void ExpectBadInput(const std::string& body, const std::string& message) {
+    EXPECT_EQ(Run(body), 2) << body;
+    const std::string err = Stderr();
+    EXPECT_NE(err.find(message), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_FALSE(fs::exists(dir_ / "out")) << body;
+  }
+  fs::path dir_;
+};
+
+TEST_F(FeCli, BadInputIsOneLineAndExitCode2) {
+  ExpectBadInput("  mesh: {elements: 0}\n", "p.yaml:4: fe_modes.mesh.elements: must be between 1 and 1000000");
+  ExpectBadInput("  mesh: {elements: -5}\n", "fe_modes.mesh.elements: must be between 1 and 1000000");
+  ExpectBadInput("  mesh: {elements: 10}\n  modes: 20\n",
+                 "fe_modes.modes: modes + convergence_modes = 30 but the model on 10 elements has 22 coordinates");
+  // The free gimbal has a rigid-body mode at omega^2 = 0.
+  ExpectBadInput("  mesh: {elements: 20}\n  modes: 8\n  shift_rad2_per_s2: 0\n",
+                 "p.yaml:6: fe_modes.shift_rad2_per_s2: the shift 0 rad^2/s^2 is an eigenvalue of the FE model");
+  ExpectBadInput("  controllers:\n    - {name: a, designed_on: consistent, units: report, values: [1, 2, 3]}\n",
+                 "fe_modes.controllers[0].values");
+  ExpectBadInput("  controllers:\n    - {name: a, designed_on: consistent, units: report, values: [5, 0, 0, 0, "
+                 "0, 0, 0, 50]}\n",
+                 "fe_modes.controllers[0].values");
+  ExpectBadInput("  structural_damping_ratio: 0.5\n", "fe_modes.structural_damping_ratio: must be between 0 and 0.2");
+}
+
+TEST_F(FeCli, GoodInputWritesTheTables) {
+  EXPECT_EQ(Run("  mesh: {elements: 40}\n  modes: 12\n  controllers:\n    - {name: a, designed_on: consistent, "
+                "units: report, values: [-0.0296, 0.0231, 0.002, -0.0027, 0.0109, -0.0189, 0.0022, 0.0020]}\n"),
+            0)
+      << Stderr();
+  for (const char* f : {"summary.json", "frequencies.csv", "mode_shapes.csv", "closed_loop.csv",
+                        "cantilever_convergence.csv"})
+    EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
+}
+
+}  // namespace
+}  // namespace antenna
