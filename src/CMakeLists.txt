@@ -3,6 +3,8 @@ add_library(antenna_core STATIC
   core/run_control.cc
   model/parameters.cc
   model/cantilever.cc
+  model/mast_sensors.cc
+  sim/appendix_checks.cc
   model/kinetic_energy_coefficients.cc
   model/antenna_model.cc
   linear/linearization.cc

@@ -11,6 +11,10 @@ maneuver:
   profile: {type: bang_bang, torque_Nm: 30, angle_deg: 90}
   free_time_s: 70
   output_points: 2161
+  appendix_b:                  # the report's readings of diagram 3.1 for t > tau2
+    theta1_amplitude_rad: 212.0e-6
+    period_s: 10.8
+    # shuttle_inertia_kgm2: 8.9134e6 (I_yy, the default)
 # integrator: the defaults (bulirsch_stoer_dense, rtol 1e-11, atol 1e-13)
 published:
   - {quantity: "3.5: antenna inertia I_A [kg m^2]", path: /rigid_inertia_kgm2, printed: "102143.4"}
@@ -43,3 +47,24 @@ published:
     printed: "179.4E-6"
     check: false
     why: "(3.61) with the report's data gives 283.7 urad, and the simulated Theta4 oscillates about that value (mean -283.9 urad during acceleration); the printed 179.4 is a slip"
+  - {quantity: "App. B: Shuttle rotation from the report's readings (212 urad, 10.8 s, I_yy 8.9134e6) [rad]", path: /appendix_b/shuttle_rotation_from_given_readings_rad, printed: "131E-6"}
+  - quantity: "App. B: Shuttle rotation from the simulated Theta1 after tau2 [rad]"
+    path: /appendix_b/shuttle_rotation_amplitude_rad
+    printed: "131E-6"
+    check: false
+    why: "the simulated Theta1 after tau2 has amplitude 232 urad and period 12.85 s (mode 2: 2 pi / 0.4903 = 12.81 s) where the report read 212 urad and 10.8 s off diagram 3.1; from the simulation the rotation is 204 urad, still 0.012 deg"
+  - quantity: "App. B: Theta1 amplitude after tau2, read off diagram 3.1 [rad]"
+    path: /appendix_b/theta1_amplitude_after_tau2_rad
+    printed: "212E-6"
+    check: false
+    why: "a reading of a diagram; the simulated largest |Theta1| after tau2 is 232 urad"
+  - quantity: "App. B: Theta1 period after tau2, read off diagram 3.1 [s]"
+    path: /appendix_b/theta1_period_after_tau2_s
+    printed: "10.8"
+    check: false
+    why: "a reading of a diagram; the simulated mean interval of Theta1's upward zero crossings after tau2 is 12.85 s, the period of mode 2 (0.4903 rad/s)"
+  - quantity: "App. B: base bending moment lambda1 Theta1,max [Nm] (approximately)"
+    path: /appendix_b/base_moment_after_tau2_Nm
+    printed: "400"
+    check: false
+    why: "the report's 400 Nm is lambda1 x 212 urad (its reading); lambda1 x the simulated 232 urad after tau2 is 434 Nm, and over the whole maneuver (252.6 urad) 472 Nm"

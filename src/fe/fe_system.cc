@@ -61,37 +61,10 @@ FeSystem AssembleFeSystem(const SystemParameters& p, const BeamMesh& mesh, doubl
   return s;
 }
 
-bool MastSensorGeometry::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& m) {
-    if (error) *error = m;
-    return false;
-  };
-  if (!(link1_length_m > 0.0 && link2_length_m > 0.0 && std::isfinite(link1_length_m) &&
-        std::isfinite(link2_length_m)))
-    return fail("sensors: L1 and L2 must be positive");
-  const double length = link1_length_m + link2_length_m;
-  if (!(crossover_m > 0.0 && crossover_m <= length)) return fail("sensors: the crossover point must lie on the mast");
-  if (std::abs(crossover_m - link1_length_m) < 1e-6 * length)
-    return fail("sensors: the crossover point is the link joint: th1 and th2 cannot be told apart");
-  return true;
-}
-
-Eigen::Vector2d MastAnglesFromDisplacements(const MastSensorGeometry& g, double x_top, double x_cross) {
-  std::string error;
-  if (!g.IsValid(&error)) throw std::invalid_argument(error);
-  Eigen::Matrix2d t;
-  t << g.link1_length_m, g.link2_length_m, g.link1_length_m, g.crossover_m - g.link1_length_m;
-  return t.partialPivLu().solve(Eigen::Vector2d(x_top, x_cross));
-}
-
 Eigen::MatrixXd FeSensorMatrix(const FeSystem& s, const MastSensorGeometry& g) {
-  std::string error;
-  if (!g.IsValid(&error)) throw std::invalid_argument(error);
   if (std::abs(g.link1_length_m + g.link2_length_m - s.mesh.length_m) > 1e-3 * s.mesh.length_m)
     throw std::invalid_argument("sensors: L1 + L2 is not the mesh's mast length");
-  Eigen::Matrix2d t;
-  t << g.link1_length_m, g.link2_length_m, g.link1_length_m, g.crossover_m - g.link1_length_m;
-  const Eigen::Matrix2d t_inv = t.inverse();
+  const Eigen::Matrix2d t_inv = MastSensorTransform(g).inverse();
   // Rows of x = (w(L), w(kL)) in the coordinates.
   Eigen::MatrixXd x = Eigen::MatrixXd::Zero(2, s.size());
   for (const auto& [index, weight] : DeflectionAt(s.mesh, s.mesh.length_m)) x(0, index) += weight;

@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 
 #include "fe/beam.h"
+#include "model/mast_sensors.h"
 #include "model/parameters.h"
 
 namespace antenna {
@@ -52,23 +53,6 @@ Eigen::Matrix4d TopBodiesMass(const SystemParameters& parameters, double pitch_a
 /// Assembles the system. `mesh.length_m` must equal the model's mast length.
 /// Throws std::invalid_argument for a mesh or parameters that fail IsValid.
 FeSystem AssembleFeSystem(const SystemParameters& parameters, const BeamMesh& mesh, double pitch_angle_rad);
-
-/// Where the accelerometers of appendix C sit and what the 4-DOF model
-/// whose gains are applied calls L1 and L2.
-struct MastSensorGeometry {
-  double link1_length_m = 0.0;  ///< L1 of the 4-DOF variant
-  double link2_length_m = 0.0;  ///< L2
-  double crossover_m = 0.0;     ///< kL: the second mode's crossover (section 2.2)
-  bool IsValid(std::string* error) const;
-};
-
-/// Appendix C: solves [[L1, L2], [L1, kL - L1]] (th1, th2) = (x_top, x_kL)
-/// for the mast angles of the 4-DOF model from the lateral motion at the
-/// top and at the crossover point (the same transform holds for
-/// displacements, rates and accelerations). Throws std::invalid_argument if
-/// the transform is singular (kL = L1: both sensors see the same motion).
-Eigen::Vector2d MastAnglesFromDisplacements(const MastSensorGeometry& geometry, double x_top_m,
-                                            double x_crossover_m);
 
 /// Theta = S q (4 x N): th1, th2 from w(L) and w(kL) through the transform
 /// above, th3 and th4 from the gimbal and the dish spring. The rates are

@@ -7,6 +7,8 @@
 #include <string>
 #include <stdexcept>
 
+#include "model/cantilever.h"
+
 namespace antenna {
 
 TorqueProfile MakeProfile(const ProfileSpec& spec, double inertia) {
@@ -66,6 +68,14 @@ bool ManeuverJobInput::IsValid(std::string* error) const {
       return fail("maneuver.initial_state: each entry must be in [-10, 10] rad or rad/s");
     }
   }
+  if (!(shuttle_inertia_kgm2 > 0.0 && shuttle_inertia_kgm2 <= 1e12))
+    return fail("maneuver.appendix_b.shuttle_inertia_kgm2: must be in (0, 1e12] kg m^2");
+  if (given_theta1_amplitude_rad.has_value() != given_period_s.has_value())
+    return fail("maneuver.appendix_b.period_s: give theta1_amplitude_rad and period_s together");
+  if (given_theta1_amplitude_rad && !(*given_theta1_amplitude_rad > 0.0 && *given_theta1_amplitude_rad <= 1.0))
+    return fail("maneuver.appendix_b.theta1_amplitude_rad: must be in (0, 1] rad");
+  if (given_period_s && !(*given_period_s > 0.0 && *given_period_s <= 1e5))
+    return fail("maneuver.appendix_b.period_s: must be in (0, 1e5] s");
   std::string inner;
   if (!integrator.IsValid(&inner)) return fail("integrator." + inner);
   return true;
@@ -142,6 +152,36 @@ ManeuverJobResult RunManeuverJob(const AntennaModel& model, const ManeuverJobInp
       drift = std::max(drift, std::abs(r.simulation.energy_J[i] - *r.energy_at_tau2_J) / *r.energy_at_tau2_J);
     }
     r.relative_energy_drift_after_maneuver = drift;
+  }
+  // Appendix B.
+  const double lambda1 = model.parameters().mast.base_stiffness_Nm_per_rad;
+  std::vector<double> theta1(traj.t.size());
+  for (size_t i = 0; i < traj.t.size(); ++i) theta1[i] = traj.x[i][0];
+  const Oscillation after = OscillationAfter(traj.t, theta1, r.tau2_s);
+  if (after.upward_crossings >= 2) {
+    ManeuverJobResult::ShuttleRotation sr;
+    sr.theta1_after_tau2 = after;
+    sr.rotation_amplitude_rad =
+        ShuttleRotationAmplitude(lambda1, after.amplitude, after.period_s, input.shuttle_inertia_kgm2);
+    sr.base_moment_after_tau2_Nm = lambda1 * after.amplitude;
+    sr.base_moment_max_Nm = lambda1 * r.peaks.theta1_rad;
+    if (input.given_theta1_amplitude_rad)
+      sr.rotation_from_given_rad = ShuttleRotationAmplitude(lambda1, *input.given_theta1_amplitude_rad,
+                                                            *input.given_period_s, input.shuttle_inertia_kgm2);
+    r.shuttle = sr;
+  }
+  // Appendix C: the sensors at the top and at the crossover point of the
+  // idealised mast's second mode (section 2.2).
+  {
+    const MastDataParameters data;
+    const MastIdealization mast = IdealizeMast(data);
+    const CantileverBeam beam2{data.length_m, data.bending_stiffness_Nm2, mast.mass_per_length_mode2,
+                               {mast.tip_mass_kg, mast.tip_inertia_kgm2}};
+    r.sensors.link1_length_m = model.link1_length_m();
+    r.sensors.link2_length_m = model.link2_length_m();
+    r.sensors.crossover_m =
+        CrossoverPoint(beam2, NaturalFrequencies(beam2, 2)[1]) * (model.link1_length_m() + model.link2_length_m());
+    r.accelerometers = CheckAccelerometers(model, r.simulation, r.sensors, setup.gimbal_rest_rad);
   }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

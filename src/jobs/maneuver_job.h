@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "model/antenna_model.h"
+#include "sim/appendix_checks.h"
 #include "sim/rigid_body_loads.h"
 #include "sim/simulation.h"
 
@@ -39,6 +40,13 @@ struct ManeuverJobInput {
   int output_points = 301;
   State initial_state{};
   IntegratorOptions integrator;
+  /// Appendix B: the Shuttle's pitch inertia I_yy [kg m^2]
+  /// (maneuver.appendix_b.shuttle_inertia_kgm2).
+  double shuttle_inertia_kgm2 = 8.9134e6;
+  /// Appendix B's own readings of diagram 3.1, th1^ [rad] and T [s]
+  /// (maneuver.appendix_b.theta1_amplitude_rad, .period_s; both or neither):
+  /// the rotation is then also computed from them.
+  std::optional<double> given_theta1_amplitude_rad, given_period_s;
 
   /// Errors name the problem-file key (maneuver.*, integrator.*) first.
   bool IsValid(std::string* error) const;
@@ -71,6 +79,20 @@ struct ManeuverJobResult {
   /// Energy balance: max |T + V - W_motor| / max(T + V) over the run, with
   /// the motor's work W = sum over segments of u b^T dq (exact for constant u).
   double energy_balance_error = 0.0;
+  /// Appendix B: th1 after tau2 (amplitude, period), the Shuttle's rotation
+  /// from them, and lambda1 max|th1| (after tau2 and over the whole run);
+  /// unset unless the run has at least two upward crossings after tau2.
+  struct ShuttleRotation {
+    Oscillation theta1_after_tau2;
+    double rotation_amplitude_rad = 0.0;
+    double base_moment_after_tau2_Nm = 0.0;
+    double base_moment_max_Nm = 0.0;
+    std::optional<double> rotation_from_given_rad;  ///< from the given readings
+  };
+  std::optional<ShuttleRotation> shuttle;
+  /// Appendix C: the accelerometer transform on this trajectory.
+  MastSensorGeometry sensors;
+  AccelerometerCheck accelerometers;
   double wall_time_s = 0.0;
   double simulation_wall_time_s = 0.0;  ///< the integration alone
 };

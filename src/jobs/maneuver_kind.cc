@@ -42,6 +42,23 @@ json Summary(const ManeuverJobResult& r, const IntegratorOptions& integrator) {
                 {"theta3_minus_alpha_rad", p.theta3_minus_alpha_rad}, {"theta4_rad", p.theta4_rad},
                 {"vibrational_energy_J", p.vibrational_energy_J}};
   j["static"] = {{"peak_base_moment_Nm", p.static_base_moment_Nm}, {"theta4_static_rad", p.static_theta4_rad}};
+  if (r.shuttle) {
+    const auto& s = *r.shuttle;
+    json b = {{"theta1_amplitude_after_tau2_rad", s.theta1_after_tau2.amplitude},
+              {"theta1_period_after_tau2_s", s.theta1_after_tau2.period_s},
+              {"theta1_upward_crossings_after_tau2", s.theta1_after_tau2.upward_crossings},
+              {"shuttle_rotation_amplitude_rad", s.rotation_amplitude_rad},
+              {"base_moment_after_tau2_Nm", s.base_moment_after_tau2_Nm},
+              {"base_moment_max_Nm", s.base_moment_max_Nm}};
+    if (s.rotation_from_given_rad) b["shuttle_rotation_from_given_readings_rad"] = *s.rotation_from_given_rad;
+    j["appendix_b"] = b;
+  }
+  const AccelerometerCheck& a = r.accelerometers;
+  j["appendix_c"] = {{"crossover_m", r.sensors.crossover_m},
+                     {"max_theta1dd_rad_s2", a.max_theta1dd_rad_s2},
+                     {"max_theta2dd_rad_s2", a.max_theta2dd_rad_s2},
+                     {"max_theta1dd_error_rad_s2", a.max_theta1dd_error_rad_s2},
+                     {"max_theta2dd_error_rad_s2", a.max_theta2dd_error_rad_s2}};
   j["integrator"] = IntegratorJson(integrator, traj);
   j["job_wall_time_s"] = r.wall_time_s;
   j["simulation_wall_time_s"] = r.simulation_wall_time_s;
@@ -126,6 +143,12 @@ ManeuverKind::Input ManeuverKind::Read(YamlMap& top) {
   in.free_time_s = m.Number("free_time_s", in.free_time_s);
   in.output_points = m.Integer("output_points", in.output_points);
   if (m.Has("initial_state")) in.initial_state = ReadState(m, "initial_state");
+  if (auto b = m.OptionalMap("appendix_b")) {
+    in.shuttle_inertia_kgm2 = b->Number("shuttle_inertia_kgm2", in.shuttle_inertia_kgm2);
+    if (b->Has("theta1_amplitude_rad")) in.given_theta1_amplitude_rad = b->Number("theta1_amplitude_rad");
+    if (b->Has("period_s")) in.given_period_s = b->Number("period_s");
+    b->RejectUnknownKeys();
+  }
   m.RejectUnknownKeys();
   Validate(in, top);
   return in;

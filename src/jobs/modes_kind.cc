@@ -30,7 +30,15 @@ json Summary(const ModesJobResult& r) {
   for (const Mode& m : a.modes) {
     json shape = json::array();
     for (Eigen::Index i = 0; i < m.shape.size(); ++i) shape.push_back(ComplexJson(m.shape(i)));
+    // The whole right eigenvector (displacements, then velocities) scaled
+    // as the report's EIGEN output is: its largest-modulus component 1.
+    const Eigen::VectorXcd phi = a.right.col(m.index);
+    Eigen::Index peak = 0;
+    phi.cwiseAbs().maxCoeff(&peak);
+    json vector = json::array();
+    for (Eigen::Index i = 0; i < phi.size(); ++i) vector.push_back(ComplexJson(phi(i) / phi(peak)));
     modes.push_back({{"kind", ToString(m.kind)},
+                     {"eigenvector", vector},
                      {"omega_rad_s", m.omega_rad_s},
                      {"frequency_hz", m.omega_rad_s / (2.0 * std::numbers::pi)},
                      {"natural_frequency_rad_s", m.natural_frequency_rad_s},
