@@ -1,6 +1,7 @@
 include(GoogleTest)
 add_executable(antenna_tests
   antenna_model_test.cc
+  appendix_test.cc
   cantilever_test.cc
   design_test.cc
   eigen_analysis_test.cc

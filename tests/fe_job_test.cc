@@ -79,8 +79,9 @@ class FeCli : public ::testing::Test {
 };
 
 TEST_F(FeCli, BadInputIsOneLineAndExitCode2) {
-  ExpectBadInput("  mesh: {elements: 0}\n", "p.yaml:4: fe_modes.mesh.elements: must be between 1 and 1000000");
-  ExpectBadInput("  mesh: {elements: -5}\n", "fe_modes.mesh.elements: must be between 1 and 1000000");
+  ExpectBadInput("  mesh: {elements: 0}\n", "p.yaml:4: fe_modes.mesh.elements: must be between 1 and 2000");
+  ExpectBadInput("  mesh: {elements: 4096}\n", "fe_modes.mesh.elements: must be between 1 and 2000");
+  ExpectBadInput("  mesh: {elements: -5}\n", "fe_modes.mesh.elements: must be between 1 and 2000");
   ExpectBadInput("  mesh: {elements: 10}\n  modes: 20\n",
                  "fe_modes.modes: modes + convergence_modes = 30 but the model on 10 elements has 22 coordinates");
   // The free gimbal has a rigid-body mode at omega^2 = 0.
@@ -92,6 +93,16 @@ TEST_F(FeCli, BadInputIsOneLineAndExitCode2) {
                  "0, 0, 0, 50]}\n",
                  "fe_modes.controllers[0].values");
   ExpectBadInput("  structural_damping_ratio: 0.5\n", "fe_modes.structural_damping_ratio: must be between 0 and 0.2");
+}
+
+TEST_F(FeCli, AnUnconvergedEigenSolutionIsAFailedResult) {
+  // No Ritz value meets a relative tolerance of 1e-300 in one restart.
+  EXPECT_EQ(Run("  mesh: {elements: 40}\n  modes: 12\n  max_iterations: 1\n  tolerance: 1.0e-300\n"), 3);
+  const std::string err = Stderr();
+  EXPECT_NE(err.find("the FE eigen-solution ended with not_converged"), std::string::npos) << err;
+  std::ifstream in(dir_ / "out" / "summary.json");
+  const std::string summary(std::istreambuf_iterator<char>(in), {});
+  EXPECT_NE(summary.find("\"success\": false"), std::string::npos) << summary;
 }
 
 TEST_F(FeCli, GoodInputWritesTheTables) {

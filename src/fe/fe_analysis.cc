@@ -49,6 +49,61 @@ double CrossoverOfShape(const BeamMesh& mesh, const Eigen::VectorXd& shape) {
   return -1.0;
 }
 
+double BeamStrainEnergy(const BeamMesh& mesh, const Eigen::VectorXd& q) {
+  if (q.size() < mesh.coordinates()) throw std::invalid_argument("strain energy: q is shorter than the beam");
+  static constexpr double kT[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
+                                   0.8611363115940526};
+  static constexpr double kW[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
+                                   0.3478548451374538};
+  const double h = mesh.element_length_m();
+  double energy = 0.0;
+  for (int el = 0; el < mesh.elements; ++el) {
+    const Eigen::Vector4d nodal(el == 0 ? 0.0 : q(DeflectionIndex(el)), el == 0 ? 0.0 : q(SlopeIndex(el)),
+                                q(DeflectionIndex(el + 1)), q(SlopeIndex(el + 1)));
+    for (int g = 0; g < 4; ++g) {
+      const double kappa = HermiteCurvature(0.5 * (1.0 + kT[g]), h).dot(nodal);
+      energy += 0.5 * (0.5 * kW[g] * h) * mesh.bending_stiffness_Nm2 * kappa * kappa;
+    }
+  }
+  return energy;
+}
+
+namespace {
+
+template <class Energy>
+void RefineByQuotient(const SparseMatrixd& mass, Energy strain_energy, SparseModes* modes) {
+  const Eigen::Index k = modes->eigenvalues.size();
+  for (Eigen::Index i = 0; i < k; ++i) {
+    const Eigen::VectorXd phi = modes->vectors.col(i);
+    modes->eigenvalues(i) = 2.0 * strain_energy(phi) / phi.dot(mass * phi);
+  }
+  std::vector<Eigen::Index> order(k);
+  for (Eigen::Index i = 0; i < k; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](Eigen::Index a, Eigen::Index b) { return modes->eigenvalues(a) < modes->eigenvalues(b); });
+  const Eigen::VectorXd values = modes->eigenvalues;
+  const Eigen::MatrixXd vectors = modes->vectors;
+  for (Eigen::Index i = 0; i < k; ++i) {
+    modes->eigenvalues(i) = values(order[i]);
+    modes->vectors.col(i) = vectors.col(order[i]);
+  }
+}
+
+}  // namespace
+
+void RefineEigenvaluesByEnergy(const FeSystem& s, SparseModes* modes) {
+  const double lambda3 = s.stiffness.coeff(s.gimbal(), s.gimbal());
+  const double lambda4 = s.stiffness.coeff(s.dish(), s.dish());
+  RefineByQuotient(s.mass, [&](const Eigen::VectorXd& phi) {
+    return BeamStrainEnergy(s.mesh, phi) + 0.5 * lambda3 * phi(s.gimbal()) * phi(s.gimbal()) +
+           0.5 * lambda4 * phi(s.dish()) * phi(s.dish());
+  }, modes);
+}
+
+void RefineEigenvaluesByEnergy(const BeamMesh& mesh, const SparseMatrixd& mass, SparseModes* modes) {
+  RefineByQuotient(mass, [&](const Eigen::VectorXd& phi) { return BeamStrainEnergy(mesh, phi); }, modes);
+}
+
 FeCantileverModes SolveFeCantilever(const CantileverBeam& beam, int elements, int modes) {
   const BeamMatrices b = AssembleCantilever(beam, elements);
   SparseModesOptions options;
@@ -58,11 +113,14 @@ FeCantileverModes SolveFeCantilever(const CantileverBeam& beam, int elements, in
   if (!out.modes.success())
     throw std::runtime_error(std::string("FE cantilever: the eigen-solution ended with ") +
                              ToString(out.modes.termination));
+  BeamMesh mesh;
+  mesh.length_m = beam.length_m;
+  mesh.bending_stiffness_Nm2 = beam.bending_stiffness_Nm2;
+  mesh.mass_per_length_kg_per_m = beam.mass_per_length_kg_per_m;
+  mesh.elements = elements;
+  RefineEigenvaluesByEnergy(mesh, b.mass, &out.modes);
   for (int i = 0; i < modes; ++i) out.omega_rad_s.push_back(std::sqrt(std::max(0.0, out.modes.eigenvalues(i))));
   if (modes >= 2) {
-    BeamMesh mesh;
-    mesh.length_m = beam.length_m;
-    mesh.elements = elements;
     out.crossover_x_over_L = CrossoverOfShape(mesh, out.modes.vectors.col(1));
   }
   return out;

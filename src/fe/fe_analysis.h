@@ -37,6 +37,22 @@ struct FeCantileverModes {
 /// Throws std::runtime_error if the eigen-solution does not converge.
 FeCantileverModes SolveFeCantilever(const CantileverBeam& beam, int elements, int modes);
 
+/// The beam's strain energy 1/2 integral EI w''^2 dx [J] of the coordinates q
+/// (its first 2n entries are the beam's), summed element by element from the
+/// curvature at the Gauss points. The assembled K loses about eps n^4 of
+/// the lowest eigenvalues to the rounding of its entries (EI/h^3 against
+/// EI/L^3); an element's curvature loses about eps n.
+double BeamStrainEnergy(const BeamMesh& mesh, const Eigen::VectorXd& q);
+
+/// Replaces each eigenvalue by the Rayleigh quotient 2 V(phi) / phi^T M phi
+/// with V from BeamStrainEnergy plus, for the system, 1/2 lambda3 th3^2 +
+/// 1/2 lambda4 th4^2; keeps the order ascending. The quotient's error is
+/// second order in the vector's: on the cantilever at 1024 elements the
+/// first frequency's error falls from 1.2e-4 (Lanczos' Ritz value) to 2e-10
+/// (design/fe-model.md).
+void RefineEigenvaluesByEnergy(const FeSystem& system, SparseModes* modes);
+void RefineEigenvaluesByEnergy(const BeamMesh& mesh, const SparseMatrixd& mass, SparseModes* modes);
+
 /// The system on its lowest r modes, q = Phi eta with Phi^T M Phi = I:
 ///   eta'' + D_r eta' + Omega^2 eta = beta u,  Theta = S_r eta.
 struct FeModalModel {

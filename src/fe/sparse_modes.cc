@@ -167,6 +167,18 @@ SparseModes LowestModes(const SparseMatrixd& k, const SparseMatrixd& m, const Sp
   }
   out.eigenvalues = values;
   out.vectors = vectors;
+  // Residuals relative to (|K|_1 + |lambda| |M|_1) |phi|: meaningful for a
+  // rigid-body mode too, where K phi and lambda are both rounding.
+  auto norm1 = [](const SparseMatrixd& a) {
+    double best = 0.0;
+    for (int col = 0; col < a.outerSize(); ++col) {
+      double sum = 0.0;
+      for (SparseMatrixd::InnerIterator it(a, col); it; ++it) sum += std::abs(it.value());
+      best = std::max(best, sum);
+    }
+    return best;
+  };
+  const double k1 = norm1(k), m1 = norm1(m);
   for (int i = 0; i < nev; ++i) {
     Eigen::VectorXd phi = out.vectors.col(i);
     const double norm = std::sqrt(phi.dot(m * phi));
@@ -176,8 +188,7 @@ SparseModes LowestModes(const SparseMatrixd& k, const SparseMatrixd& m, const Sp
     out.vectors.col(i) = phi;
     const Eigen::VectorXd kphi = k * phi, mphi = m * phi;
     const double lambda = out.eigenvalues(i);
-    const double residual =
-        (kphi - lambda * mphi).norm() / (kphi.norm() + std::abs(lambda) * mphi.norm());
+    const double residual = (kphi - lambda * mphi).norm() / ((k1 + std::abs(lambda) * m1) * phi.norm());
     out.max_relative_residual = std::max(out.max_relative_residual, residual);
   }
   if (!out.eigenvalues.allFinite() || !out.vectors.allFinite()) {

@@ -61,7 +61,7 @@ struct SparseModes {
   Eigen::MatrixXd vectors;
   int iterations = 0;   ///< Lanczos restarts
   int operations = 0;   ///< solves with the factor
-  /// max_k ||K phi_k - omega_k^2 M phi_k|| / (||K phi_k|| + omega_k^2 ||M phi_k||).
+  /// max_k ||K phi_k - omega_k^2 M phi_k|| / ((||K||_1 + omega_k^2 ||M||_1) ||phi_k||).
   double max_relative_residual = 0.0;
   double factor_seconds = 0.0;  ///< CHOLMOD analysis and factorization
   double solve_seconds = 0.0;   ///< the Lanczos iteration

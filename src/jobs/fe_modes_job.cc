@@ -66,7 +66,6 @@ void CantileverCheck(const FeModesJobInput& in, FeModesJobResult* r) {
   for (int n = 2; n <= 256; n *= 2) {
     FeConvergenceRow row;
     row.elements = n;
-    row.rounding_floor = std::numeric_limits<double>::epsilon() * std::pow(static_cast<double>(n), 4);
     row.omega1_relative_error = SolveFeCantilever(beam1, n, 2).omega_rad_s[0] / both.omega1_rad_s - 1.0;
     row.omega2_relative_error = SolveFeCantilever(beam2, n, 2).omega_rad_s[1] / both.omega2_rad_s - 1.0;
     r->convergence.push_back(row);
@@ -82,8 +81,8 @@ bool FeModesJobInput::IsValid(std::string* error) const {
   };
   if (!(std::abs(pitch_angle_rad) <= kMaxPitchAngleDeg * std::numbers::pi / 180.0))
     return fail("fe_modes.pitch_angle_deg: must be within +-" + std::to_string(static_cast<int>(kMaxPitchAngleDeg)));
-  if (elements < 1 || elements > kMaxBeamElements)
-    return fail("fe_modes.mesh.elements: must be between 1 and " + std::to_string(kMaxBeamElements));
+  if (elements < 1 || elements > kMaxFeJobElements)
+    return fail("fe_modes.mesh.elements: must be between 1 and " + std::to_string(kMaxFeJobElements));
   if (!(std::isfinite(bending_stiffness_Nm2) && bending_stiffness_Nm2 > 0.0))
     return fail("fe_modes.mesh.bending_stiffness_Nm2: must be positive");
   if (mass_per_length_kg_per_m && !(std::isfinite(*mass_per_length_kg_per_m) && *mass_per_length_kg_per_m > 0.0))
@@ -136,8 +135,9 @@ FeModesJobResult RunFeModesJob(const SystemParameters& p, const FeModesJobInput&
     throw FeModesInputError("fe_modes.shift_rad2_per_s2",
                             "the shift " + ShortNumber(in.eigen.shift_rad2_per_s2) +
                                 " rad^2/s^2 is an eigenvalue of the FE model (K - sigma M is singular)");
-  if (!r.modes.success())
-    throw std::runtime_error(std::string("the FE eigen-solution ended with ") + ToString(r.modes.termination));
+  // A solve that did not converge is the job's result (exit 3), not an error.
+  if (!r.modes.success()) return r;
+  RefineEigenvaluesByEnergy(r.system, &r.modes);
 
   // Sensors at the top and at the crossover point of the idealised mast's
   // second mode (section 2.2, appendix C).

@@ -21,6 +21,13 @@
 
 namespace antenna {
 
+/// Bound on the elements of a job's mesh. Beyond it rounding, not the mesh,
+/// limits the lowest frequency: measured on the cantilever with the energy
+/// quotient, omega1's error is 5e-14 at 512 elements, 2e-10 at 1024,
+/// 1.4e-8 at 2048 and 3.9e-7 at 4096 (design/fe-model.md). BeamMesh itself
+/// takes up to kMaxBeamElements for cost studies (the scale benchmark).
+inline constexpr int kMaxFeJobElements = 2000;
+
 /// Bound on the controllers of one job.
 inline constexpr int kMaxFeControllers = 64;
 
@@ -75,10 +82,6 @@ struct FeTipCase {
 /// FE error of the both-tips case against (2.8) on a mesh.
 struct FeConvergenceRow {
   int elements = 0;
-  /// eps n^4: the rounding of K's entries (EI/h^3) in the lowest
-  /// eigenvalues, which overtakes the h^4 discretization error near 64
-  /// elements (design/fe-model.md).
-  double rounding_floor = 0.0;
   double omega1_relative_error = 0.0, omega2_relative_error = 0.0;
 };
 
@@ -117,8 +120,10 @@ struct FeModesInputError : std::invalid_argument {
 };
 
 /// Runs the job. `parameters` are the 4-DOF model's (the FE mast replaces
-/// its two links and springs). Throws FeModesInputError (see above) and
-/// std::runtime_error if an eigen-solution fails to converge.
+/// its two links and springs). If the FE eigen-solution does not converge
+/// the result ends there (modes.termination says how). Throws
+/// FeModesInputError (see above), and std::runtime_error if a cantilever
+/// check's small solve fails.
 FeModesJobResult RunFeModesJob(const SystemParameters& parameters, const FeModesJobInput& input);
 
 }  // namespace antenna

@@ -113,12 +113,12 @@ json Summary(const FeModesJobInput& in, const FeModesJobResult& r) {
       const FeConvergenceRow& c = r.convergence[i];
       json row = {{"elements", c.elements},
                   {"omega1_relative_error", c.omega1_relative_error},
-                  {"omega2_relative_error", c.omega2_relative_error},
-                  {"rounding_floor", c.rounding_floor}};
-      // The observed order log2(e_{n/2} / e_n) while the error is above the
-      // rounding floor; below it the difference is rounding, not order.
+                  {"omega2_relative_error", c.omega2_relative_error}};
+      // The observed order log2(e_{n/2} / e_n) while the error is above
+      // 1e-12; the energy quotient's rounding stays below 1e-13 up to 512
+      // elements, so below 1e-12 a difference is not the order.
       auto order = [&](double coarse, double fine) -> std::optional<double> {
-        if (i == 0 || !(fine > c.rounding_floor) || !(coarse > fine)) return std::nullopt;
+        if (i == 0 || !(fine > 1e-12) || !(coarse > fine)) return std::nullopt;
         return std::log2(coarse / fine);
       };
       if (i > 0) {
@@ -195,10 +195,10 @@ std::string ModeShapesCsv(const FeModesJobResult& r) {
 
 std::string ConvergenceCsv(const FeModesJobResult& r) {
   std::ostringstream os;
-  os << "elements,omega1_relative_error,omega2_relative_error,rounding_floor\n";
+  os << "elements,omega1_relative_error,omega2_relative_error\n";
   for (const FeConvergenceRow& c : r.convergence)
     os << c.elements << "," << CsvNumber(c.omega1_relative_error) << "," << CsvNumber(c.omega2_relative_error)
-       << "," << CsvNumber(c.rounding_floor) << "\n";
+       << "\n";
   return os.str();
 }
 
@@ -265,6 +265,16 @@ JobOutcome FeModesKind::Run(const Problem& problem, const Input& input, const Ru
     throw JobInputError(e.key, e.what());
   }
   JobOutcome out;
+  if (!r.modes.success()) {
+    out.summary["eigen_solution"] = {{"termination", ToString(r.modes.termination)},
+                                     {"iterations", r.modes.iterations},
+                                     {"operations", r.modes.operations}};
+    out.success = false;
+    out.termination = ToString(r.modes.termination);
+    out.failure = std::string("the FE eigen-solution ended with ") + ToString(r.modes.termination) +
+                  " after " + std::to_string(r.modes.iterations) + " restarts (fe_modes.max_iterations)";
+    return out;
+  }
   out.summary = Summary(input, r);
   out.tables.emplace_back("frequencies.csv", FrequenciesCsv(input, r));
   out.tables.emplace_back("mode_shapes.csv", ModeShapesCsv(r));
