@@ -56,6 +56,23 @@ for ca, cb in zip(a["controllers"], b["controllers"]):
         -fa["design_modes_max_real_part_per_s"], ra["eigenvalue"][0], ra["omega_rad_s"],
         "yes" if fa["stable"] else "no", -fb["design_modes_max_real_part_per_s"], rb["eigenvalue"][0],
         "yes" if fb["stable"] else "no"))
+def settle(r):
+    return "%.1f" % r["settling_time_s"] if "settling_time_s" in r else "not in %g s" % a["slew"]["horizon_s"]
+
+
+out += ["", "## After the slew: the clipped closed loop (30 Nm) from each model's own post-maneuver state", "",
+        "The bang-bang slew 0 -> 90 deg simulated on the FE mast (%d beam modes, the antenna's large rotation;"
+        " energy balance %.1e) ends with the mast top at %.2f mm and %.2f urad; each design's loop then runs on the"
+        " FE modal model (%d modes; the end state's projection residual %.1e) and on its 4-DOF variant from that"
+        " variant's own maneuver. Settling: the dish pointing angle within 1 %% of its peak for good." % (
+            a["slew"]["maneuver_beam_modes"], a["slew"]["energy_balance_error"], 1e3 * a["slew"]["top_deflection_m"],
+            1e6 * a["slew"]["top_slope_rad"], a["slew"]["response_modes"], a["slew"]["projection_residual"]), "",
+        "| design | 4-DOF: peak torque [Nm] / settling [s] | FE, no structural damping | FE, 0.5 % damping |",
+        "|---|---|---|---|"]
+for ca, cb in zip(a["controllers"], b["controllers"]):
+    f4, fa, fb = ca["response"]["four_dof"], ca["response"]["fe"], cb["response"]["fe"]
+    cell = lambda r: "%.1f%s / %s" % (r["peak_torque_Nm"], " (saturated)" if r["saturated"] else "", settle(r))
+    out.append("| %s | %s | %s | %s |" % (ca["name"], cell(f4), cell(fa), cell(fb)))
 worst = max(c["fe"]["truncation_change_per_s"] for c in a["controllers"] + b["controllers"])
 out += ["", "Truncation check: adding 10 modes to the 60 moves the eight lowest closed-loop eigenvalues by at most "
         "%.1e 1/s." % worst, ""]

@@ -16,7 +16,7 @@ if [[ "$MODE" == "--fast" ]]; then
   # problems): covered by the Release run; here the loader, the jobs, the
   # designs and their golden files (which must hold in this build too), the
   # CLI and the kernels.
-  FILTER=(-E "KillTest\\.|Benchmark|Reproduce\\.ConsistentProblemsRun|RobustDesign\\.CommittedProblemsRun|Mpi\\.")
+  FILTER=(-E "KillTest\\.|Benchmark|Reproduce\\.ConsistentProblemsRun|RobustDesign\\.CommittedProblemsRun|FeModesJob\\.SlewResponsesRun|Mpi\\.")
 fi
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DANTENNA_SANITIZE=ON "${FLAGS[@]}" > build-asan.log 2>&1 \
   || { cat build-asan.log; exit 1; }

@@ -59,7 +59,7 @@ find_package(spectra REQUIRED CONFIG)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_library(SUITESPARSE_CONFIG_LIBRARY suitesparseconfig REQUIRED)
-add_library(antenna_fe STATIC fe/beam.cc fe/sparse_modes.cc fe/fe_system.cc fe/fe_analysis.cc
+add_library(antenna_fe STATIC fe/beam.cc fe/sparse_modes.cc fe/fe_system.cc fe/fe_analysis.cc fe/fe_maneuver.cc
             jobs/fe_modes_job.cc)
 target_link_libraries(antenna_fe PUBLIC antenna_core PRIVATE Spectra::Spectra ${CHOLMOD_LIBRARY}
   ${SUITESPARSE_CONFIG_LIBRARY})

@@ -12,6 +12,7 @@
 
 #include "drivers/run_job.h"
 #include "io/problem.h"
+#include "jobs/fe_modes_job.h"
 
 namespace antenna {
 namespace {
@@ -21,7 +22,8 @@ const std::string kFeProblems = std::string(ANTENNA_SOURCE_DIR) + "/problems/fe"
 
 TEST(FeModesJob, DefaultReductionMovesTheLowestEightEigenvaluesByLessThan1e6) {
   for (const char* name : {"spillover-free-gimbal.yaml", "spillover-free-gimbal-damped.yaml"}) {
-    const Problem p = LoadProblem(kFeProblems + "/" + name);
+    // The slew and the clipped responses: FeModesJob.SlewResponsesRun.
+    const Problem p = LoadProblem(kFeProblems + "/" + name, {"fe_modes.response.enabled=false"});
     const JobOutput out = RunProblem(p);
     ASSERT_TRUE(out.summary["success"].get<bool>()) << name;
     ASSERT_GE(out.summary["controllers"].size(), 9u) << name;
@@ -38,13 +40,43 @@ TEST(FeModesJob, SystemFrequenciesConvergeWithTheMesh) {
   for (int n : {100, 200}) {
     const Problem p = LoadProblem(kFeProblems + "/spillover-free-gimbal.yaml",
                                   {"fe_modes.mesh.elements=" + std::to_string(n), "fe_modes.cantilever_check=false",
-                                   "plots=false"});
+                                   "fe_modes.response.enabled=false", "plots=false"});
     const JobOutput out = RunProblem(p);
     auto& target = n == 100 ? coarse : fine;
     for (int i = 0; i < 6; ++i) target.push_back(out.summary["frequencies"]["fe_rad_s"][i].get<double>());
   }
   EXPECT_LT(std::abs(coarse[0]), 1e-4);  // the free gimbal's rigid-body mode
   for (int i = 1; i < 6; ++i) EXPECT_NEAR(coarse[i] / fine[i], 1.0, 1e-6) << i;
+}
+
+TEST(FeModesJob, SlewResponsesRun) {
+  // The committed problem's response part on one stable and one unstable
+  // design: both complete, the unstable one saturates the motor.
+  const Problem p = LoadProblem(kFeProblems + "/spillover-free-gimbal-damped.yaml", {"plots=false"});
+  FeModesJobInput in = std::get<FeModesJobInput>(p.input);
+  ASSERT_TRUE(in.response.enabled);
+  std::vector<FeController> two;
+  for (const FeController& c : in.controllers)
+    if (c.name == "report-eigop-10pct" || c.name == "consistent-robust-max-decay-stiffness20") two.push_back(c);
+  ASSERT_EQ(two.size(), 2u);
+  in.controllers = two;
+  in.cantilever_check = false;
+  const FeModesJobResult r = RunFeModesJob(p.system, in);
+  ASSERT_TRUE(r.slew.has_value());
+  EXPECT_LT(r.slew->maneuver.energy_balance_error, 1e-9);
+  EXPECT_LT(r.slew->projection_residual, 1e-5);  // the 20 system modes hold the slew's end state
+  for (const FeControllerResult& c : r.controllers) {
+    ASSERT_TRUE(c.fe_response.has_value());
+    EXPECT_TRUE(c.four_dof_completed);
+    if (c.controller.name == "report-eigop-10pct") {
+      EXPECT_TRUE(c.fe_response->saturated);  // FE mode 3 grows: the motor ends at its limit
+      EXPECT_FALSE(c.four_dof_saturated);     // on its own 4-DOF model it does not
+    } else {
+      EXPECT_TRUE(c.fe_response->completed);
+      EXPECT_GT(c.fe_response->settling_time_s, 0.0);
+      EXPECT_LE(c.fe_response->peak_torque_Nm, 30.0);
+    }
+  }
 }
 
 class FeCli : public ::testing::Test {

@@ -204,3 +204,65 @@ TEST(FeSystem, FullModalBasisClosedLoopEqualsTheFullOrderClosedLoop) {
 
 }  // namespace
 }  // namespace antenna
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "fe/fe_maneuver.h"
+#include "sim/torque_profile.h"
+
+namespace antenna {
+namespace {
+
+TEST(FeManeuver, MotorWorkEqualsTheEnergyAndTheSlewEndsNearThePitch) {
+  // Energy balance T + V = W_motor at every switch: the velocity terms from
+  // the Jets of AntennaMassMatrix are right only if this holds (a wrong
+  // Coriolis term pumps energy). The bang-bang ends the rigid antenna at
+  // 90 deg; the flexible mast leaves the gimbal within 1e-4 rad of it.
+  const SystemParameters p;
+  BeamMesh mesh;
+  mesh.elements = 20;
+  const AntennaModel model(p, ModelVariant::kConsistent);
+  const TorqueProfile profile = BangBangProfile(30.0, model.RigidAntennaInertia(), std::numbers::pi / 2);
+  FeManeuverOptions options;
+  options.beam_modes = 4;
+  const FeManeuverResult r = SimulateFeManeuver(p, mesh, profile, std::numbers::pi / 2, options);
+  ASSERT_TRUE(r.completed);
+  EXPECT_LT(r.energy_balance_error, 1e-9);
+  EXPECT_NEAR(r.gimbal_angle_rad, std::numbers::pi / 2, 1e-4);
+  EXPECT_GT(std::abs(r.top_slope_rad), 1e-6);  // the mast does move
+}
+
+TEST(FeManeuver, UnclippedResponseEqualsTheMatrixExponential) {
+  SystemParameters p;
+  BeamMesh mesh;
+  mesh.elements = 20;
+  const FeSystem s = AssembleFeSystem(p, mesh, std::numbers::pi / 2);
+  SparseModesOptions options;
+  options.modes = 8;
+  const SparseModes modes = LowestModes(s.stiffness, s.mass, options);
+  ASSERT_TRUE(modes.success());
+  const MastSensorGeometry g{46.37, 60.693 - 46.37, 0.9029 * 60.693};
+  FeModalModel m = ReduceToModes(s, modes.eigenvalues, modes.vectors, FeSensorMatrix(s, g));
+  AddModalDamping(0.01, &m);
+  // Collocated PD on the gimbal plus a little mast-rate feedback: a stable
+  // loop, so that the test compares two accurate solutions, not two blow-ups.
+  Vector8d gains;
+  gains << 0.0, 0.0, 2e3, 0.0, -500.0, 0.0, 2e4, 0.0;
+  Eigen::VectorXd eta0 = Eigen::VectorXd::Zero(8), rate0 = Eigen::VectorXd::Zero(8);
+  eta0(1) = 1e-3;
+  rate0(2) = -2e-4;
+  const Eigen::VectorXd dish = Eigen::VectorXd::Ones(8);
+  const double horizon = 10.0;
+  const FeClippedResponse r = SimulateFeClippedResponse(m, dish, gains, eta0, rate0, 1e9, horizon, 11);
+  ASSERT_TRUE(r.completed);
+  const Eigen::MatrixXd a = ModalStateMatrix(m, &gains);
+  Eigen::VectorXd x0(16);
+  x0 << eta0, rate0;
+  const Eigen::VectorXd x = (a * horizon).exp() * x0;
+  // dopri5 at rtol 1e-9 against Pade: agreement to 1e-7 of the state's size.
+  EXPECT_NEAR(r.dish_angle_rad.back(), dish.dot(x.head(8)), 1e-7 * x0.norm());
+  EXPECT_FALSE(r.saturated);
+}
+
+}  // namespace
+}  // namespace antenna

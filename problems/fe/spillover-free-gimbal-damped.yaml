@@ -16,6 +16,9 @@ fe_modes:
   modes: 60                  # + 10 for the truncation check
   convergence_modes: 10
   structural_damping_ratio: 0.005  # 0.5 % modal damping in every FE mode
+  response:                  # the slew on the FE mast, then each design's clipped loop (30 Nm)
+    enabled: true
+    horizon_s: 120
   controllers:
     - name: report-printed
       designed_on: report-1992

@@ -7,27 +7,38 @@
 
 namespace antenna {
 
+LagrangeTerms LagrangeTermsFromDerivatives(const Eigen::Matrix4d& mass,
+                                           const std::array<Eigen::Matrix4d, 4>& dm,
+                                           const Eigen::Vector4d& qd) {
+  // M' = sum_k dM/dq_k q'_k; (dT/dq)_k = 1/2 q'^T dM/dq_k q'.
+  LagrangeTerms out;
+  out.mass = mass;
+  Eigen::Matrix4d mdot = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d dtdq;
+  for (int k = 0; k < 4; ++k) {
+    mdot += dm[k] * qd(k);
+    dtdq(k) = 0.5 * qd.dot(dm[k] * qd);
+  }
+  out.velocity_terms = mdot * qd - dtdq;
+  return out;
+}
+
 LagrangeTerms EvaluateLagrangeTerms(const AntennaModel& model, const Eigen::Vector4d& q,
                                     const Eigen::Vector4d& qd) {
   using Jet = ceres::Jet<double, 4>;
   Vector4T<Jet> qj;
   for (int k = 0; k < 4; ++k) qj(k) = Jet(q(k), k);
   const Matrix4T<Jet> mj = model.MassMatrix(qj);
-  // M = the Jets' values; dM/dq_k their derivative parts; M' = sum_k dM/dq_k q'_k.
-  LagrangeTerms out;
-  Eigen::Matrix4d mdot = Eigen::Matrix4d::Zero();
-  Eigen::Vector4d dtdq;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) out.mass(i, j) = mj(i, j).a;
-  for (int k = 0; k < 4; ++k) {
-    Eigen::Matrix4d dm;
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) dm(i, j) = mj(i, j).v[k];
-    mdot += dm * qd(k);
-    dtdq(k) = 0.5 * qd.dot(dm * qd);
+  // M = the Jets' values; dM/dq_k their derivative parts.
+  Eigen::Matrix4d mass;
+  std::array<Eigen::Matrix4d, 4> dm;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      mass(i, j) = mj(i, j).a;
+      for (int k = 0; k < 4; ++k) dm[k](i, j) = mj(i, j).v[k];
+    }
   }
-  out.velocity_terms = mdot * qd - dtdq;
-  return out;
+  return LagrangeTermsFromDerivatives(mass, dm, qd);
 }
 
 Eigen::Vector4d VelocityTerms(const AntennaModel& model, const Eigen::Vector4d& q,

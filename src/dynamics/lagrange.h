@@ -13,6 +13,8 @@
 // the same AntennaModel::MassMatrix every other part of the toolkit uses; no
 // term of (3.26)-(3.35) is typed.
 
+#include <array>
+
 #include <Eigen/Core>
 
 #include "model/antenna_model.h"
@@ -26,6 +28,12 @@ struct LagrangeTerms {
 };
 LagrangeTerms EvaluateLagrangeTerms(const AntennaModel& model, const Eigen::Vector4d& q,
                                     const Eigen::Vector4d& qd);
+
+/// The same terms from M(q) and its derivatives dM/dq_k at q (any 4x4 mass
+/// matrix: the finite-element slew, fe/fe_maneuver.h, uses the antenna's).
+LagrangeTerms LagrangeTermsFromDerivatives(const Eigen::Matrix4d& mass,
+                                           const std::array<Eigen::Matrix4d, 4>& mass_derivatives,
+                                           const Eigen::Vector4d& qd);
 
 /// h(q, q') = M'(q, q') q' - dT/dq [Nm], the centrifugal and Coriolis terms.
 Eigen::Vector4d VelocityTerms(const AntennaModel& model, const Eigen::Vector4d& q,

@@ -7,7 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "jobs/maneuver_job.h"
 #include "linear/linearization.h"
+#include "sim/simulation.h"
 
 namespace antenna {
 namespace {
@@ -72,6 +74,70 @@ void CantileverCheck(const FeModesJobInput& in, FeModesJobResult* r) {
   }
 }
 
+// The slew on the FE mast, then each controller's clipped closed loop, and
+// the same on its 4-DOF variant from that variant's own maneuver.
+void Responses(const SystemParameters& p, const FeModesJobInput& in, const AntennaModel& consistent,
+               const AntennaModel& report, FeModesJobResult* r) {
+  const auto& opt = in.response;
+  const FeSystem& s = r->system;
+  // The 4-DOF model's bang-bang profile (3.45)-(3.47): the rigid antenna
+  // inertia is the same in both variants and on the FE mast.
+  const TorqueProfile profile =
+      BangBangProfile(opt.saturation_Nm, consistent.RigidAntennaInertia(), in.pitch_angle_rad);
+  FeManeuverOptions mo;
+  mo.beam_modes = opt.maneuver_beam_modes;
+  FeSlew slew;
+  slew.maneuver = SimulateFeManeuver(p, s.mesh, profile, in.pitch_angle_rad, mo);
+  if (!slew.maneuver.completed) throw std::runtime_error("the FE slew reached its evaluation cap");
+  const Eigen::MatrixXd phi = r->modes.vectors.leftCols(opt.modes);
+  auto project = [&](const Eigen::VectorXd& q, Eigen::VectorXd* eta, double* residual) {
+    *eta = phi.transpose() * (s.mass * q);
+    const Eigen::VectorXd rest = q - phi * *eta;
+    const double qq = q.dot(s.mass * q);
+    *residual = qq > 0.0 ? std::sqrt(std::max(0.0, rest.dot(s.mass * rest)) / qq) : 0.0;
+  };
+  project(slew.maneuver.q, &slew.eta, &slew.projection_residual);
+  project(slew.maneuver.qd, &slew.eta_rate, &slew.projection_residual_rate);
+  // The dish's pointing angle w'(L) + th3 + th4 on the modal coordinates.
+  const Eigen::VectorXd dish = (phi.row(s.top_slope()) + phi.row(s.gimbal()) + phi.row(s.dish())).transpose();
+
+  for (size_t i = 0; i < r->controllers.size(); ++i) {
+    FeControllerResult& cr = r->controllers[i];
+    const AntennaModel& m = cr.controller.designed_on == ModelVariant::kConsistent ? consistent : report;
+    MastSensorGeometry g;
+    g.link1_length_m = m.link1_length_m();
+    g.link2_length_m = m.link2_length_m();
+    g.crossover_m = r->crossover_m;
+    FeModalModel modal = ReduceToModes(s, r->modes.eigenvalues.head(opt.modes), phi, FeSensorMatrix(s, g));
+    AddModalDamping(in.structural_damping_ratio, &modal);
+    cr.fe_response = SimulateFeClippedResponse(modal, dish, cr.gains_si, slew.eta, slew.eta_rate,
+                                               opt.saturation_Nm, opt.horizon_s, opt.samples);
+    // The 4-DOF variant: its own maneuver, then its clipped linear loop.
+    MotorLaw motor;
+    motor.profile = BangBangProfile(opt.saturation_Nm, m.RigidAntennaInertia(), in.pitch_angle_rad);
+    SimulationSetup setup;
+    setup.t_end_s = motor.profile.end_time_s();
+    setup.output_points = 2;
+    const SimulationResult slew4 = SimulateNonlinear(m, motor, setup);
+    if (!slew4.integration.completed()) throw std::runtime_error("the 4-DOF slew did not complete");
+    ResponseJobInput ri;
+    ri.plant = ResponseJobInput::Plant::kLinear;
+    ri.pitch_angle_rad = in.pitch_angle_rad;
+    ri.initial_deviation = slew4.integration.x.back();
+    ri.initial_deviation[2] -= in.pitch_angle_rad;
+    ri.horizon_s = opt.horizon_s;
+    ri.output_points = opt.samples;
+    ri.gains_si = cr.gains_si;
+    ri.saturation_Nm = opt.saturation_Nm;
+    const ResponseJobResult r4 = RunResponseJob(m, ri);
+    cr.four_dof_completed = r4.completed();
+    cr.four_dof_peak_torque_Nm = r4.peak_torque_Nm;
+    cr.four_dof_settling_time_s = r4.settling_time_s;
+    cr.four_dof_saturated = r4.saturated;
+  }
+  r->slew = slew;
+}
+
 }  // namespace
 
 bool FeModesJobInput::IsValid(std::string* error) const {
@@ -103,6 +169,23 @@ bool FeModesJobInput::IsValid(std::string* error) const {
   if (e.modes <= kMaxSparseModes && !e.IsValid(&sub)) return fail("fe_modes." + sub);
   if (!(structural_damping_ratio >= 0.0 && structural_damping_ratio <= 0.2))
     return fail("fe_modes.structural_damping_ratio: must be between 0 and 0.2");
+  if (response.enabled) {
+    if (controllers.empty()) return fail("fe_modes.response.enabled: the response needs controllers");
+    if (!(response.saturation_Nm > 0.0 && response.saturation_Nm <= kMaxTorqueNm))
+      return fail("fe_modes.response.saturation_Nm: must be in (0, 1e4] Nm");
+    if (!(response.horizon_s > 0.0 && response.horizon_s <= 1e4))
+      return fail("fe_modes.response.horizon_s: must be in (0, 1e4] s");
+    if (response.samples < 2 || response.samples > kMaxOutputPoints)
+      return fail("fe_modes.response.samples: must be between 2 and 100000");
+    if (response.maneuver_beam_modes < 1 || response.maneuver_beam_modes > kMaxManeuverBeamModes ||
+        response.maneuver_beam_modes >= 2 * elements)
+      return fail("fe_modes.response.maneuver_beam_modes: must be between 1 and " +
+                  std::to_string(kMaxManeuverBeamModes) + " and below the mesh's 2n coordinates");
+    if (response.modes < 4 || response.modes > modes)
+      return fail("fe_modes.response.modes: must be between 4 and fe_modes.modes (" + std::to_string(modes) + ")");
+    if (!(pitch_angle_rad > 0.0))
+      return fail("fe_modes.pitch_angle_deg: the slew goes from 0 to the pitch angle: it must be positive");
+  }
   if (controllers.size() > static_cast<size_t>(kMaxFeControllers))
     return fail("fe_modes.controllers: at most " + std::to_string(kMaxFeControllers));
   for (size_t i = 0; i < controllers.size(); ++i) {
@@ -186,6 +269,7 @@ FeModesJobResult RunFeModesJob(const SystemParameters& p, const FeModesJobInput&
     cr.four_dof_eigenvalues = SortedByModulus(ClosedLoopEigenvalues(plant, cr.gains_report));
     r.controllers.push_back(cr);
   }
+  if (in.response.enabled) Responses(p, in, consistent, report, &r);
   if (in.cantilever_check) CantileverCheck(in, &r);
   return r;
 }

@@ -15,6 +15,7 @@
 
 #include "design/closed_loop.h"
 #include "fe/fe_analysis.h"
+#include "fe/fe_maneuver.h"
 #include "jobs/modes_job.h"
 #include "jobs/response_job.h"
 #include "model/antenna_model.h"
@@ -50,7 +51,7 @@ struct FeModesJobInput {
   /// fe_modes.modes: the lowest FE modes of the modal reduction (r). The
   /// default 60 moves the eight lowest closed-loop eigenvalues of every
   /// committed design by less than 1e-6 1/s when 10 modes are added
-  /// (measured on 200 elements: 7.8e-7 at most; 1.8e-5 with 30 modes).
+  /// (measured on 200 elements: 7.3e-7 at most; 1.8e-5 with 30 modes).
   int modes = 60;
   /// fe_modes.convergence_modes: the closed loop is solved again on
   /// r + this many modes; the change of its eight lowest eigenvalues is
@@ -66,6 +67,23 @@ struct FeModesJobInput {
   /// and its convergence on 2, 4, ..., 256 elements.
   bool cantilever_check = true;
   std::vector<FeController> controllers;
+  /// fe_modes.response: the bang-bang slew 0 -> pitch_angle_deg with
+  /// +-saturation_Nm simulated on the FE mast (fe/fe_maneuver.h), then each
+  /// controller's clipped closed loop on the modal model from that state,
+  /// beside the 4-DOF variant's from its own maneuver. Off by default
+  /// (enabled: false); needs controllers.
+  struct Response {
+    bool enabled = false;
+    double saturation_Nm = 30.0;  ///< the motor's limit, also the slew torque
+    double horizon_s = 120.0;     ///< after the slew
+    int samples = 1201;
+    /// The beam modes of the slew model. 8 moves the end state's top slope
+    /// by 0.3 % from 20 modes' (4: 8 %), at a quarter of the cost.
+    int maneuver_beam_modes = 8;
+    /// The system modes of the clipped closed loop (<= modes; the time
+    /// response needs fewer than the eigenvalues' truncation check).
+    int modes = 20;
+  } response;
 
   /// Errors name the problem-file key (fe_modes.*) first.
   bool IsValid(std::string* error) const;
@@ -96,6 +114,18 @@ struct FeControllerResult {
   /// Largest change of the eight lowest FE eigenvalues from r to
   /// r + convergence_modes modes [1/s].
   double truncation_change = 0.0;
+  /// With response.enabled: the FE and 4-DOF clipped closed loops.
+  std::optional<FeClippedResponse> fe_response;
+  double four_dof_peak_torque_Nm = 0.0, four_dof_settling_time_s = -1.0;
+  bool four_dof_saturated = false, four_dof_completed = false;
+};
+
+/// The FE slew of response.enabled and its projection on the r modes.
+struct FeSlew {
+  FeManeuverResult maneuver;
+  Eigen::VectorXd eta, eta_rate;  ///< the state's modal coordinates (r)
+  /// ||q - Phi eta||_M / ||q||_M of the displacements and of the rates.
+  double projection_residual = 0.0, projection_residual_rate = 0.0;
 };
 
 struct FeModesJobResult {
@@ -109,6 +139,7 @@ struct FeModesJobResult {
   std::vector<FeTipCase> cantilever;
   std::vector<FeConvergenceRow> convergence;
   std::vector<FeControllerResult> controllers;
+  std::optional<FeSlew> slew;
 };
 
 /// Thrown when the input is fine in itself but not for this model (a

@@ -95,9 +95,35 @@ json Summary(const FeModesJobInput& in, const FeModesJobResult& r) {
                  {"max_real_part_per_s", all},
                  {"stable", all < 0.0},
                  {"truncation_change_per_s", c.truncation_change}};
+    if (c.fe_response) {
+      const FeClippedResponse& f = *c.fe_response;
+      json fr = {{"completed", f.completed}, {"peak_torque_Nm", f.peak_torque_Nm}, {"saturated", f.saturated}};
+      if (f.completed && f.settling_time_s >= 0.0) fr["settling_time_s"] = f.settling_time_s;
+      json f4 = {{"completed", c.four_dof_completed},
+                 {"peak_torque_Nm", c.four_dof_peak_torque_Nm},
+                 {"saturated", c.four_dof_saturated}};
+      if (c.four_dof_completed && c.four_dof_settling_time_s >= 0.0) f4["settling_time_s"] = c.four_dof_settling_time_s;
+      row["response"] = {{"fe", fr}, {"four_dof", f4}};
+    }
     controllers.push_back(row);
   }
   j["controllers"] = controllers;
+  if (r.slew) {
+    const FeManeuverResult& m = r.slew->maneuver;
+    j["slew"] = {{"end_time_s", m.end_time_s},
+                 {"rhs_evaluations", m.rhs_evaluations},
+                 {"energy_balance_error", m.energy_balance_error},
+                 {"gimbal_angle_rad", m.gimbal_angle_rad},
+                 {"top_slope_rad", m.top_slope_rad},
+                 {"top_deflection_m", m.q(r.system.top_deflection())},
+                 {"dish_bending_rad", m.q(r.system.dish())},
+                 {"projection_residual", r.slew->projection_residual},
+                 {"projection_residual_rate", r.slew->projection_residual_rate},
+                 {"saturation_Nm", in.response.saturation_Nm},
+                 {"horizon_s", in.response.horizon_s},
+                 {"maneuver_beam_modes", in.response.maneuver_beam_modes},
+                 {"response_modes", in.response.modes}};
+  }
   if (!r.cantilever.empty()) {
     json cases = json::array();
     for (const FeTipCase& c : r.cantilever) {
@@ -202,6 +228,49 @@ std::string ConvergenceCsv(const FeModesJobResult& r) {
   return os.str();
 }
 
+// t, then torque and dish angle of each controller's FE response.
+std::string ResponseCsv(const FeModesJobResult& r) {
+  std::ostringstream os;
+  os << "t_s";
+  for (const FeControllerResult& c : r.controllers)
+    os << "," << c.controller.name << "_torque_Nm," << c.controller.name << "_dish_angle_rad";
+  os << "\n";
+  size_t rows = 0;
+  for (const FeControllerResult& c : r.controllers) rows = std::max(rows, c.fe_response->t.size());
+  const FeClippedResponse* longest = nullptr;
+  for (const FeControllerResult& c : r.controllers)
+    if (c.fe_response->t.size() == rows) longest = &*c.fe_response;
+  for (size_t i = 0; i < rows; ++i) {
+    os << CsvNumber(longest->t[i]);
+    for (const FeControllerResult& c : r.controllers) {
+      const FeClippedResponse& f = *c.fe_response;
+      // A diverged response stops early: its later cells stay empty.
+      if (i < f.t.size()) os << "," << CsvNumber(f.torque_Nm[i]) << "," << CsvNumber(f.dish_angle_rad[i]);
+      else os << ",,";
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+std::vector<PlotSpec> ResponsePlots(const FeModesJobResult& r) {
+  PlotSpec torque, dish;
+  torque.stem = "response_torque";
+  torque.title = "FE mast: motor torque after the slew, clipped closed loop";
+  torque.ylabel = "torque [Nm]";
+  torque.csv = "response.csv";
+  dish.stem = "response_dish_angle";
+  dish.title = "FE mast: dish pointing angle after the slew";
+  dish.ylabel = "dish angle [urad]";
+  dish.csv = "response.csv";
+  for (size_t k = 0; k < r.controllers.size(); ++k) {
+    const std::string& name = r.controllers[k].controller.name;
+    torque.series.push_back({static_cast<int>(2 + 2 * k), 1.0, name});
+    dish.series.push_back({static_cast<int>(3 + 2 * k), 1e6, name});
+  }
+  return {torque, dish};
+}
+
 std::vector<PlotSpec> Plots(const FeModesJobResult& r) {
   PlotSpec shapes;
   shapes.stem = "mode_shapes";
@@ -247,6 +316,15 @@ FeModesKind::Input FeModesKind::Read(YamlMap& top) {
     in.eigen.tolerance = f->Number("tolerance", in.eigen.tolerance);
     in.structural_damping_ratio = f->Number("structural_damping_ratio", in.structural_damping_ratio);
     in.cantilever_check = f->Boolean("cantilever_check", in.cantilever_check);
+    if (auto resp = f->OptionalMap("response")) {
+      in.response.enabled = resp->Boolean("enabled", true);
+      in.response.saturation_Nm = resp->Number("saturation_Nm", in.response.saturation_Nm);
+      in.response.horizon_s = resp->Number("horizon_s", in.response.horizon_s);
+      in.response.samples = resp->Integer("samples", in.response.samples);
+      in.response.maneuver_beam_modes = resp->Integer("maneuver_beam_modes", in.response.maneuver_beam_modes);
+      in.response.modes = resp->Integer("modes", in.response.modes);
+      resp->RejectUnknownKeys();
+    }
     if (f->Has("controllers"))
       for (YamlMap& c : f->MapList("controllers")) in.controllers.push_back(ReadController(c));
     f->RejectUnknownKeys();
@@ -282,6 +360,10 @@ JobOutcome FeModesKind::Run(const Problem& problem, const Input& input, const Ru
   if (!r.convergence.empty()) out.tables.emplace_back("cantilever_convergence.csv", ConvergenceCsv(r));
   out.plot_csv = "mode_shapes.csv";
   out.plots = Plots(r);
+  if (r.slew) {
+    out.tables.emplace_back("response.csv", ResponseCsv(r));
+    for (PlotSpec& spec : ResponsePlots(r)) out.plots.push_back(spec);
+  }
   return out;
 }
 

@@ -208,9 +208,14 @@ Matrix4T<S> SpringStiffness(const S& lambda1, const S& lambda2, const S& lambda3
 /// L2 = 0 the first two coordinates become the mast-top lateral
 /// displacement and slope: the finite-element model (fe/fe_system.h)
 /// attaches the antenna to its top node with this same function.
+///
+/// `base` is added first, (base + M3 part) + M4 part: the consistent model's
+/// M(q) is MastMassMatrix + this in exactly the summation order its golden
+/// designs were computed with (the max_decay optimum moves with the last bit
+/// of M; tests/golden/).
 template <typename S>
 Matrix4T<S> AntennaMassMatrix(const ModelGeometry<S>& g, const AntennaParameters& antenna,
-                              const Vector4T<S>& q) {
+                              const Vector4T<S>& q, const Matrix4T<S>& base = Matrix4T<S>::Zero()) {
   // Jacobians dv/dq' of the antenna masses, column j = velocity at q' = e_j.
   Eigen::Matrix<S, 2, 4> j_m3, j_m4;
   for (int j = 0; j < 4; ++j) {
@@ -218,7 +223,7 @@ Matrix4T<S> AntennaMassMatrix(const ModelGeometry<S>& g, const AntennaParameters
     j_m3.col(j) = v.boom_mass;
     j_m4.col(j) = v.dish_mass;
   }
-  return antenna.boom_mass_kg * j_m3.transpose() * j_m3 + antenna.dish_mass_kg * j_m4.transpose() * j_m4;
+  return base + antenna.boom_mass_kg * j_m3.transpose() * j_m3 + antenna.dish_mass_kg * j_m4.transpose() * j_m4;
 }
 
 template <typename S>
@@ -227,9 +232,8 @@ Matrix4T<S> AntennaModel::MassMatrix(const Vector4T<S>& q) const {
     return MassMatrixFromCoefficients(listing_, q);
   }
   const ModelGeometry<S> g = geometry_.template Cast<S>();
-  return MastMassMatrix(g, parameters_.mast.mass_per_length_kg_per_m,
-                        parameters_.mast.tip_mass_kg) +
-         AntennaMassMatrix(g, parameters_.antenna, q);
+  return AntennaMassMatrix(g, parameters_.antenna, q,
+                           MastMassMatrix(g, parameters_.mast.mass_per_length_kg_per_m, parameters_.mast.tip_mass_kg));
 }
 
 }  // namespace antenna

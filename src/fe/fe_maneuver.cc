@@ -1,0 +1,242 @@
+#include "fe/fe_maneuver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include <boost/numeric/odeint.hpp>
+#include <ceres/jet.h>
+#include <Eigen/Cholesky>
+
+#include "dynamics/lagrange.h"
+#include "jobs/response_job.h"
+#include "model/antenna_model.h"
+
+namespace antenna {
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+using StateVector = std::vector<double>;
+
+struct EvaluationCap {};
+
+// The maneuver model of fe_maneuver.h.
+class ManeuverModel {
+ public:
+  ManeuverModel(const SystemParameters& p, const BeamMesh& mesh, int beam_modes) : p_(p) {
+    const CantileverBeam beam{mesh.length_m, mesh.bending_stiffness_Nm2, mesh.mass_per_length_kg_per_m,
+                              {p.mast.tip_mass_kg, p.mast.tip_mass_kg * p.mast.tip_offset_m * p.mast.tip_offset_m}};
+    const BeamMatrices b = AssembleCantilever(beam, mesh.elements);
+    SparseModesOptions options;
+    options.modes = beam_modes;
+    SparseModes modes = LowestModes(b.stiffness, b.mass, options);
+    if (!modes.success())
+      throw std::runtime_error(std::string("FE maneuver: the beam's modes ended with ") + ToString(modes.termination));
+    RefineEigenvaluesByEnergy(mesh, b.mass, &modes);
+    shapes_ = modes.vectors;
+    omega2_ = modes.eigenvalues;
+    r_ = beam_modes;
+    n_ = r_ + 2;
+    j_ = Eigen::MatrixXd::Zero(4, n_);
+    j_.row(0).head(r_) = shapes_.row(DeflectionIndex(mesh.elements));
+    j_.row(1).head(r_) = shapes_.row(SlopeIndex(mesh.elements));
+    j_(2, r_) = 1.0;
+    j_(3, r_ + 1) = 1.0;
+    top_ = {1.0, 0.0, p.mast.tip_offset_m, p.antenna.boom_length_m, p.antenna.dish_arm_length_m};
+  }
+  int size() const { return n_; }
+  int beam_modes() const { return r_; }
+  const Eigen::MatrixXd& shapes() const { return shapes_; }
+  const Eigen::MatrixXd& top_map() const { return j_; }
+
+  // M(p) and h(p, p') (the velocity terms), from Jets of AntennaMassMatrix.
+  void Terms(const Eigen::VectorXd& pos, const Eigen::VectorXd& vel, Eigen::MatrixXd* mass,
+             Eigen::VectorXd* h) const {
+    using Jet = ceres::Jet<double, 4>;
+    const Eigen::Vector4d q = j_ * pos, qd = j_ * vel;
+    Vector4T<Jet> qj;
+    for (int k = 0; k < 4; ++k) qj(k) = Jet(q(k), k);
+    const Matrix4T<Jet> mj = AntennaMassMatrix(top_.Cast<Jet>(), p_.antenna, qj);
+    Eigen::Matrix4d ma;
+    std::array<Eigen::Matrix4d, 4> dm;
+    for (int i = 0; i < 4; ++i) {
+      for (int l = 0; l < 4; ++l) {
+        ma(i, l) = mj(i, l).a;
+        for (int k = 0; k < 4; ++k) dm[k](i, l) = mj(i, l).v[k];
+      }
+    }
+    const LagrangeTerms top = LagrangeTermsFromDerivatives(ma, dm, qd);
+    *mass = j_.transpose() * top.mass * j_;
+    mass->topLeftCorner(r_, r_).diagonal().array() += 1.0;
+    *h = j_.transpose() * top.velocity_terms;
+  }
+
+  // K p and C p' (the beam's modal stiffness, lambda3 and lambda4, D).
+  Eigen::VectorXd Restoring(const Eigen::VectorXd& pos, const Eigen::VectorXd& vel) const {
+    Eigen::VectorXd f(n_);
+    f.head(r_) = omega2_.cwiseProduct(pos.head(r_));
+    f(r_) = p_.gimbal.stiffness_Nm_per_rad * pos(r_) + p_.gimbal.damping_Nms_per_rad * vel(r_);
+    f(r_ + 1) = p_.antenna.dish_stiffness_Nm_per_rad * pos(r_ + 1);
+    return f;
+  }
+
+  double Energy(const Eigen::VectorXd& pos, const Eigen::VectorXd& vel) const {
+    Eigen::MatrixXd m;
+    Eigen::VectorXd h;
+    Terms(pos, vel, &m, &h);
+    const double kinetic = 0.5 * vel.dot(m * vel);
+    const double potential = 0.5 * pos.head(r_).dot(omega2_.cwiseProduct(pos.head(r_))) +
+                             0.5 * p_.gimbal.stiffness_Nm_per_rad * pos(r_) * pos(r_) +
+                             0.5 * p_.antenna.dish_stiffness_Nm_per_rad * pos(r_ + 1) * pos(r_ + 1);
+    return kinetic + potential;
+  }
+
+ private:
+  SystemParameters p_;
+  Eigen::MatrixXd shapes_;  // 2n x r
+  Eigen::VectorXd omega2_;
+  Eigen::MatrixXd j_;
+  ModelGeometry<double> top_;
+  int r_ = 0, n_ = 0;
+};
+
+}  // namespace
+
+bool FeManeuverOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (beam_modes < 1 || beam_modes > kMaxManeuverBeamModes)
+    return fail("maneuver_beam_modes: must be between 1 and " + std::to_string(kMaxManeuverBeamModes));
+  if (!(relative_tolerance >= 1e-15 && relative_tolerance < 1.0)) return fail("rtol: must be in [1e-15, 1)");
+  if (!(absolute_tolerance > 0.0 && absolute_tolerance < 1.0)) return fail("atol: must be in (0, 1)");
+  if (max_rhs_evaluations < 1 || max_rhs_evaluations > 1000000000L)
+    return fail("max_rhs_evaluations: must be between 1 and 1e9");
+  return true;
+}
+
+FeManeuverResult SimulateFeManeuver(const SystemParameters& p, const BeamMesh& mesh, const TorqueProfile& profile,
+                                    double final_pitch_rad, const FeManeuverOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  if (!mesh.IsValid(&error)) throw std::invalid_argument("fe: " + error);
+  if (!profile.IsValid(&error)) throw std::invalid_argument(error);
+  if (options.beam_modes >= mesh.coordinates())
+    throw std::invalid_argument("maneuver_beam_modes: the mesh has only " + std::to_string(mesh.coordinates()) +
+                                " coordinates");
+  const ManeuverModel model(p, mesh, options.beam_modes);
+  const int n = model.size();
+  FeManeuverResult out;
+  out.end_time_s = profile.end_time_s();
+  out.final_pitch_rad = final_pitch_rad;
+
+  double torque = 0.0;
+  long evaluations = 0;
+  Eigen::MatrixXd mass(n, n);
+  Eigen::VectorXd h(n);
+  auto rhs = [&](const StateVector& y, StateVector& dy, double) {
+    if (++evaluations > options.max_rhs_evaluations) throw EvaluationCap{};
+    const Eigen::Map<const Eigen::VectorXd> pos(y.data(), n), vel(y.data() + n, n);
+    model.Terms(pos, vel, &mass, &h);
+    Eigen::VectorXd force = -h - model.Restoring(pos, vel);
+    force(n - 2) += torque;  // the motor's virtual work u d(th3)
+    Eigen::Map<Eigen::VectorXd>(dy.data(), n) = vel;
+    Eigen::Map<Eigen::VectorXd>(dy.data() + n, n) = mass.ldlt().solve(force);
+  };
+  StateVector y(2 * n, 0.0);
+  auto stepper = odeint::make_controlled<odeint::runge_kutta_dopri5<StateVector>>(options.absolute_tolerance,
+                                                                                   options.relative_tolerance);
+  const bool dissipative = p.gimbal.damping_Nms_per_rad != 0.0;
+  double work = 0.0, worst = 0.0, largest = 0.0;
+  try {
+    for (size_t k = 0; k < profile.torques_Nm.size(); ++k) {
+      torque = profile.torques_Nm[k];
+      const double gimbal_before = y[n - 2];
+      odeint::integrate_adaptive(stepper, rhs, y, profile.switch_times_s[k], profile.switch_times_s[k + 1],
+                                 1e-3);
+      work += torque * (y[n - 2] - gimbal_before);
+      const Eigen::Map<const Eigen::VectorXd> pos(y.data(), n), vel(y.data() + n, n);
+      const double energy = model.Energy(pos, vel);
+      largest = std::max(largest, std::abs(energy));
+      worst = std::max(worst, std::abs(energy - work));
+    }
+    out.completed = true;
+  } catch (const EvaluationCap&) {
+    out.completed = false;
+  }
+  out.rhs_evaluations = std::min(evaluations, options.max_rhs_evaluations);
+  out.energy_balance_error = !dissipative && largest > 0.0 ? worst / largest : 0.0;
+  const Eigen::Map<const Eigen::VectorXd> pos(y.data(), n), vel(y.data() + n, n);
+  const int r = model.beam_modes();
+  const FeSystem s = [&] {
+    FeSystem dummy;
+    dummy.mesh = mesh;
+    return dummy;
+  }();
+  out.q = Eigen::VectorXd::Zero(s.size());
+  out.qd = Eigen::VectorXd::Zero(s.size());
+  out.q.head(mesh.coordinates()) = model.shapes() * pos.head(r);
+  out.qd.head(mesh.coordinates()) = model.shapes() * vel.head(r);
+  out.q(s.gimbal()) = pos(r) - final_pitch_rad;
+  out.qd(s.gimbal()) = vel(r);
+  out.q(s.dish()) = pos(r + 1);
+  out.qd(s.dish()) = vel(r + 1);
+  out.top_slope_rad = out.q(s.top_slope());
+  out.gimbal_angle_rad = pos(r);
+  return out;
+}
+
+FeClippedResponse SimulateFeClippedResponse(const FeModalModel& m, const Eigen::VectorXd& dish,
+                                            const Vector8d& gains, const Eigen::VectorXd& eta0,
+                                            const Eigen::VectorXd& eta0_rate, double saturation, double horizon_s,
+                                            int samples) {
+  const int r = m.modes();
+  if (dish.size() != r || eta0.size() != r || eta0_rate.size() != r)
+    throw std::invalid_argument("clipped response: sizes do not match the modal model");
+  if (!(horizon_s > 0.0) || samples < 2 || !(saturation > 0.0))
+    throw std::invalid_argument("clipped response: horizon, samples and saturation must be positive");
+  const Eigen::RowVectorXd kd = gains.head<4>().transpose() * m.sensors, kv = gains.tail<4>().transpose() * m.sensors;
+  auto torque_of = [&](const double* x) {
+    const Eigen::Map<const Eigen::VectorXd> eta(x, r), rate(x + r, r);
+    return std::clamp(-(kd.dot(eta) + kv.dot(rate)), -saturation, saturation);
+  };
+  auto rhs = [&](const StateVector& x, StateVector& dx, double) {
+    const Eigen::Map<const Eigen::VectorXd> eta(x.data(), r), rate(x.data() + r, r);
+    const double u = torque_of(x.data());
+    Eigen::Map<Eigen::VectorXd>(dx.data(), r) = rate;
+    Eigen::Map<Eigen::VectorXd>(dx.data() + r, r) =
+        -m.omega2.cwiseProduct(eta) - m.damping * rate + m.input * u;
+  };
+  StateVector x(2 * r);
+  Eigen::Map<Eigen::VectorXd>(x.data(), r) = eta0;
+  Eigen::Map<Eigen::VectorXd>(x.data() + r, r) = eta0_rate;
+  std::vector<double> times(samples);
+  for (int i = 0; i < samples; ++i) times[i] = horizon_s * i / (samples - 1);
+  FeClippedResponse out;
+  struct Diverged {};
+  auto observe = [&](const StateVector& s, double t) {
+    for (double v : s)
+      if (!std::isfinite(v) || std::abs(v) > 1e6) throw Diverged{};
+    const double u = std::clamp(-(kd.dot(Eigen::Map<const Eigen::VectorXd>(s.data(), r)) +
+                                  kv.dot(Eigen::Map<const Eigen::VectorXd>(s.data() + r, r))),
+                                -saturation, saturation);
+    out.t.push_back(t);
+    out.torque_Nm.push_back(u);
+    out.dish_angle_rad.push_back(dish.dot(Eigen::Map<const Eigen::VectorXd>(s.data(), r)));
+    out.peak_torque_Nm = std::max(out.peak_torque_Nm, std::abs(u));
+    if (std::abs(u) >= saturation) out.saturated = true;
+  };
+  auto stepper = odeint::make_dense_output<odeint::runge_kutta_dopri5<StateVector>>(1e-12, 1e-9);
+  try {
+    odeint::integrate_times(stepper, rhs, x, times.begin(), times.end(), 1e-3, observe);
+    out.completed = true;
+    out.settling_time_s = SettlingTime(out.t, out.dish_angle_rad, 0.01);
+  } catch (const Diverged&) {
+    out.completed = false;
+  }
+  return out;
+}
+
+}  // namespace antenna

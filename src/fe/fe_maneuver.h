@@ -1,0 +1,85 @@
+#ifndef ANTENNA_FE_FE_MANEUVER_H_
+#define ANTENNA_FE_FE_MANEUVER_H_
+
+// The pitch maneuver on the finite-element mast, and the clipped closed
+// loop after it: the FE model's own post-maneuver state, so that a design
+// is checked on the FE model from where the FE model is when the slew ends.
+//
+// During the slew the gimbal angle is large, so the system's modes at one
+// pitch do not apply. The coordinates are p = (xi, th3, th4): xi the lowest
+// r modes of the clamped beam with the offset structure M0 (mass on the top
+// deflection, M0 L0^2 on its slope, as the 4-DOF model's M0 on L0), th3 the
+// gimbal angle, th4 the dish bending. The top's deflection and slope are
+// J p (J: 4 x (r + 2)), and the boom and dish are the 4-DOF model's bodies
+// (AntennaMassMatrix at the top coordinates):
+//   T = 1/2 xi'^T xi' + 1/2 (J p')^T M_A(J p) (J p'),
+//   V = 1/2 xi^T Omega^2 xi + 1/2 lambda3 th3^2 + 1/2 lambda4 th4^2,
+// Lagrange's equations with M_A's derivatives by Jets (as dynamics/lagrange.h
+// does for the 4-DOF model), the motor's torque on th3, the damper D on th3'.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "design/closed_loop.h"
+#include "fe/fe_analysis.h"
+#include "fe/fe_system.h"
+#include "sim/torque_profile.h"
+
+namespace antenna {
+
+/// Bound on the beam modes of the maneuver model.
+inline constexpr int kMaxManeuverBeamModes = 200;
+
+struct FeManeuverOptions {
+  int beam_modes = 20;               ///< r, 1..kMaxManeuverBeamModes
+  double relative_tolerance = 1e-10;  ///< Odeint dopri5 error control
+  double absolute_tolerance = 1e-12;
+  long max_rhs_evaluations = 50000000;
+  bool IsValid(std::string* error) const;
+};
+
+struct FeManeuverResult {
+  bool completed = false;            ///< false: max_rhs_evaluations reached
+  long rhs_evaluations = 0;
+  double end_time_s = 0.0;           ///< the profile's last switch (tau2)
+  Eigen::VectorXd q, qd;             ///< at the end, in FeSystem coordinates at the final pitch
+  double final_pitch_rad = 0.0;      ///< the pitch the deviations are taken from
+  double top_slope_rad = 0.0;        ///< w'(L) at the end
+  double gimbal_angle_rad = 0.0;     ///< th3 at the end
+  /// Energy balance: |T + V - W_motor| / max(T + V) over the segments' ends.
+  double energy_balance_error = 0.0;
+};
+
+/// Simulates `profile` from rest on the FE mast (the beam of `mesh`, the
+/// bodies of `parameters`; the gimbal spring, if any, at rest at 0) and
+/// returns the state at the profile's end as deviations from the linearized
+/// system at `final_pitch_rad`. Throws std::invalid_argument for invalid
+/// options, mesh or profile.
+FeManeuverResult SimulateFeManeuver(const SystemParameters& parameters, const BeamMesh& mesh,
+                                    const TorqueProfile& profile, double final_pitch_rad,
+                                    const FeManeuverOptions& options = {});
+
+/// The clipped closed loop on the modal model: eta'' + D_r eta' + Omega^2 eta
+/// = beta u, u = clip(-k . (S_r eta, S_r eta'), +-saturation), from eta0,
+/// eta0' over `horizon_s`, sampled at `samples` times.
+struct FeClippedResponse {
+  bool completed = false;
+  std::vector<double> t, torque_Nm, dish_angle_rad;
+  double peak_torque_Nm = 0.0;
+  bool saturated = false;
+  /// 1 % settling time of the dish pointing angle w'(L) + th3 + th4
+  /// (SettlingTime); negative if it does not settle in the horizon.
+  double settling_time_s = -1.0;
+};
+/// `dish` (r): the dish pointing angle's row on eta. Throws
+/// std::invalid_argument for sizes that do not match.
+FeClippedResponse SimulateFeClippedResponse(const FeModalModel& model, const Eigen::VectorXd& dish,
+                                            const Vector8d& gains_si, const Eigen::VectorXd& eta0,
+                                            const Eigen::VectorXd& eta0_rate, double saturation_Nm, double horizon_s,
+                                            int samples);
+
+}  // namespace antenna
+
+#endif  // ANTENNA_FE_FE_MANEUVER_H_
