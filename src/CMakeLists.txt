@@ -5,6 +5,7 @@ add_library(antenna_core STATIC
   model/cantilever.cc
   model/mast_sensors.cc
   sim/appendix_checks.cc
+  sim/input_shaping.cc
   model/kinetic_energy_coefficients.cc
   model/antenna_model.cc
   linear/linearization.cc
@@ -27,6 +28,7 @@ add_library(antenna_core STATIC
   jobs/maneuver_job.cc
   jobs/response_job.cc
   jobs/montecarlo_job.cc
+  jobs/slew_job.cc
 )
 target_include_directories(antenna_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
@@ -86,6 +88,7 @@ add_library(antenna_io STATIC
   jobs/design_kind.cc
   jobs/montecarlo_kind.cc
   jobs/fe_modes_kind.cc
+  jobs/slew_kind.cc
   drivers/run_job.cc
   drivers/reproduce.cc
   drivers/compare_designs.cc

@@ -17,6 +17,7 @@ add_executable(antenna_tests
   reproduce_test.cc
   robust_test.cc
   robust_design_test.cc
+  slew_test.cc
   simulation_test.cc
   torque_peaks_test.cc
 )

@@ -169,21 +169,17 @@ FeManeuverResult SimulateFeManeuver(const SystemParameters& p, const BeamMesh& m
   out.rhs_evaluations = std::min(evaluations, options.max_rhs_evaluations);
   out.energy_balance_error = !dissipative && largest > 0.0 ? worst / largest : 0.0;
   const Eigen::Map<const Eigen::VectorXd> pos(y.data(), n), vel(y.data() + n, n);
-  const int r = model.beam_modes();
-  const FeSystem s = [&] {
-    FeSystem dummy;
-    dummy.mesh = mesh;
-    return dummy;
-  }();
-  out.q = Eigen::VectorXd::Zero(s.size());
-  out.qd = Eigen::VectorXd::Zero(s.size());
-  out.q.head(mesh.coordinates()) = model.shapes() * pos.head(r);
-  out.qd.head(mesh.coordinates()) = model.shapes() * vel.head(r);
-  out.q(s.gimbal()) = pos(r) - final_pitch_rad;
-  out.qd(s.gimbal()) = vel(r);
-  out.q(s.dish()) = pos(r + 1);
-  out.qd(s.dish()) = vel(r + 1);
-  out.top_slope_rad = out.q(s.top_slope());
+  // FeSystem's coordinates: the beam's 2n, then th3 - alpha and th4.
+  const int r = model.beam_modes(), beam = mesh.coordinates();
+  out.q = Eigen::VectorXd::Zero(beam + 2);
+  out.qd = Eigen::VectorXd::Zero(beam + 2);
+  out.q.head(beam) = model.shapes() * pos.head(r);
+  out.qd.head(beam) = model.shapes() * vel.head(r);
+  out.q(beam) = pos(r) - final_pitch_rad;
+  out.qd(beam) = vel(r);
+  out.q(beam + 1) = pos(r + 1);
+  out.qd(beam + 1) = vel(r + 1);
+  out.top_slope_rad = out.q(SlopeIndex(mesh.elements));
   out.gimbal_angle_rad = pos(r);
   return out;
 }

@@ -40,6 +40,7 @@ std::string Script(const std::string& csv_name, const std::string& title_prefix,
     const std::string data = Quote(p.csv.empty() ? csv_name : p.csv);
     std::ostringstream cmd;
     cmd << (p.log_x ? "set logscale x\n" : "unset logscale x\n");
+    cmd << (p.log_y ? "set logscale y\n" : "unset logscale y\n");
     if (p.parametric) {
       cmd << "set size ratio -1\nset xrange [" << p.x_min << ":" << p.x_max << "]\nset yrange [" << p.y_min << ":"
           << p.y_max << "]\n";

@@ -30,6 +30,7 @@ struct PlotSpec {
   /// The table of this plot ("": the job's plot table).
   std::string csv{};
   bool log_x = false;  ///< logarithmic abscissa (Bode plots)
+  bool log_y = false;  ///< logarithmic ordinate (a pointing error; the values must be positive)
   /// A curve in the plane: equal scales on both axes, inside the fixed
   /// ranges below (Nyquist: the region around -1).
   bool parametric = false;

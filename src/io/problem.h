@@ -19,6 +19,7 @@
 #include "jobs/modes_kind.h"
 #include "jobs/montecarlo_kind.h"
 #include "jobs/response_kind.h"
+#include "jobs/slew_kind.h"
 #include "model/parameters.h"
 
 namespace antenna {
@@ -31,7 +32,8 @@ struct KindList {
   using Input = std::variant<typename Kinds::Input...>;
 };
 using JobKinds =
-    KindList<IdentifyKind, ModesKind, ManeuverKind, ResponseKind, DesignKind, MonteCarloKind, FeModesKind>;
+    KindList<IdentifyKind, ModesKind, ManeuverKind, ResponseKind, DesignKind, MonteCarloKind, FeModesKind,
+             SlewKind>;
 using JobInput = JobKinds::Input;
 
 /// The kind whose Input is `Input` (void if none).

@@ -22,6 +22,15 @@ json ComplexList(const Eigen::VectorXcd& v, Eigen::Index count) {
   return out;
 }
 
+// Damping ratios -Re/|lambda| of the eigenvalues [from, to) with Im >= 0
+// (one per mode; a real eigenvalue counts once).
+json DampingRatios(const Eigen::VectorXcd& v, Eigen::Index from, Eigen::Index to) {
+  json out = json::array();
+  for (Eigen::Index i = from; i < std::min(to, v.size()); ++i)
+    if (v(i).imag() >= 0.0 && std::abs(v(i)) > 0.0) out.push_back(-v(i).real() / std::abs(v(i)));
+  return out;
+}
+
 double MaxReal(const Eigen::VectorXcd& v, Eigen::Index from, Eigen::Index to) {
   double worst = -std::numeric_limits<double>::infinity();
   for (Eigen::Index i = from; i < std::min(to, v.size()); ++i) worst = std::max(worst, v(i).real());
@@ -87,9 +96,11 @@ json Summary(const FeModesJobInput& in, const FeModesJobResult& r) {
                     {"report_units", VectorJson(c.gains_report)},
                     {"si", VectorJson(c.gains_si)}};
     row["four_dof"] = {{"eigenvalues", ComplexList(c.four_dof_eigenvalues, 8)},
+                       {"damping_ratios", DampingRatios(c.four_dof_eigenvalues, 0, 8)},
                        {"max_real_part_per_s", MaxReal(c.four_dof_eigenvalues, 0, 8)}};
     const double design = MaxReal(c.eigenvalues, 0, 8), all = MaxReal(c.eigenvalues, 0, n);
     row["fe"] = {{"design_modes", ComplexList(c.eigenvalues, 8)},
+                 {"design_damping_ratios", DampingRatios(c.eigenvalues, 0, 8)},
                  {"design_modes_max_real_part_per_s", design},
                  {"least_damped_residual", LeastDamped(c.eigenvalues, 8, n)},
                  {"max_real_part_per_s", all},

@@ -26,7 +26,7 @@ void Finish(SimulationResult* r, const MotorLaw& motor,
 
 double MotorLaw::Torque(double t, const State& x, bool* clipped) const {
   double u = profile.TorqueAt(t);
-  if (feedback) {
+  if (feedback && t >= feedback_start_s) {
     Vector8d dz;
     for (int i = 0; i < 8; ++i) dz(i) = x[i];
     dz(2) -= reference_pitch_rad;

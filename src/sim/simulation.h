@@ -29,6 +29,10 @@ struct MotorLaw {
   Vector8d gain_si = Vector8d::Zero();  ///< k [Nm/rad, Nm s/rad]
   double reference_pitch_rad = 0.0;
   double saturation_Nm = std::numeric_limits<double>::infinity();
+  /// The feedback acts from this time on (default: always); the profile's
+  /// last switch time, for a slew followed by damping. It should be a
+  /// switch time of the profile (an integration breakpoint).
+  double feedback_start_s = -std::numeric_limits<double>::infinity();
 
   /// The torque at time t for the state x (absolute coordinates);
   /// `*clipped` is set if the saturation limited it.

@@ -1,0 +1,15 @@
+# Section 3.7's coast on the consistent model, then its EIGOP gains.
+name: slew/consistent-coast-eigop
+kind: slew
+variant: consistent
+plots: true
+slew:
+  angle_deg: 90
+  torque_Nm: 30
+  profile: {type: bang_coast_bang}
+  damping:
+    units: report
+    values: [-0.02962710727, 0.02306327029, 0.002000000064, -0.002703838458, 0.01087222561, -0.01886248382, 0.002161643749, 0.002044325121]
+  band_urad: 10
+  horizon_s: 600
+  output_points: 6001

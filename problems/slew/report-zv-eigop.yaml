@@ -1,0 +1,15 @@
+# ZV-shaped bang-bang on the three flexible modes at 90 deg (convolved), then EIGOP damping (report-1992).
+name: slew/report-zv-eigop
+kind: slew
+variant: report-1992
+plots: true
+slew:
+  angle_deg: 90
+  torque_Nm: 30
+  profile: {type: shaped, shaper: zv}
+  damping:
+    units: report
+    values: [-0.009071598235, 0.003599949397, 0.001999999924, -0.0002300754357, -0.06405947288, 0.01989164241, 0.002753537045, 0.001555425665]
+  band_urad: 10
+  horizon_s: 600
+  output_points: 6001

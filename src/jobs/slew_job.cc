@@ -1,0 +1,125 @@
+#include "jobs/slew_job.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "jobs/maneuver_job.h"
+#include "jobs/modes_job.h"
+
+namespace antenna {
+
+bool SlewJobInput::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (!(angle_rad > 0.0 && angle_rad <= 2.0 * std::numbers::pi)) return fail("slew.angle_deg: must be in (0, 360] deg");
+  if (!(torque_Nm > 0.0 && torque_Nm <= kMaxTorqueNm)) return fail("slew.torque_Nm: must be in (0, 1e4] Nm");
+  if (coast_s && !(*coast_s >= 0.0 && *coast_s <= 1e4)) return fail("slew.profile.coast_s: must be in [0, 1e4] s");
+  if (shaped_modes.size() > static_cast<size_t>(kMaxShapedModes))
+    return fail("slew.profile.modes: at most " + std::to_string(kMaxShapedModes) + " modes");
+  for (size_t i = 0; i < shaped_modes.size(); ++i) {
+    if (shaped_modes[i] < 1 || shaped_modes[i] > kMaxShapedModes)
+      return fail("slew.profile.modes: each must be between 1 and " + std::to_string(kMaxShapedModes));
+    for (size_t j = 0; j < i; ++j)
+      if (shaped_modes[j] == shaped_modes[i]) return fail("slew.profile.modes: mode " + std::to_string(shaped_modes[i]) + " twice");
+  }
+  if (!(ei_tolerance >= 0.0 && ei_tolerance < 1.0)) return fail("slew.profile.ei_tolerance: must be in [0, 1)");
+  if (!(band_rad > 0.0 && band_rad <= 1.0)) return fail("slew.band_urad: must be in (0, 1e6] urad");
+  if (!(horizon_s > 0.0 && horizon_s <= kMaxSlewHorizonS)) return fail("slew.horizon_s: must be in (0, 1e4] s");
+  if (output_points < 2 || output_points > kMaxOutputPoints) return fail("slew.output_points: must be between 2 and 100000");
+  std::string inner;
+  if (!integrator.IsValid(&inner)) return fail("integrator." + inner);
+  return true;
+}
+
+std::optional<double> TimeToQuiet(const std::vector<double>& t, const std::vector<double>& e, double band) {
+  if (t.empty() || std::abs(e.back()) > band) return std::nullopt;
+  size_t first = t.size() - 1;
+  while (first > 0 && std::abs(e[first - 1]) <= band) --first;
+  return t[first];
+}
+
+SlewJobResult RunSlewJob(const AntennaModel& model, const SlewJobInput& in) {
+  const auto start = std::chrono::steady_clock::now();
+  std::string error;
+  if (!in.IsValid(&error)) throw std::invalid_argument(error);
+  SlewJobResult r;
+  r.variant = model.variant();
+  const double inertia = model.RigidAntennaInertia();
+
+  // The oscillatory modes of the linearized model at the final pitch.
+  const ModesJobResult linear = RunModesJob(model, in.angle_rad);
+  for (const Mode& m : linear.analysis.modes)
+    if (m.kind == ModeKind::kOscillatory) r.mode_frequencies_rad_s.push_back(m.natural_frequency_rad_s);
+
+  switch (in.profile) {
+    case SlewProfileKind::kBangBang:
+      r.profile = BangBangProfile(in.torque_Nm, inertia, in.angle_rad);
+      break;
+    case SlewProfileKind::kCoast: {
+      if (in.coast_s) {
+        r.coast_s = *in.coast_s;
+      } else {
+        if (r.mode_frequencies_rad_s.empty())
+          throw std::invalid_argument("slew.profile.type: the model has no flexible mode to time the coast by");
+        r.coast_s = std::numbers::pi / r.mode_frequencies_rad_s.front();  // half a period (3.7)
+      }
+      r.profile = CoastProfile(in.torque_Nm, inertia, in.angle_rad, r.coast_s);
+      break;
+    }
+    case SlewProfileKind::kShaped: {
+      std::vector<int> chosen = in.shaped_modes;
+      if (chosen.empty())
+        for (size_t k = 0; k < r.mode_frequencies_rad_s.size(); ++k) chosen.push_back(static_cast<int>(k) + 1);
+      Shaper shaper{{0.0}, {1.0}};
+      for (int k : chosen) {
+        if (k > static_cast<int>(r.mode_frequencies_rad_s.size()))
+          throw std::invalid_argument("slew.profile.modes: the model has " + std::to_string(r.mode_frequencies_rad_s.size()) +
+                                      " flexible modes, not " + std::to_string(k));
+        const double omega = r.mode_frequencies_rad_s[k - 1];
+        r.shaped_modes_rad_s.push_back(omega);
+        shaper = Convolve(shaper, MakeShaper(in.shaper, omega, in.ei_tolerance));
+      }
+      r.shaper = shaper;
+      r.profile = ShapeProfile(BangBangProfile(in.torque_Nm, inertia, in.angle_rad), shaper);
+      break;
+    }
+  }
+  r.slew_end_s = r.profile.end_time_s();
+  if (r.slew_end_s >= in.horizon_s)
+    throw std::invalid_argument("slew.horizon_s: the slew itself lasts " + std::to_string(r.slew_end_s) +
+                                " s, longer than the horizon");
+
+  MotorLaw motor;
+  motor.profile = r.profile;
+  motor.saturation_Nm = in.torque_Nm;
+  if (in.gains_si) {
+    motor.feedback = true;
+    motor.gain_si = *in.gains_si;
+    motor.reference_pitch_rad = in.angle_rad;
+    motor.feedback_start_s = r.slew_end_s;
+  }
+  SimulationSetup setup;
+  setup.t_end_s = in.horizon_s;
+  setup.output_points = in.output_points;
+  setup.gimbal_rest_rad = 0.0;
+  setup.integrator = in.integrator;
+  r.simulation = SimulateNonlinear(model, motor, setup);
+
+  const IntegrationResult& traj = r.simulation.integration;
+  for (size_t i = 0; i < traj.t.size(); ++i) {
+    const State& x = traj.x[i];
+    r.pointing_error_rad.push_back(x[1] + x[2] + x[3] - in.angle_rad);
+    r.peak_torque_Nm = std::max(r.peak_torque_Nm, std::abs(r.simulation.torque_Nm[i]));
+    if (traj.t[i] == r.slew_end_s) r.residual_vibration_energy_J = r.simulation.energy_J[i];
+  }
+  if (traj.completed()) r.time_to_quiet_s = TimeToQuiet(traj.t, r.pointing_error_rad, in.band_rad);
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace antenna

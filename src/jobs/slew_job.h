@@ -1,0 +1,88 @@
+#ifndef ANTENNA_JOBS_SLEW_JOB_H_
+#define ANTENNA_JOBS_SLEW_JOB_H_
+
+// Job "slew": a 90 deg slew profile on the nonlinear 4-DOF model, then
+// optionally the motor's clipped state feedback, and the number a mission
+// planner wants: the time to quiet, from the start of the slew until the
+// dish points at the target within a band and stays there.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/enum_names.h"
+#include "jobs/response_job.h"
+#include "model/antenna_model.h"
+#include "sim/input_shaping.h"
+#include "sim/simulation.h"
+
+namespace antenna {
+
+enum class SlewProfileKind { kBangBang, kCoast, kShaped };
+inline constexpr EnumNames<SlewProfileKind, 3> kSlewProfileKindNames{{{
+    {SlewProfileKind::kBangBang, "bang_bang"},
+    {SlewProfileKind::kCoast, "bang_coast_bang"},
+    {SlewProfileKind::kShaped, "shaped"},
+}}};
+
+/// Bounds of the slew job.
+inline constexpr double kMaxSlewHorizonS = 1e4;
+inline constexpr int kMaxShapedModes = 4;
+
+struct SlewJobInput {
+  SlewProfileKind profile = SlewProfileKind::kBangBang;  ///< slew.profile.type
+  double angle_rad = 1.5707963267948966;                 ///< slew.angle_deg (0, 360]
+  double torque_Nm = 30.0;                               ///< slew.torque_Nm: the motor's limit
+  /// bang_coast_bang: the coast [s]; unset: half the period of the lowest
+  /// flexible mode at the final pitch, as section 3.7 proposes.
+  std::optional<double> coast_s;
+  /// shaped: the shaper, and the flexible modes it is designed on (1-based
+  /// among the linearized model's oscillatory modes at the final pitch;
+  /// default all), multi-mode by convolution.
+  ShaperKind shaper = ShaperKind::kZvd;
+  std::vector<int> shaped_modes;
+  double ei_tolerance = 0.05;  ///< the EI shaper's V, [0, 1)
+  /// Damping after the slew (slew.damping: units, values): u = -k.(x - x_ref)
+  /// clipped at torque_Nm from the slew's end on. Unset: the motor is off.
+  std::optional<Vector8d> gains;
+  GainUnits gain_units = GainUnits::kReport;
+  std::optional<Vector8d> gains_si;  ///< set by the kind from `gains`
+  double band_rad = 10e-6;      ///< slew.band_urad: the pointing band
+  double horizon_s = 600.0;     ///< slew.horizon_s, from the start of the slew
+  int output_points = 6001;     ///< slew.output_points: the time to quiet's resolution
+  IntegratorOptions integrator;
+
+  /// Errors name the problem-file key (slew.*, integrator.*) first.
+  bool IsValid(std::string* error) const;
+};
+
+struct SlewJobResult {
+  ModelVariant variant = ModelVariant::kConsistent;
+  TorqueProfile profile;
+  double slew_end_s = 0.0;
+  double coast_s = 0.0;                 ///< bang_coast_bang
+  std::optional<Shaper> shaper;         ///< shaped
+  std::vector<double> shaped_modes_rad_s;
+  std::vector<double> mode_frequencies_rad_s;  ///< the oscillatory modes at the final pitch
+  SimulationResult simulation;
+  std::vector<double> pointing_error_rad;  ///< th2 + th3 + th4 - angle at each output
+  /// The first output time after which |pointing error| <= band until the
+  /// horizon; unset if the last output is outside the band.
+  std::optional<double> time_to_quiet_s;
+  /// T + V at the slew's end (the rigid antenna is at rest there).
+  double residual_vibration_energy_J = 0.0;
+  double peak_torque_Nm = 0.0;
+  double wall_time_s = 0.0;
+};
+
+/// Runs the slew. Throws std::invalid_argument for input that fails IsValid
+/// or a shaped mode the model does not have.
+SlewJobResult RunSlewJob(const AntennaModel& model, const SlewJobInput& input);
+
+/// The first t_i after which |e| <= band for good; unset if e's last sample
+/// is outside.
+std::optional<double> TimeToQuiet(const std::vector<double>& t, const std::vector<double>& e, double band);
+
+}  // namespace antenna
+
+#endif  // ANTENNA_JOBS_SLEW_JOB_H_

@@ -1,0 +1,177 @@
+#include "jobs/slew_kind.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "io/json_format.h"
+#include "io/problem.h"
+#include "io/problem_reading.h"
+#include "jobs/kind_support.h"
+
+namespace antenna {
+namespace {
+
+using nlohmann::json;
+
+json Summary(const SlewJobInput& in, const SlewJobResult& r) {
+  json j;
+  j["variant"] = ToString(r.variant);
+  j["profile"] = {{"type", kSlewProfileKindNames.Name(in.profile)},
+                  {"switch_times_s", r.profile.switch_times_s},
+                  {"torques_Nm", r.profile.torques_Nm}};
+  if (in.profile == SlewProfileKind::kCoast) j["profile"]["coast_s"] = r.coast_s;
+  if (r.shaper) {
+    j["profile"]["shaper"] = {{"kind", kShaperKindNames.Name(in.shaper)},
+                              {"modes_rad_s", r.shaped_modes_rad_s},
+                              {"impulse_times_s", r.shaper->times_s},
+                              {"impulse_amplitudes", r.shaper->amplitudes},
+                              {"duration_s", r.shaper->duration_s()}};
+  }
+  j["mode_frequencies_rad_s"] = r.mode_frequencies_rad_s;
+  j["slew_end_s"] = r.slew_end_s;
+  j["band_rad"] = in.band_rad;
+  j["horizon_s"] = in.horizon_s;
+  j["quiet"] = r.time_to_quiet_s.has_value();
+  if (r.time_to_quiet_s) j["time_to_quiet_s"] = *r.time_to_quiet_s;
+  j["residual_vibration_energy_J"] = r.residual_vibration_energy_J;
+  j["peak_torque_Nm"] = r.peak_torque_Nm;
+  j["saturated"] = r.simulation.saturated;
+  j["damping"] = in.gains_si.has_value();
+  if (!r.pointing_error_rad.empty()) j["final_pointing_error_rad"] = r.pointing_error_rad.back();
+  const IntegrationResult& traj = r.simulation.integration;
+  j["integrator"] = {{"steps", traj.stats.steps}, {"rhs_evaluations", traj.stats.rhs_evaluations}};
+  j["wall_time_s"] = r.wall_time_s;
+  return j;
+}
+
+std::string SlewCsv(const SlewJobResult& r) {
+  const IntegrationResult& traj = r.simulation.integration;
+  std::ostringstream os;
+  os << "t_s,th1_rad,th2_rad,th3_rad,th4_rad,torque_Nm,pointing_error_rad,abs_pointing_error_rad\n";
+  for (size_t i = 0; i < traj.t.size(); ++i) {
+    os << CsvNumber(traj.t[i]);
+    for (int k = 0; k < 4; ++k) os << "," << CsvNumber(traj.x[i][k]);
+    // |e| for the log plot: a zero would leave the log scale; 1e-30 rad is none.
+    os << "," << CsvNumber(r.simulation.torque_Nm[i]) << "," << CsvNumber(r.pointing_error_rad[i]) << ","
+       << CsvNumber(std::max(std::abs(r.pointing_error_rad[i]), 1e-30)) << "\n";
+  }
+  return os.str();
+}
+
+// V(ratio omega_k) of the shaper for each designed mode, ratio 0.7 .. 1.3.
+std::string SensitivityCsv(const SlewJobResult& r) {
+  std::ostringstream os;
+  os << "frequency_ratio";
+  for (size_t k = 0; k < r.shaped_modes_rad_s.size(); ++k) os << ",mode_" << k + 1 << "_residual";
+  os << "\n";
+  for (int i = 0; i <= 60; ++i) {
+    const double ratio = 0.7 + 0.01 * i;
+    os << CsvNumber(ratio);
+    for (double omega : r.shaped_modes_rad_s) os << "," << CsvNumber(ResidualVibration(*r.shaper, ratio * omega));
+    os << "\n";
+  }
+  return os.str();
+}
+
+std::vector<PlotSpec> Plots(const SlewJobResult& r) {
+  PlotSpec angles{"angles", "Slew: mast and antenna angles", "angle [urad] (th3 [mrad])",
+                  {{2, 1e6, "th1"}, {3, 1e6, "th2"}, {4, 1e3, "th3 [mrad]"}, {5, 1e6, "th4"}}};
+  PlotSpec torque{"torque", "Slew: motor torque", "torque [Nm]", {{6, 1.0, "u"}}};
+  PlotSpec error{"pointing_error", "Slew: dish pointing error |th2 + th3 + th4 - angle|", "error [urad]",
+                 {{8, 1e6, "|e|"}}};
+  error.log_y = true;
+  std::vector<PlotSpec> plots{angles, torque, error};
+  if (r.shaper) {
+    PlotSpec s{"sensitivity", "Shaper: residual vibration vs the mode's frequency error", "V",
+               {}, 1, "omega / omega_design"};
+    s.csv = "sensitivity.csv";
+    for (size_t k = 0; k < r.shaped_modes_rad_s.size(); ++k)
+      s.series.push_back({static_cast<int>(k) + 2, 1.0, "mode " + std::to_string(k + 1)});
+    plots.push_back(s);
+  }
+  return plots;
+}
+
+}  // namespace
+
+SlewKind::Input SlewKind::Read(YamlMap& top) {
+  Input in;
+  in.integrator = ReadIntegrator(top);
+  YamlMap m = top.Map("slew");
+  in.angle_rad = ReadAngleDeg(m, "angle_deg", 90.0);
+  in.torque_Nm = m.Number("torque_Nm", in.torque_Nm);
+  if (auto p = m.OptionalMap("profile")) {
+    std::vector<std::string> kinds;
+    for (const auto& e : kSlewProfileKindNames.entries) kinds.emplace_back(e.second);
+    in.profile = *kSlewProfileKindNames.Parse(p->Choice("type", kinds));
+    if (in.profile == SlewProfileKind::kCoast) {
+      if (p->Has("coast_s")) in.coast_s = p->Number("coast_s");
+    } else {
+      p->Reject("coast_s", "only a bang_coast_bang profile has a coast");
+    }
+    if (in.profile == SlewProfileKind::kShaped) {
+      std::vector<std::string> shapers;
+      for (const auto& e : kShaperKindNames.entries) shapers.emplace_back(e.second);
+      in.shaper = *kShaperKindNames.Parse(p->Choice("shaper", shapers));
+      if (p->Has("modes")) {
+        for (double v : p->Numbers("modes")) {
+          if (v != std::floor(v)) p->Fail("modes", "mode numbers are whole numbers");
+          in.shaped_modes.push_back(static_cast<int>(std::clamp(v, -1e6, 1e6)));
+        }
+      }
+      in.ei_tolerance = p->Number("ei_tolerance", in.ei_tolerance);
+    } else {
+      for (const char* k : {"shaper", "modes", "ei_tolerance"}) p->Reject(k, "only a shaped profile has it");
+    }
+    p->RejectUnknownKeys();
+  }
+  if (auto g = m.OptionalMap("damping")) {
+    std::vector<std::string> units;
+    for (const auto& entry : kGainUnitNames.entries) units.emplace_back(entry.second);
+    in.gain_units = *kGainUnitNames.Parse(g->Choice("units", units));
+    in.gains = ReadGains(*g, "values");
+    g->RejectUnknownKeys();
+  }
+  in.band_rad = 1e-6 * m.Number("band_urad", 1e6 * in.band_rad);
+  in.horizon_s = m.Number("horizon_s", in.horizon_s);
+  in.output_points = m.Integer("output_points", in.output_points);
+  m.RejectUnknownKeys();
+  Validate(in, top);
+  return in;
+}
+
+JobOutcome SlewKind::Run(const Problem& problem, const Input& input, const RunControl& control) {
+  const AntennaModel model = MakeModel(problem, input.angle_rad);
+  Input in = input;
+  in.integrator.control = &control;
+  JobOutcome out;
+  if (in.gains) {
+    Vector8d si;
+    std::string error;
+    if (!GainsInSi(model, *in.gains, in.gain_units, &si, &error)) throw JobInputError("slew.damping.values", error);
+    in.gains_si = si;
+    out.summary["gains"] = {{"units_given", kGainUnitNames.Name(in.gain_units)},
+                            {"report_units", VectorJson(si / model.normalization_kgm2())},
+                            {"si", VectorJson(si)}};
+  }
+  SlewJobResult r;
+  try {
+    r = RunSlewJob(model, in);
+  } catch (const std::invalid_argument& e) {
+    // The job's messages start with their key ("slew.horizon_s: ...").
+    const std::string what = e.what();
+    const size_t colon = what.find(": ");
+    if (what.rfind("slew.", 0) == 0 && colon != std::string::npos)
+      throw JobInputError(what.substr(0, colon), what.substr(colon + 2));
+    throw JobInputError("slew", what);
+  }
+  out.summary.update(Summary(in, r));
+  out.tables.emplace_back("slew.csv", SlewCsv(r));
+  if (r.shaper) out.tables.emplace_back("sensitivity.csv", SensitivityCsv(r));
+  out.plot_csv = "slew.csv";
+  out.plots = Plots(r);
+  SetIntegrationEnding(r.simulation.integration, "the slew simulation", &out);
+  return out;
+}
+
+}  // namespace antenna
