@@ -168,18 +168,22 @@ Eigen::MatrixXd ModalStateMatrix(const FeModalModel& m, const Vector8d* gains_si
   return a;
 }
 
-Eigen::VectorXcd EigenvaluesByModulus(const Eigen::MatrixXd& a) {
-  Eigen::EigenSolver<Eigen::MatrixXd> es(a, false);
-  if (es.info() != Eigen::Success) throw std::runtime_error("eigenvalues: the QR iteration did not converge");
-  Eigen::VectorXcd v = es.eigenvalues();
+Eigen::VectorXcd SortByModulus(const Eigen::VectorXcd& v) {
   std::vector<std::complex<double>> sorted(v.data(), v.data() + v.size());
   std::sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) {
     const double ax = std::abs(x), ay = std::abs(y);
     if (std::abs(ax - ay) > 1e-12 * std::max(1.0, std::max(ax, ay))) return ax < ay;
     return x.imag() < y.imag();
   });
-  for (size_t i = 0; i < sorted.size(); ++i) v(static_cast<Eigen::Index>(i)) = sorted[i];
-  return v;
+  Eigen::VectorXcd out(v.size());
+  for (size_t i = 0; i < sorted.size(); ++i) out(static_cast<Eigen::Index>(i)) = sorted[i];
+  return out;
+}
+
+Eigen::VectorXcd EigenvaluesByModulus(const Eigen::MatrixXd& a) {
+  Eigen::EigenSolver<Eigen::MatrixXd> es(a, false);
+  if (es.info() != Eigen::Success) throw std::runtime_error("eigenvalues: the QR iteration did not converge");
+  return SortByModulus(es.eigenvalues());
 }
 
 }  // namespace antenna

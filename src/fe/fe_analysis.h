@@ -82,6 +82,10 @@ void AddModalDamping(double damping_ratio, FeModalModel* model);
 ///   [[0, I], [-Omega^2 - beta k_d^T S_r, -D_r - beta k_v^T S_r]]   (2r x 2r)
 Eigen::MatrixXd ModalStateMatrix(const FeModalModel& model, const Vector8d* gains_si);
 
+/// `v` sorted by modulus, then by imaginary part (moduli equal to 1e-12
+/// relative count as equal).
+Eigen::VectorXcd SortByModulus(const Eigen::VectorXcd& v);
+
 /// Eigenvalues of a real matrix sorted by modulus, then by imaginary part.
 /// Throws std::runtime_error if the QR iteration fails.
 Eigen::VectorXcd EigenvaluesByModulus(const Eigen::MatrixXd& a);

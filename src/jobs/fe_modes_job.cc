@@ -20,18 +20,6 @@ std::string ShortNumber(double v) {
   return os.str();
 }
 
-Eigen::VectorXcd SortedByModulus(const Eigen::VectorXcd& v) {
-  std::vector<std::complex<double>> s(v.data(), v.data() + v.size());
-  std::sort(s.begin(), s.end(), [](const auto& x, const auto& y) {
-    const double ax = std::abs(x), ay = std::abs(y);
-    if (std::abs(ax - ay) > 1e-12 * std::max(1.0, std::max(ax, ay))) return ax < ay;
-    return x.imag() < y.imag();
-  });
-  Eigen::VectorXcd out(v.size());
-  for (size_t i = 0; i < s.size(); ++i) out(static_cast<Eigen::Index>(i)) = s[i];
-  return out;
-}
-
 // The largest distance from each of the first `count` eigenvalues of `a` to
 // the nearest of `b` (both sorted by modulus).
 double LargestChange(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b, int count) {
@@ -224,11 +212,7 @@ FeModesJobResult RunFeModesJob(const SystemParameters& p, const FeModesJobInput&
 
   // Sensors at the top and at the crossover point of the idealised mast's
   // second mode (section 2.2, appendix C).
-  const MastDataParameters data;
-  const MastIdealization mast = IdealizeMast(data);
-  const CantileverBeam beam2{data.length_m, data.bending_stiffness_Nm2, mast.mass_per_length_mode2,
-                             {mast.tip_mass_kg, mast.tip_inertia_kgm2}};
-  r.crossover_m = CrossoverPoint(beam2, NaturalFrequencies(beam2, 2)[1]) * p.mast.length_m;
+  r.crossover_m = IdealizedMastCrossover(MastDataParameters{}) * p.mast.length_m;
 
   const AntennaModel consistent(p, ModelVariant::kConsistent), report(p, ModelVariant::kReport1992);
   r.consistent = RunModesJob(consistent, in.pitch_angle_rad);
@@ -266,7 +250,7 @@ FeModesJobResult RunFeModesJob(const SystemParameters& p, const FeModesJobInput&
     DesignPlant plant;
     plant.system = Linearize(m, in.pitch_angle_rad);
     plant.normalization_kgm2 = m.normalization_kgm2();
-    cr.four_dof_eigenvalues = SortedByModulus(ClosedLoopEigenvalues(plant, cr.gains_report));
+    cr.four_dof_eigenvalues = SortByModulus(ClosedLoopEigenvalues(plant, cr.gains_report));
     r.controllers.push_back(cr);
   }
   if (in.response.enabled) Responses(p, in, consistent, report, &r);

@@ -172,17 +172,11 @@ ManeuverJobResult RunManeuverJob(const AntennaModel& model, const ManeuverJobInp
   }
   // Appendix C: the sensors at the top and at the crossover point of the
   // idealised mast's second mode (section 2.2).
-  {
-    const MastDataParameters data;
-    const MastIdealization mast = IdealizeMast(data);
-    const CantileverBeam beam2{data.length_m, data.bending_stiffness_Nm2, mast.mass_per_length_mode2,
-                               {mast.tip_mass_kg, mast.tip_inertia_kgm2}};
-    r.sensors.link1_length_m = model.link1_length_m();
-    r.sensors.link2_length_m = model.link2_length_m();
-    r.sensors.crossover_m =
-        CrossoverPoint(beam2, NaturalFrequencies(beam2, 2)[1]) * (model.link1_length_m() + model.link2_length_m());
-    r.accelerometers = CheckAccelerometers(model, r.simulation, r.sensors, setup.gimbal_rest_rad);
-  }
+  r.sensors.link1_length_m = model.link1_length_m();
+  r.sensors.link2_length_m = model.link2_length_m();
+  r.sensors.crossover_m =
+      IdealizedMastCrossover(MastDataParameters{}) * (model.link1_length_m() + model.link2_length_m());
+  r.accelerometers = CheckAccelerometers(model, r.simulation, r.sensors, setup.gimbal_rest_rad);
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -127,6 +127,13 @@ MastIdealization IdealizeMast(const MastDataParameters& d) {
   return out;
 }
 
+double IdealizedMastCrossover(const MastDataParameters& d) {
+  const MastIdealization mast = IdealizeMast(d);
+  const CantileverBeam beam2{d.length_m, d.bending_stiffness_Nm2, mast.mass_per_length_mode2,
+                             {mast.tip_mass_kg, mast.tip_inertia_kgm2}};
+  return CrossoverPoint(beam2, NaturalFrequencies(beam2, 2)[1]);
+}
+
 std::vector<TipCase> TipCases(const MastDataParameters& d,
                               const MastIdealization& mast) {
   const TipLoad loads[4] = {{0.0, 0.0},

@@ -80,6 +80,11 @@ struct TipCase {
 std::vector<TipCase> TipCases(const MastDataParameters& data,
                               const MastIdealization& mast);
 
+/// K of section 2.2 as x/L: the crossover of the second mode of the
+/// idealised mast (m2, with M0 and Ip at the tip); where appendix C puts its
+/// second accelerometer (0.902873 with the report's data).
+double IdealizedMastCrossover(const MastDataParameters& data);
+
 }  // namespace antenna
 
 #endif  // ANTENNA_MODEL_CANTILEVER_H_
