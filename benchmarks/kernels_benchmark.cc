@@ -10,6 +10,7 @@
 #include "design/solve_gain_problem.h"
 #include "design/torque_peaks.h"
 #include "dynamics/lagrange.h"
+#include "dynamics/mass_matrix_series.h"
 #include "linear/eigen_analysis.h"
 #include "sim/simulation.h"
 
@@ -39,6 +40,19 @@ void BM_RightHandSide(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RightHandSide)->Arg(0)->Arg(1)->ArgName("consistent");
+
+// The simulator's right-hand side: M and h from the trigonometric series,
+// the closed-form 4x4 solve (dynamics/mass_matrix_series.h).
+void BM_SeriesRightHandSide(benchmark::State& state) {
+  const AntennaModel model(SystemParameters{}, Variant(state));
+  const MassMatrixSeries series(model);
+  Eigen::Vector4d q(1e-4, -2e-4, 0.7, 3e-4), qd(1e-5, -3e-5, 2e-2, 2e-3);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(SeriesAccelerations(model, series, q, qd, 30.0, 0.0));
+    q(2) += 1e-9;
+  }
+}
+BENCHMARK(BM_SeriesRightHandSide)->Arg(0)->Arg(1)->ArgName("consistent");
 
 DesignPlant Plant(ModelVariant v) {
   const AntennaModel model(SystemParameters{}, v);
@@ -72,6 +86,7 @@ void BM_ManeuverSimulation(benchmark::State& state) {
   setup.output_points = 301;
   setup.integrator.relative_tolerance = 1e-10;  // the speed target
   setup.integrator.absolute_tolerance = 1e-12;
+  setup.integrator.method = static_cast<IntegratorMethod>(state.range(1));
   long rhs = 0;
   for (auto _ : state) {
     const SimulationResult r = SimulateNonlinear(model, motor, setup);
@@ -80,7 +95,12 @@ void BM_ManeuverSimulation(benchmark::State& state) {
   }
   state.counters["rhs_evaluations"] = static_cast<double>(rhs);
 }
-BENCHMARK(BM_ManeuverSimulation)->Arg(0)->Arg(1)->ArgName("consistent")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ManeuverSimulation)
+    ->ArgsProduct({{0, 1}, {static_cast<int>(IntegratorMethod::kBulirschStoerDense),
+                            static_cast<int>(IntegratorMethod::kDop853),
+                            static_cast<int>(IntegratorMethod::kCvodeAdams)}})
+    ->ArgNames({"consistent", "method"})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_EigopDesign(benchmark::State& state) {
   const DesignPlant plant = Plant(ModelVariant::kReport1992);

@@ -11,8 +11,11 @@ add_library(antenna_core STATIC
   linear/linearization.cc
   linear/eigen_analysis.cc
   dynamics/lagrange.cc
+  dynamics/mass_matrix_series.cc
   sim/torque_profile.cc
   sim/integrator.cc
+  sim/dop853.cc
+  sim/sundials_integrator.cc
   sim/simulation.cc
   sim/rigid_body_loads.cc
   design/closed_loop.cc
@@ -32,7 +35,9 @@ add_library(antenna_core STATIC
 )
 target_include_directories(antenna_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(antenna_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)
+find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunnonlinsolfixedpoint)
+target_link_libraries(antenna_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunnonlinsolfixedpoint)
 target_compile_options(antenna_core PRIVATE -Wall -Wextra -Wpedantic)
 
 # Ceres lives in its own small translation units: its headers alone cost about

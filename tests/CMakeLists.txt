@@ -5,6 +5,7 @@ add_executable(antenna_tests
   cantilever_test.cc
   design_test.cc
   eigen_analysis_test.cc
+  fast_simulator_test.cc
   fe_job_test.cc
   fe_model_test.cc
   errata_effects_test.cc

@@ -42,11 +42,9 @@ std::vector<BenchmarkVariant> EnumerateBenchmarkVariants(const BenchmarkOptions&
         out.push_back({p.name, kind, method, solver, p, std::move(apply)});
       };
       if (std::holds_alternative<ManeuverJobInput>(p.input)) {
-        for (auto [name, m] : {std::pair{"bulirsch_stoer_dense", IntegratorMethod::kBulirschStoerDense},
-                               std::pair{"bulirsch_stoer", IntegratorMethod::kBulirschStoer},
-                               std::pair{"dopri5", IntegratorMethod::kDopri5},
-                               std::pair{"fehlberg78", IntegratorMethod::kFehlberg78}}) {
-          add("maneuver", "integration", name, [m = m, o](Problem* q) {
+        // Every integrator the toolkit offers (sim/integrator.h).
+        for (const auto& [m, name] : kIntegratorMethodNames.entries) {
+          add("maneuver", "integration", std::string(name), [m = m, o](Problem* q) {
             auto& integrator = std::get<ManeuverJobInput>(q->input).integrator;
             integrator.method = m;
             integrator.relative_tolerance = o.maneuver_rtol;

@@ -11,7 +11,7 @@ IntegratorOptions ReadIntegrator(YamlMap& top) {
   if (!m) return o;
   std::vector<std::string> methods;
   for (const auto& entry : kIntegratorMethodNames.entries) methods.emplace_back(entry.second);
-  o.method = *kIntegratorMethodNames.Parse(m->Choice("method", methods, "bulirsch_stoer_dense"));
+  o.method = *kIntegratorMethodNames.Parse(m->Choice("method", methods, ToString(o.method)));
   o.relative_tolerance = m->Number("rtol", o.relative_tolerance);
   o.absolute_tolerance = m->Number("atol", o.absolute_tolerance);
   o.max_steps = m->Integer("max_steps", o.max_steps);

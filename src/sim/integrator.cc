@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/dop853.h"
+#include "sim/sundials_integrator.h"
+
 namespace antenna {
 
 namespace odeint = boost::numeric::odeint;
@@ -48,13 +51,13 @@ struct Diverged {
   double t;
 };
 
-template <class Stepper>
-size_t IntegrateSegment(Stepper stepper, const OdeSystem& counted, State& x,
-                        std::vector<double>::const_iterator begin,
-                        std::vector<double>::const_iterator end, double dt, int max_steps,
-                        IntegrationResult* out, bool skip_first) {
+// Records the outputs; the first time of a segment after the first is the
+// previous segment's last and is skipped.
+struct Recorder {
+  IntegrationResult* out;
+  bool skip_first;
   bool first = true;
-  auto observer = [&](const State& state, double t) {
+  void operator()(const State& state, double t) {
     for (double v : state) {
       if (!(std::abs(v) <= kDivergenceBound)) throw Diverged{t};
     }
@@ -65,8 +68,16 @@ size_t IntegrateSegment(Stepper stepper, const OdeSystem& counted, State& x,
     first = false;
     out->t.push_back(t);
     out->x.push_back(state);
-  };
-  return odeint::integrate_times(stepper, counted, x, begin, end, dt, observer,
+  }
+};
+
+template <class Stepper>
+size_t IntegrateSegment(Stepper stepper, const OdeSystem& counted, State& x,
+                        std::vector<double>::const_iterator begin,
+                        std::vector<double>::const_iterator end, double dt, int max_steps,
+                        IntegrationResult* out, bool skip_first) {
+  Recorder observer{out, skip_first};
+  return odeint::integrate_times(stepper, counted, x, begin, end, dt, std::ref(observer),
                                  odeint::max_step_checker(max_steps));
 }
 
@@ -134,6 +145,18 @@ IntegrationResult Integrate(const OdeSystem& system, const State& x0,
           steps = IntegrateSegment(odeint::bulirsch_stoer_dense_out<State>(atol, rtol), counted, x,
                                    seg_begin, seg_end, dt, options.max_steps, &out, skip_first);
           break;
+        case IntegratorMethod::kDop853: {
+          Recorder observer{&out, skip_first};
+          steps = static_cast<size_t>(IntegrateSegmentDop853(
+              counted, x, seg_begin, seg_end, dt, rtol, atol, options.max_steps, std::ref(observer)));
+          break;
+        }
+        case IntegratorMethod::kCvodeAdams: {
+          Recorder observer{&out, skip_first};
+          steps = static_cast<size_t>(IntegrateSegmentCvodeAdams(
+              counted, x, seg_begin, seg_end, dt, rtol, atol, options.max_steps, std::ref(observer)));
+          break;
+        }
       }
       out.stats.steps += static_cast<long>(steps);
       if (out.x.empty()) {
@@ -155,6 +178,13 @@ IntegrationResult Integrate(const OdeSystem& system, const State& x0,
   } catch (const TimeLimitReached&) {
     out.termination = IntegrationTermination::kTimeLimit;
     out.message = "the time limit was reached";
+  } catch (const Dop853NoProgress& e) {
+    out.termination = IntegrationTermination::kMaxSteps;
+    out.message = (e.step_underflow ? "the step size underflowed at t = " : "more than max_steps steps between two output times at t = ") +
+                  std::to_string(e.t) + " s";
+  } catch (const SundialsTooMuchWork& e) {
+    out.termination = IntegrationTermination::kMaxSteps;
+    out.message = "more than max_steps steps between two output times (at t = " + std::to_string(e.t) + " s)";
   } catch (const odeint::no_progress_error& e) {
     out.termination = IntegrationTermination::kMaxSteps;
     out.message = std::string("more than max_steps steps between two output times: ") + e.what();

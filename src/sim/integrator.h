@@ -22,25 +22,31 @@ enum class IntegratorMethod {
   kFehlberg78,      ///< runge_kutta_fehlberg78, controlled (order 7(8))
   kBulirschStoer,   ///< bulirsch_stoer, controlled: steps onto every output time
   kBulirschStoerDense,  ///< bulirsch_stoer_dense_out: interpolates the output times
+  kDop853,              ///< Dormand-Prince 8(5,3) with its 7th-order dense output (sim/dop853.h)
+  kCvodeAdams,          ///< SUNDIALS CVODE, Adams-Moulton (orders 1-12), fixed-point iteration
 };
 
 /// The problem files' names: bulirsch_stoer_dense, bulirsch_stoer, dopri5,
 /// fehlberg78.
-inline constexpr EnumNames<IntegratorMethod, 4> kIntegratorMethodNames{{{
+inline constexpr EnumNames<IntegratorMethod, 6> kIntegratorMethodNames{{{
+    {IntegratorMethod::kDop853, "dop853"},
     {IntegratorMethod::kBulirschStoerDense, "bulirsch_stoer_dense"},
+    {IntegratorMethod::kCvodeAdams, "cvode_adams"},
     {IntegratorMethod::kBulirschStoer, "bulirsch_stoer"},
     {IntegratorMethod::kDopri5, "dopri5"},
     {IntegratorMethod::kFehlberg78, "fehlberg78"},
 }}};
 inline const char* ToString(IntegratorMethod method) { return kIntegratorMethodNames.Name(method); }
 
-/// Defaults: Bulirsch-Stoer with dense output at rtol 1e-11, atol 1e-13 keeps
-/// the energy of the free system constant to about 1e-9 over 70 s
-/// (design/simulator.md).
-/// fehlberg78 is offered, but odeint's error estimate for it does not
-/// control the error on this problem (design/simulator.md).
+/// Defaults: DOP853 (the series right-hand side, sim/dop853.h) at rtol 1e-11,
+/// atol 1e-13; the maneuver of the speed target ends within 1.3e-10 of the
+/// former default, Odeint's dense Bulirsch-Stoer (tests/fast_simulator_test.cc,
+/// design/performance.md). fehlberg78 is offered, but odeint's error estimate
+/// for it does not control the error on this problem (design/simulator.md);
+/// CVODE's Adams method is offered for comparison: the fewest right-hand
+/// sides, but several times DOP853's cost per step on this 8-state system.
 struct IntegratorOptions {
-  IntegratorMethod method = IntegratorMethod::kBulirschStoerDense;
+  IntegratorMethod method = IntegratorMethod::kDop853;
   /// Odeint's error control: |err_i| <= atol + rtol (|x_i| + dt |x'_i|).
   double relative_tolerance = 1e-11;
   double absolute_tolerance = 1e-13;

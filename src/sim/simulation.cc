@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "dynamics/lagrange.h"
+#include "dynamics/mass_matrix_series.h"
 
 namespace antenna {
 namespace {
@@ -89,9 +90,14 @@ SimulationResult SimulateNonlinear(const AntennaModel& model, const MotorLaw& mo
   std::string error;
   if (!setup.IsValid(&error)) throw std::invalid_argument(error);
   if (!motor.profile.IsValid(&error)) throw std::invalid_argument(error);
+  // M(q) and h(q, q') from the trigonometric series of the model's own
+  // M(q) (dynamics/mass_matrix_series.h): the Jet path's result to rounding,
+  // at a fraction of its cost (design/performance.md).
+  const MassMatrixSeries series(model);
   return Run(
       [&](const State& x, double t) {
-        return Accelerations(model, Q(x), Qd(x), motor.Torque(t, x), setup.gimbal_rest_rad);
+        return SeriesAccelerations(model, series, Q(x), Qd(x), motor.Torque(t, x),
+                                   setup.gimbal_rest_rad);
       },
       motor, setup,
       [&](const State& x) { return MechanicalEnergy(model, Q(x), Qd(x), setup.gimbal_rest_rad); });
