@@ -11,4 +11,4 @@ maneuver:
   profile: {type: bang_bang, torque_Nm: 30, angle_deg: 90}
   free_time_s: 70
   output_points: 2161
-# integrator: the defaults (bulirsch_stoer_dense, rtol 1e-11, atol 1e-13)
+# integrator: the defaults (dop853, rtol 1e-11, atol 1e-13)

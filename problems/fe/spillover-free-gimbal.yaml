@@ -1,7 +1,11 @@
 # The designed controllers on the finite-element mast: the free gimbal of the
 # designs (case 1 of 4.4, the motor closing the loop), final pitch angle.
 # Gains in report units (5.37), copied from tests/golden/ and from the robust
-# design summaries under results/.
+# design summaries under results/ as of commit 1e1e841. The simulator change
+# after it (DOP853, the series right-hand side) moved the simulated tau2 state
+# by 1e-10 and with it the consistent max_decay and min_peak_torque
+# multi-start optima (tests/golden/ now holds the new ones); the gains here
+# stay the ones these results were computed with.
 name: fe/spillover-free-gimbal
 kind: fe_modes
 variant: consistent

@@ -15,7 +15,7 @@ maneuver:
     theta1_amplitude_rad: 212.0e-6
     period_s: 10.8
     # shuttle_inertia_kgm2: 8.9134e6 (I_yy, the default)
-# integrator: the defaults (bulirsch_stoer_dense, rtol 1e-11, atol 1e-13)
+# integrator: the defaults (dop853, rtol 1e-11, atol 1e-13)
 published:
   - {quantity: "3.5: antenna inertia I_A [kg m^2]", path: /rigid_inertia_kgm2, printed: "102143.4"}
   - quantity: "3.5: tau1 [s]"

@@ -1,4 +1,5 @@
-# The nominal max-decay design of the consistent model (tests/golden/consistent--max-decay-30Nm.json) with +-20 % stiffness.
+# The nominal max-decay design of the consistent model (tests/golden/consistent--max-decay-30Nm.json
+# as of commit 1e1e841; the simulator change after it moved that multi-start optimum) with +-20 % stiffness.
 name: robust/mc-consistent-max-decay-stiffness20
 kind: montecarlo
 variant: consistent

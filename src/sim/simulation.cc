@@ -64,8 +64,11 @@ namespace {
 
 // x' = (q', q''(x, t)) integrated through the motor's switch times, then the
 // torque and energy at every output time.
-SimulationResult Run(const std::function<Eigen::Vector4d(const State&, double)>& accelerations,
-                     const MotorLaw& motor, const SimulationSetup& setup,
+// (A template: the accelerations are called once per right-hand side, and
+// one indirect call less is measurable, design/performance.md.)
+template <class Accelerations>
+SimulationResult Run(const Accelerations& accelerations, const MotorLaw& motor,
+                     const SimulationSetup& setup,
                      const std::function<double(const State&)>& energy) {
   const OdeSystem system = [&](const State& x, State& dxdt, double t) {
     const Eigen::Vector4d qdd = accelerations(x, t);
