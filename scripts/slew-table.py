@@ -18,23 +18,36 @@ out = ["# Slew and settle: time to quiet", "",
        "Nonlinear 4-DOF model, 90 deg slew with +-30 Nm, then the model's own EIGOP gains with the motor",
        "clipped at 30 Nm. Time to quiet: from the start of the slew until the dish pointing error",
        "|th2 + th3 + th4 - 90 deg| stays within 10 urad (600 s horizon, 0.1 s output step).", ""]
+def quiet(j):
+    return "%.1f" % j["time_to_quiet_s"] if j.get("quiet") else "not in %g s" % j["horizon_s"]
+
+
 for variant in ["report-1992", "consistent"]:
     out += ["## " + variant, "",
-            "| profile | slew ends [s] | residual vibration energy at its end [J] | peak torque [Nm] | time to quiet [s] |",
-            "|---|---:|---:|---:|---:|",
-            "| rigid-body minimum time (bang-bang, reference) | 146.263 | | | |"]
+            "| profile | slew ends [s] | residual vibration energy at its end [J] | peak torque [Nm] | "
+            "time to quiet [s] | at 0.8 / 1.2 x stiffness [s] |",
+            "|---|---:|---:|---:|---:|---:|",
+            "| rigid-body minimum time (bang-bang, reference) | 146.263 | | | | |"]
     for j in rows:
-        if j["variant"] != variant:
+        if j["variant"] != variant or "profile" not in j:
             continue
         p = j["profile"]
         label = p["type"]
+        if p["type"] == "symmetric_switches":
+            k = len(p.get("fractions", []))
+            label = ("%d switches per half" % k) if k else "bang_bang"
         if "shaper" in p:
-            label += " " + p["shaper"]["kind"]
+            label += " " + p["shaper"]["kind"] if p["type"] != "shaped" else " " + p["shaper"]["kind"]
         if "coast_s" in p:
             label += " (coast %.2f s)" % p["coast_s"]
-        ttq = "%.1f" % j["time_to_quiet_s"] if j["quiet"] else "not in %g s" % j["horizon_s"]
-        out.append("| %s | %.2f | %.3e | %.2f | %s |" % (label, j["slew_end_s"], j["residual_vibration_energy_J"],
-                                                        j["peak_torque_Nm"], ttq))
+        if j.get("kind") == "slew_design":
+            label += ", angle %+.0f urad and rate corrected (slew_design)" % p["angle_trim_urad"]
+            if not j["design"]["converged"]:
+                label += "; constraint not met"
+        cases = j.get("stiffness_cases", [])
+        sens = " / ".join(quiet(dict(c, horizon_s=j["horizon_s"])) for c in cases) if cases else ""
+        out.append("| %s | %.2f | %.3e | %.2f | %s | %s |" % (label, j["slew_end_s"], j["residual_vibration_energy_J"],
+                                                              j["peak_torque_Nm"], quiet(j), sens))
     out.append("")
 with open(os.path.join(root, "slew", "comparison.md"), "w") as f:
     f.write("\n".join(out) + "\n")

@@ -55,7 +55,7 @@ find_package(NLopt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_library(antenna_solvers STATIC design/nlopt_adapter.cc design/ipopt_adapter.cc design/solve_gain_problem.cc
-            jobs/design_job.cc jobs/robust_design.cc)
+            jobs/design_job.cc jobs/robust_design.cc design/slew_design.cc jobs/slew_design_job.cc)
 target_link_libraries(antenna_solvers PUBLIC antenna_core PRIVATE NLopt::nlopt PkgConfig::IPOPT)
 target_compile_options(antenna_solvers PRIVATE -Wall -Wextra)
 
@@ -94,6 +94,7 @@ add_library(antenna_io STATIC
   jobs/montecarlo_kind.cc
   jobs/fe_modes_kind.cc
   jobs/slew_kind.cc
+  jobs/slew_design_kind.cc
   drivers/run_job.cc
   drivers/reproduce.cc
   drivers/compare_designs.cc

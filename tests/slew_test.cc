@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "io/problem.h"
+#include "jobs/slew_design_job.h"
 #include "jobs/slew_job.h"
 #include "sim/input_shaping.h"
 
@@ -36,6 +37,8 @@ std::vector<TorqueProfile> EveryProfile(double inertia) {
     for (double omega : w) s = Convolve(s, MakeShaper(kind, omega));
     out.push_back(ShapeProfile(bb, s));
   }
+  out.push_back(SymmetricSwitchProfile(30.0, inertia, std::numbers::pi / 2, {0.3, 0.35}));
+  out.push_back(SymmetricSwitchProfile(30.0, inertia, std::numbers::pi / 2, {0.1, 0.2, 0.45}));
   return out;
 }
 
@@ -71,6 +74,34 @@ TEST(SlewProfile, ZeroCoastIsTheBangBang) {
   a.output_points = b.output_points = 201;
   const SlewJobResult ra = RunSlewJob(Report(), a), rb = RunSlewJob(Report(), b);
   EXPECT_EQ(ra.simulation.integration.x.back(), rb.simulation.integration.x.back());
+}
+
+TEST(SlewProfile, SymmetricSwitchesWithoutFractionsAreTheBangBangAndAntisymmetric) {
+  const double inertia = Report().RigidAntennaInertia();
+  const TorqueProfile bb = BangBangProfile(30.0, inertia, std::numbers::pi / 2);
+  const TorqueProfile s0 = SymmetricSwitchProfile(30.0, inertia, std::numbers::pi / 2, {});
+  ASSERT_EQ(s0.switch_times_s.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(s0.switch_times_s[i], bb.switch_times_s[i], 1e-12 * bb.end_time_s());
+  EXPECT_EQ(s0.torques_Nm, bb.torques_Nm);
+  EXPECT_DOUBLE_EQ(SymmetricSwitchAngleFactor({}), 0.25);
+  // u(T - t) = -u(t) at points inside the segments.
+  const TorqueProfile p = SymmetricSwitchProfile(30.0, inertia, std::numbers::pi / 2, {0.1, 0.2, 0.45});
+  const double total = p.end_time_s();
+  for (double f : {0.05, 0.15, 0.3, 0.47}) EXPECT_EQ(p.TorqueAt(f * total), -p.TorqueAt((1 - f) * total));
+  // Backwards or unordered fractions are refused.
+  EXPECT_THROW(SymmetricSwitchProfile(30.0, inertia, 1.0, {0.02}), std::invalid_argument);
+  EXPECT_THROW(SymmetricSwitchProfile(30.0, inertia, 1.0, {0.3, 0.2}), std::invalid_argument);
+}
+
+TEST(SlewProfile, MiddleShiftGivesTheRigidRateItIsMeantTo) {
+  // 2 M0 shift / I_A at the end, and the angle changes by M0 shift T / I_A
+  // (to first order in the shift).
+  const double inertia = Report().RigidAntennaInertia(), shift = 0.02;
+  const TorqueProfile p = SymmetricSwitchProfile(30.0, inertia, std::numbers::pi / 2, {0.3, 0.35}, shift);
+  const RigidPitch end = RigidPitchAt(p, inertia, p.end_time_s());
+  EXPECT_NEAR(end.rate_rad_s, 2 * 30.0 * shift / inertia, 1e-15);
+  EXPECT_NEAR(end.angle_rad - std::numbers::pi / 2, 30.0 * shift * p.end_time_s() / inertia,
+              30.0 * shift * shift / inertia + 1e-14);
 }
 
 TEST(SlewProfile, ShapersCancelTheirModeAsDesigned) {
@@ -109,8 +140,65 @@ TEST(SlewJob, TighterToleranceGivesTheSameTimeToQuietWithinOneOutputStep) {
   EXPECT_LE(loose.peak_torque_Nm, 30.0);
 }
 
-int RunCli(const fs::path& dir, const std::string& body) {
-  std::ofstream(dir / "p.yaml") << "name: t/slew\nkind: slew\nvariant: report-1992\nslew:\n" << body;
+// The ZVD-shaped bang-bang with the final-angle and rate correction
+// (slew_design with no switches): the design's own window check and the
+// verification agree, it is quiet before its slew ends on report-1992, and a
+// tighter tolerance re-simulation of the designed profile gives the same
+// time to quiet within one output step.
+TEST(SlewDesign, CorrectedZvdIsQuietAtItsEndAndStableUnderATighterTolerance) {
+  SlewDesignJobInput in;
+  Vector8d g;
+  g << -0.009071598235, 0.003599949397, 0.001999999924, -0.0002300754357, -0.06405947288, 0.01989164241,
+      0.002753537045, 0.001555425665;
+  in.slew.gains_si = g * Report().normalization_kgm2();
+  in.slew.shaper = ShaperKind::kZvd;
+  in.slew.shaped_modes = {1, 2, 3};
+  in.design.switches = 0;
+  in.design.starts = 1;
+  in.design.margin = 1.0;
+  const SlewDesignJobResult r = RunSlewDesignJob(Report(), in);
+  ASSERT_TRUE(r.converged);
+  ASSERT_TRUE(r.verification && r.verification->time_to_quiet_s);
+  const SlewDesignStart& best = r.design.starts[r.design.best_start];
+  EXPECT_LE(best.max_pointing_error_rad, in.slew.band_rad);
+  EXPECT_LE(*r.verification->time_to_quiet_s, r.verification->slew_end_s);  // quiet by the slew's end
+  EXPECT_LE(r.verification->peak_torque_Nm, 30.0 * (1 + 1e-12));
+  // The corrections are small: a trim of a few hundred urad, a shift of ms.
+  EXPECT_LT(std::abs(best.angle_trim_rad), 1e-3);
+  EXPECT_LT(std::abs(best.middle_shift_s), 0.1);
+  SlewJobInput tight = *r.best_input;
+  tight.integrator.relative_tolerance = 1e-13;
+  tight.integrator.absolute_tolerance = 1e-15;
+  const SlewJobResult t = RunSlewJob(Report(), tight);
+  ASSERT_TRUE(t.time_to_quiet_s);
+  const double step = tight.horizon_s / (tight.output_points - 1);
+  EXPECT_LE(std::abs(*t.time_to_quiet_s - *r.verification->time_to_quiet_s), step + 1e-9);
+}
+
+// Starts are independent of the thread count (two starts of a multi-switch
+// design, one thread against two; the evaluation cap keeps it short).
+TEST(SlewDesign, ResultDoesNotDependOnTheThreadCount) {
+  SlewDesignJobInput in;
+  in.slew.horizon_s = 300.0;
+  in.slew.output_points = 3001;
+  in.design.switches = 2;
+  in.design.starts = 2;
+  in.design.max_evaluations = 12;
+  in.design.window_s = 20.0;
+  in.design.threads = 1;
+  const SlewDesignResult one = DesignSymmetricSlew(Report(), in.slew, in.design);
+  in.design.threads = 2;
+  const SlewDesignResult two = DesignSymmetricSlew(Report(), in.slew, in.design);
+  ASSERT_EQ(one.starts.size(), two.starts.size());
+  for (size_t s = 0; s < one.starts.size(); ++s) {
+    EXPECT_EQ(one.starts[s].fractions, two.starts[s].fractions);
+    EXPECT_EQ(one.starts[s].max_pointing_error_rad, two.starts[s].max_pointing_error_rad);
+    EXPECT_EQ(one.starts[s].evaluations, two.starts[s].evaluations);
+  }
+}
+
+int RunCli(const fs::path& dir, const std::string& body, const std::string& kind = "slew") {
+  std::ofstream(dir / "p.yaml") << "name: t/slew\nkind: " << kind << "\nvariant: report-1992\nslew:\n" << body;
   const std::string cmd = std::string(ANTENNA_CLI) + " run " + (dir / "p.yaml").string() + " --out " +
                           (dir / "out").string() + " > " + (dir / "stdout").string() + " 2> " +
                           (dir / "stderr").string() + " < /dev/null";
@@ -124,10 +212,25 @@ TEST(SlewJob, BadInputIsOneLineAndExitCode2) {
                            "  profile: {type: shaped, shaper: zv, modes: [3]}\n  horizon_s: 100\n",
                            "  profile: {type: bang_bang, shaper: zv}\n",
                            "  damping: {units: report, values: [1, 2]}\n",
-                           "  band_urad: 0\n"}) {
+                           "  band_urad: 0\n",
+                           "  profile: {type: symmetric_switches, fractions: [0.3, 0.2]}\n",
+                           "  profile: {type: symmetric_switches, fractions: [0.02]}\n",
+                           "  profile: {type: symmetric_switches, middle_shift_s: 11}\n",
+                           "  profile: {type: bang_bang, angle_trim_urad: 5}\n",
+                           "  stiffness_scalings: [0.8, 20]\n",
+                           "design_kind  profile: {type: bang_bang}\n",
+                           "design_kind  band_urad: 10\ndesign:\n  switches: 9\n",
+                           "design_kind  band_urad: 10\ndesign:\n  margin: 0\n",
+                           "design_kind  band_urad: 10\ndesign:\n  modes: [1]\n"}) {
     fs::remove_all(dir);
     fs::create_directories(dir);
-    EXPECT_EQ(RunCli(dir, body), 2) << body;
+    std::string text = body;
+    std::string kind = "slew";
+    if (text.rfind("design_kind", 0) == 0) {
+      text = text.substr(11);
+      kind = "slew_design";
+    }
+    EXPECT_EQ(RunCli(dir, text, kind), 2) << body;
     std::ifstream in(dir / "stderr");
     const std::string err(std::istreambuf_iterator<char>(in), {});
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << body << err;

@@ -19,6 +19,7 @@
 #include "jobs/modes_kind.h"
 #include "jobs/montecarlo_kind.h"
 #include "jobs/response_kind.h"
+#include "jobs/slew_design_kind.h"
 #include "jobs/slew_kind.h"
 #include "model/parameters.h"
 
@@ -33,7 +34,7 @@ struct KindList {
 };
 using JobKinds =
     KindList<IdentifyKind, ModesKind, ManeuverKind, ResponseKind, DesignKind, MonteCarloKind, FeModesKind,
-             SlewKind>;
+             SlewKind, SlewDesignKind>;
 using JobInput = JobKinds::Input;
 
 /// The kind whose Input is `Input` (void if none).

@@ -28,6 +28,21 @@ bool SlewJobInput::IsValid(std::string* error) const {
       if (shaped_modes[j] == shaped_modes[i]) return fail("slew.profile.modes: mode " + std::to_string(shaped_modes[i]) + " twice");
   }
   if (!(ei_tolerance >= 0.0 && ei_tolerance < 1.0)) return fail("slew.profile.ei_tolerance: must be in [0, 1)");
+  if (switch_fractions.size() > static_cast<size_t>(kMaxSwitchFractions))
+    return fail("slew.profile.fractions: at most " + std::to_string(kMaxSwitchFractions) + " switch fractions");
+  for (size_t i = 0; i < switch_fractions.size(); ++i) {
+    const double lo = i == 0 ? 0.0 : switch_fractions[i - 1];
+    if (!(switch_fractions[i] > lo && switch_fractions[i] < 0.5))
+      return fail("slew.profile.fractions: must be strictly increasing inside (0, 0.5)");
+  }
+  if (profile == SlewProfileKind::kSymmetricSwitches && !(SymmetricSwitchAngleFactor(switch_fractions) > 0.0))
+    return fail("slew.profile.fractions: these switches turn the antenna backwards");
+  if (!(std::abs(angle_trim_rad) <= kMaxAngleTrimRad)) return fail("slew.profile.angle_trim_urad: must be within +-10000 urad");
+  if (!(std::abs(middle_shift_s) <= kMaxMiddleShiftS)) return fail("slew.profile.middle_shift_s: must be within +-10 s");
+  if (stiffness_scalings.size() > static_cast<size_t>(kMaxStiffnessScalings))
+    return fail("slew.stiffness_scalings: at most " + std::to_string(kMaxStiffnessScalings) + " scalings");
+  for (double f : stiffness_scalings)
+    if (!(f >= 0.1 && f <= 10.0)) return fail("slew.stiffness_scalings: each must be in [0.1, 10]");
   if (!(band_rad > 0.0 && band_rad <= 1.0)) return fail("slew.band_urad: must be in (0, 1e6] urad");
   if (!(horizon_s > 0.0 && horizon_s <= kMaxSlewHorizonS)) return fail("slew.horizon_s: must be in (0, 1e4] s");
   if (output_points < 2 || output_points > kMaxOutputPoints) return fail("slew.output_points: must be between 2 and 100000");
@@ -43,16 +58,20 @@ std::optional<double> TimeToQuiet(const std::vector<double>& t, const std::vecto
   return t[first];
 }
 
-SlewJobResult RunSlewJob(const AntennaModel& model, const SlewJobInput& in) {
-  const auto start = std::chrono::steady_clock::now();
-  std::string error;
-  if (!in.IsValid(&error)) throw std::invalid_argument(error);
-  SlewJobResult r;
-  r.variant = model.variant();
-  const double inertia = model.RigidAntennaInertia();
+AntennaModel ScaledStiffnessModel(const AntennaModel& model, double scaling) {
+  SystemParameters p = model.parameters();
+  p.mast.base_stiffness_Nm_per_rad *= scaling;
+  p.mast.joint_stiffness_Nm_per_rad *= scaling;
+  p.antenna.dish_stiffness_Nm_per_rad *= scaling;
+  return AntennaModel(p, model.variant());
+}
 
+void BuildSlewProfile(const AntennaModel& model, const SlewJobInput& in, SlewJobResult* result) {
+  SlewJobResult& r = *result;
+  const double inertia = model.RigidAntennaInertia();
   // The oscillatory modes of the linearized model at the final pitch.
   const ModesJobResult linear = RunModesJob(model, in.angle_rad);
+  r.mode_frequencies_rad_s.clear();
   for (const Mode& m : linear.analysis.modes)
     if (m.kind == ModeKind::kOscillatory) r.mode_frequencies_rad_s.push_back(m.natural_frequency_rad_s);
 
@@ -71,10 +90,22 @@ SlewJobResult RunSlewJob(const AntennaModel& model, const SlewJobInput& in) {
       r.profile = CoastProfile(in.torque_Nm, inertia, in.angle_rad, r.coast_s);
       break;
     }
-    case SlewProfileKind::kShaped: {
+    case SlewProfileKind::kShaped:
+    case SlewProfileKind::kSymmetricSwitches: {
+      const TorqueProfile unshaped =
+          in.profile == SlewProfileKind::kShaped
+              ? BangBangProfile(in.torque_Nm, inertia, in.angle_rad)
+              : SymmetricSwitchProfile(in.torque_Nm, inertia, in.angle_rad + in.angle_trim_rad, in.switch_fractions,
+                                       in.middle_shift_s);
+      // shaped: all modes unless listed; symmetric_switches: only the
+      // listed ones (the switches themselves handle the others).
       std::vector<int> chosen = in.shaped_modes;
-      if (chosen.empty())
+      if (chosen.empty() && in.profile == SlewProfileKind::kShaped)
         for (size_t k = 0; k < r.mode_frequencies_rad_s.size(); ++k) chosen.push_back(static_cast<int>(k) + 1);
+      if (chosen.empty()) {
+        r.profile = unshaped;
+        break;
+      }
       Shaper shaper{{0.0}, {1.0}};
       for (int k : chosen) {
         if (k > static_cast<int>(r.mode_frequencies_rad_s.size()))
@@ -85,15 +116,15 @@ SlewJobResult RunSlewJob(const AntennaModel& model, const SlewJobInput& in) {
         shaper = Convolve(shaper, MakeShaper(in.shaper, omega, in.ei_tolerance));
       }
       r.shaper = shaper;
-      r.profile = ShapeProfile(BangBangProfile(in.torque_Nm, inertia, in.angle_rad), shaper);
+      r.profile = ShapeProfile(unshaped, shaper);
       break;
     }
   }
   r.slew_end_s = r.profile.end_time_s();
-  if (r.slew_end_s >= in.horizon_s)
-    throw std::invalid_argument("slew.horizon_s: the slew itself lasts " + std::to_string(r.slew_end_s) +
-                                " s, longer than the horizon");
+}
 
+void SimulateSlew(const AntennaModel& model, const SlewJobInput& in, SlewJobResult* result) {
+  SlewJobResult& r = *result;
   MotorLaw motor;
   motor.profile = r.profile;
   motor.saturation_Nm = in.torque_Nm;
@@ -111,13 +142,36 @@ SlewJobResult RunSlewJob(const AntennaModel& model, const SlewJobInput& in) {
   r.simulation = SimulateNonlinear(model, motor, setup);
 
   const IntegrationResult& traj = r.simulation.integration;
+  r.pointing_error_rad.clear();
+  r.peak_torque_Nm = 0.0;
+  r.residual_vibration_energy_J = 0.0;
   for (size_t i = 0; i < traj.t.size(); ++i) {
     const State& x = traj.x[i];
     r.pointing_error_rad.push_back(x[1] + x[2] + x[3] - in.angle_rad);
     r.peak_torque_Nm = std::max(r.peak_torque_Nm, std::abs(r.simulation.torque_Nm[i]));
     if (traj.t[i] == r.slew_end_s) r.residual_vibration_energy_J = r.simulation.energy_J[i];
   }
+  r.time_to_quiet_s.reset();
   if (traj.completed()) r.time_to_quiet_s = TimeToQuiet(traj.t, r.pointing_error_rad, in.band_rad);
+}
+
+SlewJobResult RunSlewJob(const AntennaModel& model, const SlewJobInput& in) {
+  const auto start = std::chrono::steady_clock::now();
+  std::string error;
+  if (!in.IsValid(&error)) throw std::invalid_argument(error);
+  SlewJobResult r;
+  r.variant = model.variant();
+  BuildSlewProfile(model, in, &r);
+  if (r.slew_end_s >= in.horizon_s)
+    throw std::invalid_argument("slew.horizon_s: the slew itself lasts " + std::to_string(r.slew_end_s) +
+                                " s, longer than the horizon");
+  SimulateSlew(model, in, &r);
+  for (double f : in.stiffness_scalings) {
+    SlewJobResult scaled = r;  // the same profile
+    SimulateSlew(ScaledStiffnessModel(model, f), in, &scaled);
+    r.stiffness_cases.push_back({f, scaled.time_to_quiet_s, scaled.residual_vibration_energy_J,
+                                 scaled.peak_torque_Nm, scaled.simulation.integration.completed()});
+  }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -18,16 +18,21 @@
 
 namespace antenna {
 
-enum class SlewProfileKind { kBangBang, kCoast, kShaped };
-inline constexpr EnumNames<SlewProfileKind, 3> kSlewProfileKindNames{{{
+enum class SlewProfileKind { kBangBang, kCoast, kShaped, kSymmetricSwitches };
+inline constexpr EnumNames<SlewProfileKind, 4> kSlewProfileKindNames{{{
     {SlewProfileKind::kBangBang, "bang_bang"},
     {SlewProfileKind::kCoast, "bang_coast_bang"},
     {SlewProfileKind::kShaped, "shaped"},
+    {SlewProfileKind::kSymmetricSwitches, "symmetric_switches"},
 }}};
 
 /// Bounds of the slew job.
 inline constexpr double kMaxSlewHorizonS = 1e4;
 inline constexpr int kMaxShapedModes = 4;
+inline constexpr int kMaxSwitchFractions = 8;    ///< symmetric_switches: s_i per half
+inline constexpr double kMaxAngleTrimRad = 0.01;  ///< |angle_trim| <= 10 mrad
+inline constexpr double kMaxMiddleShiftS = 10.0;  ///< |middle_shift_s| <= 10 s
+inline constexpr int kMaxStiffnessScalings = 16;
 
 struct SlewJobInput {
   SlewProfileKind profile = SlewProfileKind::kBangBang;  ///< slew.profile.type
@@ -42,6 +47,22 @@ struct SlewJobInput {
   ShaperKind shaper = ShaperKind::kZvd;
   std::vector<int> shaped_modes;
   double ei_tolerance = 0.05;  ///< the EI shaper's V, [0, 1)
+  /// symmetric_switches (sim/torque_profile.h SymmetricSwitchProfile): the
+  /// switch fractions s_1 < ... < s_k of the first half, in (0, 1/2), and
+  /// the final-angle correction: the rigid profile is built for
+  /// angle + angle_trim (the mast's motion during the slew moves the
+  /// gimbal's rest angle; slew_design finds the trim), while the pointing
+  /// error and the damping refer to the angle itself.
+  std::vector<double> switch_fractions;
+  double angle_trim_rad = 0.0;
+  /// symmetric_switches: the middle switch at T/2 + middle_shift_s (the
+  /// rate correction; |shift| < 10 s and inside the middle segments).
+  double middle_shift_s = 0.0;
+  /// The same profile and damping re-simulated with the mast's and the
+  /// dish's springs (lambda1, lambda2, lambda4) scaled by each factor, as
+  /// if the model's stiffness were that far off (slew.stiffness_scalings,
+  /// each in [0.1, 10]).
+  std::vector<double> stiffness_scalings;
   /// Damping after the slew (slew.damping: units, values): u = -k.(x - x_ref)
   /// clipped at torque_Nm from the slew's end on. Unset: the motor is off.
   std::optional<Vector8d> gains;
@@ -54,6 +75,15 @@ struct SlewJobInput {
 
   /// Errors name the problem-file key (slew.*, integrator.*) first.
   bool IsValid(std::string* error) const;
+};
+
+/// One re-simulation of the profile on a model with scaled stiffness.
+struct SlewStiffnessCase {
+  double scaling = 1.0;
+  std::optional<double> time_to_quiet_s;
+  double residual_vibration_energy_J = 0.0;
+  double peak_torque_Nm = 0.0;
+  bool completed = true;
 };
 
 struct SlewJobResult {
@@ -72,8 +102,22 @@ struct SlewJobResult {
   /// T + V at the slew's end (the rigid antenna is at rest there).
   double residual_vibration_energy_J = 0.0;
   double peak_torque_Nm = 0.0;
+  std::vector<SlewStiffnessCase> stiffness_cases;  ///< one per stiffness_scalings entry
   double wall_time_s = 0.0;
 };
+
+/// The model with lambda1, lambda2, lambda4 scaled by `scaling` (the
+/// gimbal's lambda3 and everything else unchanged).
+AntennaModel ScaledStiffnessModel(const AntennaModel& model, double scaling);
+
+/// The slew's torque profile for `input` on `model` (what RunSlewJob
+/// simulates); fills result->profile, coast_s, shaper, the mode lists.
+void BuildSlewProfile(const AntennaModel& model, const SlewJobInput& input, SlewJobResult* result);
+
+/// Simulates `result->profile` (then the damping) on `model`, fills the
+/// simulation, pointing error, time to quiet, residual energy and peak
+/// torque of `result`.
+void SimulateSlew(const AntennaModel& model, const SlewJobInput& input, SlewJobResult* result);
 
 /// Runs the slew. Throws std::invalid_argument for input that fails IsValid
 /// or a shaped mode the model does not have.

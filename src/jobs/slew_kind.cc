@@ -20,6 +20,12 @@ json Summary(const SlewJobInput& in, const SlewJobResult& r) {
                   {"switch_times_s", r.profile.switch_times_s},
                   {"torques_Nm", r.profile.torques_Nm}};
   if (in.profile == SlewProfileKind::kCoast) j["profile"]["coast_s"] = r.coast_s;
+  if (in.profile == SlewProfileKind::kSymmetricSwitches) {
+    j["profile"]["fractions"] = in.switch_fractions;
+    j["profile"]["angle_trim_rad"] = in.angle_trim_rad;
+    j["profile"]["angle_trim_urad"] = 1e6 * in.angle_trim_rad;
+    j["profile"]["middle_shift_s"] = in.middle_shift_s;
+  }
   if (r.shaper) {
     j["profile"]["shaper"] = {{"kind", kShaperKindNames.Name(in.shaper)},
                               {"modes_rad_s", r.shaped_modes_rad_s},
@@ -35,6 +41,17 @@ json Summary(const SlewJobInput& in, const SlewJobResult& r) {
   if (r.time_to_quiet_s) j["time_to_quiet_s"] = *r.time_to_quiet_s;
   j["residual_vibration_energy_J"] = r.residual_vibration_energy_J;
   j["peak_torque_Nm"] = r.peak_torque_Nm;
+  if (!r.stiffness_cases.empty()) {
+    json cases = json::array();
+    for (const SlewStiffnessCase& c : r.stiffness_cases) {
+      json e = {{"scaling", c.scaling}, {"quiet", c.time_to_quiet_s.has_value()},
+                {"residual_vibration_energy_J", c.residual_vibration_energy_J},
+                {"peak_torque_Nm", c.peak_torque_Nm}, {"completed", c.completed}};
+      if (c.time_to_quiet_s) e["time_to_quiet_s"] = *c.time_to_quiet_s;
+      cases.push_back(e);
+    }
+    j["stiffness_cases"] = cases;
+  }
   j["saturated"] = r.simulation.saturated;
   j["damping"] = in.gains_si.has_value();
   if (!r.pointing_error_rad.empty()) j["final_pointing_error_rad"] = r.pointing_error_rad.back();
@@ -94,13 +111,12 @@ std::vector<PlotSpec> Plots(const SlewJobResult& r) {
 
 }  // namespace
 
-SlewKind::Input SlewKind::Read(YamlMap& top) {
-  Input in;
-  in.integrator = ReadIntegrator(top);
-  YamlMap m = top.Map("slew");
+void ReadSlewSection(YamlMap& m, SlewJobInput* input, bool with_profile) {
+  SlewJobInput& in = *input;
   in.angle_rad = ReadAngleDeg(m, "angle_deg", 90.0);
   in.torque_Nm = m.Number("torque_Nm", in.torque_Nm);
-  if (auto p = m.OptionalMap("profile")) {
+  if (!with_profile) m.Reject("profile", "the design finds the profile");
+  if (auto p = with_profile ? m.OptionalMap("profile") : std::nullopt) {
     std::vector<std::string> kinds;
     for (const auto& e : kSlewProfileKindNames.entries) kinds.emplace_back(e.second);
     in.profile = *kSlewProfileKindNames.Parse(p->Choice("type", kinds));
@@ -109,7 +125,16 @@ SlewKind::Input SlewKind::Read(YamlMap& top) {
     } else {
       p->Reject("coast_s", "only a bang_coast_bang profile has a coast");
     }
-    if (in.profile == SlewProfileKind::kShaped) {
+    if (in.profile == SlewProfileKind::kSymmetricSwitches) {
+      if (p->Has("fractions")) in.switch_fractions = p->Numbers("fractions");
+      in.angle_trim_rad = 1e-6 * p->Number("angle_trim_urad", 0.0);
+      in.middle_shift_s = p->Number("middle_shift_s", 0.0);
+    } else {
+      for (const char* k : {"fractions", "angle_trim_urad", "middle_shift_s"})
+        p->Reject(k, "only a symmetric_switches profile has it");
+    }
+    if (in.profile == SlewProfileKind::kShaped ||
+        (in.profile == SlewProfileKind::kSymmetricSwitches && p->Has("shaper"))) {
       std::vector<std::string> shapers;
       for (const auto& e : kShaperKindNames.entries) shapers.emplace_back(e.second);
       in.shaper = *kShaperKindNames.Parse(p->Choice("shaper", shapers));
@@ -121,7 +146,8 @@ SlewKind::Input SlewKind::Read(YamlMap& top) {
       }
       in.ei_tolerance = p->Number("ei_tolerance", in.ei_tolerance);
     } else {
-      for (const char* k : {"shaper", "modes", "ei_tolerance"}) p->Reject(k, "only a shaped profile has it");
+      for (const char* k : {"shaper", "modes", "ei_tolerance"})
+        p->Reject(k, "only a shaped or a symmetric_switches profile with a shaper has it");
     }
     p->RejectUnknownKeys();
   }
@@ -132,10 +158,36 @@ SlewKind::Input SlewKind::Read(YamlMap& top) {
     in.gains = ReadGains(*g, "values");
     g->RejectUnknownKeys();
   }
+  if (m.Has("stiffness_scalings")) in.stiffness_scalings = m.Numbers("stiffness_scalings");
   in.band_rad = 1e-6 * m.Number("band_urad", 1e6 * in.band_rad);
   in.horizon_s = m.Number("horizon_s", in.horizon_s);
   in.output_points = m.Integer("output_points", in.output_points);
   m.RejectUnknownKeys();
+}
+
+void ResolveSlewGains(const AntennaModel& model, SlewJobInput* in, nlohmann::json* summary) {
+  if (!in->gains) return;
+  Vector8d si;
+  std::string error;
+  if (!GainsInSi(model, *in->gains, in->gain_units, &si, &error)) throw JobInputError("slew.damping.values", error);
+  in->gains_si = si;
+  (*summary)["gains"] = {{"units_given", kGainUnitNames.Name(in->gain_units)},
+                         {"report_units", VectorJson(si / model.normalization_kgm2())},
+                         {"si", VectorJson(si)}};
+}
+
+nlohmann::json SlewSummary(const SlewJobInput& in, const SlewJobResult& r) { return Summary(in, r); }
+std::vector<PlotSpec> SlewPlots(const SlewJobResult& r) { return Plots(r); }
+void AddSlewTables(const SlewJobResult& r, JobOutcome* out) {
+  out->tables.emplace_back("slew.csv", SlewCsv(r));
+  if (r.shaper) out->tables.emplace_back("sensitivity.csv", SensitivityCsv(r));
+}
+
+SlewKind::Input SlewKind::Read(YamlMap& top) {
+  Input in;
+  in.integrator = ReadIntegrator(top);
+  YamlMap m = top.Map("slew");
+  ReadSlewSection(m, &in, true);
   Validate(in, top);
   return in;
 }
@@ -145,15 +197,7 @@ JobOutcome SlewKind::Run(const Problem& problem, const Input& input, const RunCo
   Input in = input;
   in.integrator.control = &control;
   JobOutcome out;
-  if (in.gains) {
-    Vector8d si;
-    std::string error;
-    if (!GainsInSi(model, *in.gains, in.gain_units, &si, &error)) throw JobInputError("slew.damping.values", error);
-    in.gains_si = si;
-    out.summary["gains"] = {{"units_given", kGainUnitNames.Name(in.gain_units)},
-                            {"report_units", VectorJson(si / model.normalization_kgm2())},
-                            {"si", VectorJson(si)}};
-  }
+  ResolveSlewGains(model, &in, &out.summary);
   SlewJobResult r;
   try {
     r = RunSlewJob(model, in);
@@ -166,8 +210,7 @@ JobOutcome SlewKind::Run(const Problem& problem, const Input& input, const RunCo
     throw JobInputError("slew", what);
   }
   out.summary.update(Summary(in, r));
-  out.tables.emplace_back("slew.csv", SlewCsv(r));
-  if (r.shaper) out.tables.emplace_back("sensitivity.csv", SensitivityCsv(r));
+  AddSlewTables(r, &out);
   out.plot_csv = "slew.csv";
   out.plots = Plots(r);
   SetIntegrationEnding(r.simulation.integration, "the slew simulation", &out);

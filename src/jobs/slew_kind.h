@@ -9,6 +9,21 @@
 
 namespace antenna {
 
+/// The `slew:` section (angle, torque, profile if `with_profile`, damping,
+/// stiffness_scalings, band, horizon, output points) into `input`; the
+/// slew_design kind reads the same section without a profile.
+void ReadSlewSection(YamlMap& section, SlewJobInput* input, bool with_profile);
+
+/// `input->gains` (report or SI units) to `input->gains_si` on `model`,
+/// and the summary's "gains" block. Throws JobInputError.
+void ResolveSlewGains(const AntennaModel& model, SlewJobInput* input, nlohmann::json* summary);
+
+/// The slew job's summary, slew.csv and plots (shared with slew_design).
+nlohmann::json SlewSummary(const SlewJobInput& input, const SlewJobResult& result);
+/// slew.csv, and sensitivity.csv if the profile is shaped.
+void AddSlewTables(const SlewJobResult& result, JobOutcome* out);
+std::vector<PlotSpec> SlewPlots(const SlewJobResult& result);
+
 struct SlewKind {
   using Input = SlewJobInput;
   static constexpr const char* kName = "slew";

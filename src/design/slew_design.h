@@ -1,0 +1,102 @@
+#ifndef ANTENNA_DESIGN_SLEW_DESIGN_H_
+#define ANTENNA_DESIGN_SLEW_DESIGN_H_
+
+// The time-optimal symmetric multi-switch slew on the nonlinear model
+// (issue 12; design/slew.md): the switch fractions of
+// SymmetricSwitchProfile and the final-angle trim as NLopt variables
+// (LN_COBYLA), every candidate simulated on the nonlinear 4-DOF model with
+// the damping that follows the slew.
+//
+//   minimize   T(s, trim)                       (closed form, torque_profile.h)
+//   subject to e_max(s, trim) = max over the models and t in [T, T + window]
+//              of |dish pointing error(t)| <= margin * band
+//              s_1 < s_2 < ... < s_k inside (0, 1/2)
+//
+// A candidate that meets the constraint is quiet at the end of its slew in
+// the window; the job's verification then simulates the whole horizon.
+// Each start runs two phases: first e_max is minimized until it meets the
+// constraint (COBYLA from an infeasible start rarely finds the narrow
+// feasible set by itself), then T is minimized inside it. Starts are spread
+// over threads; each start is deterministic, so the result does not depend
+// on the thread count.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/enum_names.h"
+#include "core/run_control.h"
+#include "jobs/slew_job.h"
+#include "model/antenna_model.h"
+
+namespace antenna {
+
+/// Defaults and bounds of the slew design (problem file `design:`).
+struct SlewDesignOptions {
+  /// s_i per half, [0, kMaxSwitchFractions]; 0: the (shaped) bang-bang,
+  /// only the final-angle correction is designed.
+  int switches = 2;
+  int starts = 8;                ///< [1, kMaxStarts]; start 0 is evenly spaced, the others random
+  unsigned seed = 1;             ///< of the random starts
+  double window_s = 60.0;        ///< after the slew, (0, 1000] s
+  double margin = 0.5;           ///< e_max <= margin * band, (0, 1]
+  int max_evaluations = 400;     ///< per start and phase, [10, 100000]
+  double output_step_s = 0.05;   ///< sampling of the pointing error, (0, 1] s
+  /// Robust option: the constraint holds on the nominal model and on every
+  /// model with lambda1, lambda2, lambda4 scaled by these factors, [0.1, 10].
+  std::vector<double> stiffness_scalings;
+  int threads = 0;               ///< 0: all cores, else [1, 64]
+  /// The candidates' simulations (looser than the verification's default).
+  IntegratorOptions integrator = [] {
+    IntegratorOptions o;
+    o.relative_tolerance = 1e-9;
+    o.absolute_tolerance = 1e-11;
+    return o;
+  }();
+  const RunControl* control = nullptr;  ///< time limit (set by the job runner)
+
+  static constexpr int kMaxStarts = 64;
+  /// Errors name the problem-file key first (design.*).
+  bool IsValid(std::string* error) const;
+};
+
+enum class SlewDesignTermination { kConverged, kInfeasible, kSolverFailed, kTimeLimit };
+inline constexpr EnumNames<SlewDesignTermination, 4> kSlewDesignTerminationNames{{{
+    {SlewDesignTermination::kConverged, "converged"},
+    {SlewDesignTermination::kInfeasible, "infeasible"},
+    {SlewDesignTermination::kSolverFailed, "solver_failed"},
+    {SlewDesignTermination::kTimeLimit, "time_limit"},
+}}};
+
+struct SlewDesignStart {
+  std::vector<double> initial_fractions;
+  std::vector<double> fractions;
+  double angle_trim_rad = 0.0;
+  double middle_shift_s = 0.0;
+  double slew_end_s = 0.0;          ///< T at the end of the start
+  double max_pointing_error_rad = 0.0;  ///< e_max at the end of the start
+  int evaluations = 0;              ///< both phases
+  SlewDesignTermination termination = SlewDesignTermination::kSolverFailed;
+  std::string message;
+  double wall_time_s = 0.0;
+};
+
+struct SlewDesignResult {
+  std::vector<SlewDesignStart> starts;
+  int best_start = -1;  ///< the shortest converged slew; -1 if none converged
+  /// If none converged: the start with the least pointing error after the
+  /// slew (-1 if no start could be evaluated), for the job to show.
+  int least_error_start = -1;
+  int evaluations = 0;
+  double wall_time_s = 0.0;
+};
+
+/// Designs the slew of `base` (angle, torque, band, damping gains in SI)
+/// on `model`. Throws std::invalid_argument if `options` or `base` fail
+/// IsValid.
+SlewDesignResult DesignSymmetricSlew(const AntennaModel& model, const SlewJobInput& base,
+                                     const SlewDesignOptions& options);
+
+}  // namespace antenna
+
+#endif  // ANTENNA_DESIGN_SLEW_DESIGN_H_

@@ -1,0 +1,132 @@
+#include "jobs/slew_design_kind.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "io/json_format.h"
+#include "io/problem.h"
+#include "io/problem_reading.h"
+#include "jobs/kind_support.h"
+#include "jobs/slew_kind.h"
+
+namespace antenna {
+
+using nlohmann::json;
+
+SlewDesignKind::Input SlewDesignKind::Read(YamlMap& top) {
+  Input in;
+  in.slew.integrator = ReadIntegrator(top);
+  YamlMap m = top.Map("slew");
+  ReadSlewSection(m, &in.slew, false);
+  if (auto d = top.OptionalMap("design")) {
+    SlewDesignOptions& o = in.design;
+    o.switches = d->Integer("switches", o.switches);
+    o.starts = d->Integer("starts", o.starts);
+    const int seed = d->Integer("seed", static_cast<int>(o.seed));
+    if (seed < 0) d->Fail("seed", "must be a non-negative integer");
+    o.seed = static_cast<unsigned>(seed);
+    o.window_s = d->Number("window_s", o.window_s);
+    o.margin = d->Number("margin", o.margin);
+    o.max_evaluations = d->Integer("max_evaluations", o.max_evaluations);
+    o.output_step_s = d->Number("output_step_s", o.output_step_s);
+    if (d->Has("stiffness_scalings")) o.stiffness_scalings = d->Numbers("stiffness_scalings");
+    o.threads = d->Integer("threads", o.threads);
+    // The profile may be shaped on listed modes (slew.profile's shaper keys).
+    if (d->Has("shaper")) {
+      std::vector<std::string> shapers;
+      for (const auto& e : kShaperKindNames.entries) shapers.emplace_back(e.second);
+      in.slew.shaper = *kShaperKindNames.Parse(d->Choice("shaper", shapers));
+      for (double v : d->Numbers("modes")) {
+        if (v != std::floor(v)) d->Fail("modes", "mode numbers are whole numbers");
+        in.slew.shaped_modes.push_back(static_cast<int>(std::clamp(v, -1e6, 1e6)));
+      }
+      in.slew.ei_tolerance = d->Number("ei_tolerance", in.slew.ei_tolerance);
+    } else {
+      for (const char* k : {"modes", "ei_tolerance"}) d->Reject(k, "only with a shaper");
+    }
+    if (auto i = d->OptionalMap("integrator")) {
+      o.integrator.relative_tolerance = i->Number("rtol", o.integrator.relative_tolerance);
+      o.integrator.absolute_tolerance = i->Number("atol", o.integrator.absolute_tolerance);
+      i->RejectUnknownKeys();
+    }
+    d->RejectUnknownKeys();
+  }
+  Validate(in, top);
+  return in;
+}
+
+JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const RunControl& control) {
+  const AntennaModel model = MakeModel(problem, input.slew.angle_rad);
+  Input in = input;
+  in.slew.integrator.control = &control;
+  in.design.control = &control;
+  JobOutcome out;
+  ResolveSlewGains(model, &in.slew, &out.summary);
+  SlewDesignJobResult r;
+  try {
+    r = RunSlewDesignJob(model, in);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const size_t colon = what.find(": ");
+    if ((what.rfind("slew.", 0) == 0 || what.rfind("design.", 0) == 0) && colon != std::string::npos)
+      throw JobInputError(what.substr(0, colon), what.substr(colon + 2));
+    throw JobInputError("design", what);
+  }
+  json starts = json::array();
+  for (const SlewDesignStart& s : r.design.starts) {
+    json j = {{"initial_fractions", s.initial_fractions},
+              {"fractions", s.fractions},
+              {"angle_trim_rad", s.angle_trim_rad},
+              {"middle_shift_s", s.middle_shift_s},
+              {"slew_end_s", s.slew_end_s},
+              {"max_pointing_error_after_slew_rad", s.max_pointing_error_rad},
+              {"evaluations", s.evaluations},
+              {"termination", kSlewDesignTerminationNames.Name(s.termination)},
+              {"wall_time_s", s.wall_time_s}};
+    if (!s.message.empty()) j["message"] = s.message;
+    starts.push_back(j);
+  }
+  json design = {{"switches", in.design.switches},
+                 {"window_s", in.design.window_s},
+                 {"margin", in.design.margin},
+                 {"stiffness_scalings", in.design.stiffness_scalings},
+                 {"starts", starts},
+                 {"best_start", r.design.best_start},
+                 {"verified_start", r.verified_start},
+                 {"converged", r.converged},
+                 {"evaluations", r.design.evaluations},
+                 {"design_wall_time_s", r.design.wall_time_s}};
+  out.summary["design"] = design;
+  char why[200];
+  std::snprintf(why, sizeof why, "no start found a slew after which the dish stays within %.3g urad for %.3g s",
+                in.design.margin * in.slew.band_rad * 1e6, in.design.window_s);
+  if (!r.verification) {
+    out.success = false;
+    out.termination = "infeasible";
+    out.failure = why;
+    return out;
+  }
+  out.summary.update(SlewSummary(*r.best_input, *r.verification));
+  AddSlewTables(*r.verification, &out);
+  out.plot_csv = "slew.csv";
+  out.plots = SlewPlots(*r.verification);
+  SetIntegrationEnding(r.verification->simulation.integration, "the verification simulation", &out);
+  if (out.success && !r.converged) {
+    const SlewDesignStart& v = r.design.starts[r.verified_start];
+    out.success = false;
+    out.termination = "infeasible";
+    char more[120];
+    std::snprintf(more, sizeof more, " (least: %.3g urad, start %d, verified and written)",
+                  v.max_pointing_error_rad * 1e6, r.verified_start);
+    out.failure = std::string(why) + more;
+  }
+  if (out.success && !r.verification->time_to_quiet_s) {
+    out.success = false;
+    out.termination = "not_quiet";
+    out.failure = "the designed slew does not reach quiet within the horizon";
+  }
+  return out;
+}
+
+}  // namespace antenna
