@@ -35,9 +35,10 @@ for variant in ["report-1992", "consistent"]:
         label = p["type"]
         if p["type"] == "symmetric_switches":
             k = len(p.get("fractions", []))
-            label = ("%d switches per half" % k) if k else "bang_bang"
+            label = ("%d switches per half" % k) if k else ("shaped" if "shaper" in p else "bang_bang")
         if "shaper" in p:
-            label += " " + p["shaper"]["kind"] if p["type"] != "shaped" else " " + p["shaper"]["kind"]
+            kinds = p["shaper"].get("kinds") or []
+            label += " " + ("/".join(kinds) if kinds else p["shaper"]["kind"])
         if "coast_s" in p:
             label += " (coast %.2f s)" % p["coast_s"]
         if j.get("kind") == "slew_design":

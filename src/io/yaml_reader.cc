@@ -1,5 +1,7 @@
 #include "io/yaml_reader.h"
 
+#include <algorithm>
+
 #include <sys/stat.h>
 
 #include <cerrno>
@@ -318,6 +320,22 @@ std::string YamlMap::Choice(const std::string& key, const std::vector<std::strin
   std::string list;
   for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
   Fail(key, "'" + Printable(v) + "' is not one of: " + list);
+}
+
+std::vector<std::string> YamlMap::Choices(const std::string& key, const std::vector<std::string>& choices) {
+  const YAML::Node n = Get(key);
+  if (!n.IsSequence()) Fail(key, "expected a list, found " + Describe(n));
+  if (n.size() > kMaxListLength) Fail(key, "more than " + std::to_string(kMaxListLength) + " entries");
+  std::string all;
+  for (const std::string& c : choices) all += (all.empty() ? "" : ", ") + c;
+  std::vector<std::string> out;
+  for (const YAML::Node& e : n) {
+    if (!e.IsScalar()) Fail(key, "expected a list of names, found the element " + Describe(e));
+    if (std::find(choices.begin(), choices.end(), e.Scalar()) == choices.end())
+      Fail(key, "'" + e.Scalar() + "' is not one of: " + all);
+    out.push_back(e.Scalar());
+  }
+  return out;
 }
 
 std::vector<double> YamlMap::Numbers(const std::string& key) {

@@ -80,6 +80,8 @@ class YamlMap {
   std::string Choice(const std::string& key, const std::vector<std::string>& choices);
   std::string Choice(const std::string& key, const std::vector<std::string>& choices,
                      const std::string& fallback);
+  /// A list of at most kMaxListLength strings, each one of `choices`.
+  std::vector<std::string> Choices(const std::string& key, const std::vector<std::string>& choices);
   /// A list of at most kMaxListLength numbers.
   std::vector<double> Numbers(const std::string& key);
   /// Exactly `count` numbers; `what` says what they are in the message.

@@ -34,14 +34,7 @@ SlewDesignKind::Input SlewDesignKind::Read(YamlMap& top) {
     o.threads = d->Integer("threads", o.threads);
     // The profile may be shaped on listed modes (slew.profile's shaper keys).
     if (d->Has("shaper")) {
-      std::vector<std::string> shapers;
-      for (const auto& e : kShaperKindNames.entries) shapers.emplace_back(e.second);
-      in.slew.shaper = *kShaperKindNames.Parse(d->Choice("shaper", shapers));
-      for (double v : d->Numbers("modes")) {
-        if (v != std::floor(v)) d->Fail("modes", "mode numbers are whole numbers");
-        in.slew.shaped_modes.push_back(static_cast<int>(std::clamp(v, -1e6, 1e6)));
-      }
-      in.slew.ei_tolerance = d->Number("ei_tolerance", in.slew.ei_tolerance);
+      ReadShaperKeys(*d, &in.slew);
     } else {
       for (const char* k : {"modes", "ei_tolerance"}) d->Reject(k, "only with a shaper");
     }

@@ -28,6 +28,8 @@ bool SlewJobInput::IsValid(std::string* error) const {
       if (shaped_modes[j] == shaped_modes[i]) return fail("slew.profile.modes: mode " + std::to_string(shaped_modes[i]) + " twice");
   }
   if (!(ei_tolerance >= 0.0 && ei_tolerance < 1.0)) return fail("slew.profile.ei_tolerance: must be in [0, 1)");
+  if (!mode_shapers.empty() && mode_shapers.size() != shaped_modes.size())
+    return fail("slew.profile.shaper: a list of shapers needs one per entry of modes");
   if (switch_fractions.size() > static_cast<size_t>(kMaxSwitchFractions))
     return fail("slew.profile.fractions: at most " + std::to_string(kMaxSwitchFractions) + " switch fractions");
   for (size_t i = 0; i < switch_fractions.size(); ++i) {
@@ -106,15 +108,22 @@ void BuildSlewProfile(const AntennaModel& model, const SlewJobInput& in, SlewJob
         r.profile = unshaped;
         break;
       }
-      Shaper shaper{{0.0}, {1.0}};
-      for (int k : chosen) {
-        if (k > static_cast<int>(r.mode_frequencies_rad_s.size()))
-          throw std::invalid_argument("slew.profile.modes: the model has " + std::to_string(r.mode_frequencies_rad_s.size()) +
-                                      " flexible modes, not " + std::to_string(k));
-        const double omega = r.mode_frequencies_rad_s[k - 1];
-        r.shaped_modes_rad_s.push_back(omega);
-        shaper = Convolve(shaper, MakeShaper(in.shaper, omega, in.ei_tolerance));
-      }
+      // The shaper on the chosen modes of the linearized model at `pitch`.
+      auto shaper_at = [&](const std::vector<double>& frequencies, std::vector<double>* used) {
+        Shaper shaper{{0.0}, {1.0}};
+        for (size_t j = 0; j < chosen.size(); ++j) {
+          const int k = chosen[j];
+          const ShaperKind kind = in.mode_shapers.empty() ? in.shaper : in.mode_shapers[j];
+          if (k > static_cast<int>(frequencies.size()))
+            throw std::invalid_argument("slew.profile.modes: the model has " + std::to_string(frequencies.size()) +
+                                        " flexible modes, not " + std::to_string(k));
+          const double omega = frequencies[k - 1];
+          if (used) used->push_back(omega);
+          shaper = Convolve(shaper, MakeShaper(kind, omega, in.ei_tolerance));
+        }
+        return shaper;
+      };
+      const Shaper shaper = shaper_at(r.mode_frequencies_rad_s, &r.shaped_modes_rad_s);
       r.shaper = shaper;
       r.profile = ShapeProfile(unshaped, shaper);
       break;

@@ -46,6 +46,9 @@ struct SlewJobInput {
   /// default all), multi-mode by convolution.
   ShaperKind shaper = ShaperKind::kZvd;
   std::vector<int> shaped_modes;
+  /// One shaper per entry of shaped_modes (slew.profile.shaper given as a
+  /// list); empty: `shaper` for every mode.
+  std::vector<ShaperKind> mode_shapers;
   double ei_tolerance = 0.05;  ///< the EI shaper's V, [0, 1)
   /// symmetric_switches (sim/torque_profile.h SymmetricSwitchProfile): the
   /// switch fractions s_1 < ... < s_k of the first half, in (0, 1/2), and

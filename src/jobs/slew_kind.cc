@@ -27,8 +27,12 @@ json Summary(const SlewJobInput& in, const SlewJobResult& r) {
     j["profile"]["middle_shift_s"] = in.middle_shift_s;
   }
   if (r.shaper) {
-    j["profile"]["shaper"] = {{"kind", kShaperKindNames.Name(in.shaper)},
+    std::vector<std::string> kinds;
+    for (ShaperKind k : in.mode_shapers) kinds.emplace_back(kShaperKindNames.Name(k));
+    j["profile"]["shaper"] = {{"kind", in.mode_shapers.empty() ? std::string(kShaperKindNames.Name(in.shaper))
+                                                                : std::string("per mode")},
                               {"modes_rad_s", r.shaped_modes_rad_s},
+                              {"kinds", kinds},
                               {"impulse_times_s", r.shaper->times_s},
                               {"impulse_amplitudes", r.shaper->amplitudes},
                               {"duration_s", r.shaper->duration_s()}};
@@ -111,6 +115,24 @@ std::vector<PlotSpec> Plots(const SlewJobResult& r) {
 
 }  // namespace
 
+void ReadShaperKeys(YamlMap& p, SlewJobInput* in) {
+  std::vector<std::string> shapers;
+  for (const auto& e : kShaperKindNames.entries) shapers.emplace_back(e.second);
+  if (p.HasScalar("shaper")) {
+    in->shaper = *kShaperKindNames.Parse(p.Choice("shaper", shapers));
+  } else {
+    for (const std::string& name : p.Choices("shaper", shapers)) in->mode_shapers.push_back(*kShaperKindNames.Parse(name));
+    if (!p.Has("modes")) p.Fail("shaper", "a list of shapers needs the list of modes they act on");
+  }
+  if (p.Has("modes")) {
+    for (double v : p.Numbers("modes")) {
+      if (v != std::floor(v)) p.Fail("modes", "mode numbers are whole numbers");
+      in->shaped_modes.push_back(static_cast<int>(std::clamp(v, -1e6, 1e6)));
+    }
+  }
+  in->ei_tolerance = p.Number("ei_tolerance", in->ei_tolerance);
+}
+
 void ReadSlewSection(YamlMap& m, SlewJobInput* input, bool with_profile) {
   SlewJobInput& in = *input;
   in.angle_rad = ReadAngleDeg(m, "angle_deg", 90.0);
@@ -135,16 +157,7 @@ void ReadSlewSection(YamlMap& m, SlewJobInput* input, bool with_profile) {
     }
     if (in.profile == SlewProfileKind::kShaped ||
         (in.profile == SlewProfileKind::kSymmetricSwitches && p->Has("shaper"))) {
-      std::vector<std::string> shapers;
-      for (const auto& e : kShaperKindNames.entries) shapers.emplace_back(e.second);
-      in.shaper = *kShaperKindNames.Parse(p->Choice("shaper", shapers));
-      if (p->Has("modes")) {
-        for (double v : p->Numbers("modes")) {
-          if (v != std::floor(v)) p->Fail("modes", "mode numbers are whole numbers");
-          in.shaped_modes.push_back(static_cast<int>(std::clamp(v, -1e6, 1e6)));
-        }
-      }
-      in.ei_tolerance = p->Number("ei_tolerance", in.ei_tolerance);
+      ReadShaperKeys(*p, &in);
     } else {
       for (const char* k : {"shaper", "modes", "ei_tolerance"})
         p->Reject(k, "only a shaped or a symmetric_switches profile with a shaper has it");

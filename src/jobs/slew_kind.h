@@ -14,6 +14,10 @@ namespace antenna {
 /// slew_design kind reads the same section without a profile.
 void ReadSlewSection(YamlMap& section, SlewJobInput* input, bool with_profile);
 
+/// `shaper` (one name, or one per entry of `modes`), `modes`,
+/// `ei_tolerance` of a profile or a slew design section.
+void ReadShaperKeys(YamlMap& section, SlewJobInput* input);
+
 /// `input->gains` (report or SI units) to `input->gains_si` on `model`,
 /// and the summary's "gains" block. Throws JobInputError.
 void ResolveSlewGains(const AntennaModel& model, SlewJobInput* input, nlohmann::json* summary);
