@@ -224,7 +224,12 @@ TEST(SlewJob, BadInputIsOneLineAndExitCode2) {
                            "design_kind  profile: {type: bang_bang}\n",
                            "design_kind  band_urad: 10\ndesign:\n  switches: 9\n",
                            "design_kind  band_urad: 10\ndesign:\n  margin: 0\n",
-                           "design_kind  band_urad: 10\ndesign:\n  modes: [1]\n"}) {
+                           "design_kind  band_urad: 10\ndesign:\n  modes: [1]\n",
+                           "design_kind  band_urad: 10\ndesign:\n  damping_candidates:\n"
+                           "    - {name: a, units: report, values: [0, 0, 0, 0, 0, 0, 0, 0]}\n"
+                           "    - {name: a, units: report, values: [0, 0, 0, 0, 0, 0, 0, 0]}\n",
+                           "design_kind  damping: {units: report, values: [0, 0, 0, 0, 0, 0, 0, 0]}\ndesign:\n"
+                           "  damping_candidates:\n    - {name: a, units: report, values: [0, 0, 0, 0, 0, 0, 0, 0]}\n"}) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     std::string text = body;

@@ -117,20 +117,32 @@ struct Evaluator {
       // nonlinear coupling (dT/dth3) leaves. kCorrectionPasses passes, each a
       // simulation of the slew on the nominal model.
       const double inertia = models->front().RigidAntennaInertia();
+      // Robust option: the errors averaged over the models (the nominal
+      // one and every stiffness scaling), so that one correction serves
+      // them all; without it, the nominal model's.
+      const size_t correcting = options->robust_correction ? models->size() : 1;
       for (int pass = 0; pass < kCorrectionPasses; ++pass) {
         BuildSlewProfile(models->front(), in, &r);  // the shaper too, if any
         in.horizon_s = r.slew_end_s + 1e-3;
         in.output_points = 2;
         in.gains_si.reset();  // the state at the slew's end only
-        SimulateSlew(models->front(), in, &r);
-        if (!r.simulation.integration.completed()) break;
-        const State& x = r.simulation.integration.x.back();
-        const Eigen::Matrix4d m = models->front().MassMatrix(Eigen::Vector4d(x[0], x[1], x[2], x[3]));
-        const double eta0 = x[2] + (m(2, 0) * x[0] + m(2, 1) * x[1] + m(2, 3) * x[3]) / m(2, 2);
-        const double eta0_rate = x[6] + (m(2, 0) * x[4] + m(2, 1) * x[5] + m(2, 3) * x[7]) / m(2, 2);
-        in.angle_trim_rad =
-            std::clamp(in.angle_trim_rad - (eta0 - in.angle_rad), -kMaxAngleTrimRad, kMaxAngleTrimRad);
-        in.middle_shift_s = std::clamp(in.middle_shift_s - inertia * eta0_rate / (2.0 * in.torque_Nm),
+        double angle_error = 0.0, rate_error = 0.0;
+        bool completed = true;
+        for (size_t mi = 0; mi < correcting && completed; ++mi) {
+          const AntennaModel& model = (*models)[mi];
+          SimulateSlew(model, in, &r);
+          completed = r.simulation.integration.completed();
+          if (!completed) break;
+          const State& x = r.simulation.integration.x.back();
+          const Eigen::Matrix4d m = model.MassMatrix(Eigen::Vector4d(x[0], x[1], x[2], x[3]));
+          angle_error += x[2] + (m(2, 0) * x[0] + m(2, 1) * x[1] + m(2, 3) * x[3]) / m(2, 2) - in.angle_rad;
+          rate_error += x[6] + (m(2, 0) * x[4] + m(2, 1) * x[5] + m(2, 3) * x[7]) / m(2, 2);
+        }
+        if (!completed) break;
+        angle_error /= static_cast<double>(correcting);
+        rate_error /= static_cast<double>(correcting);
+        in.angle_trim_rad = std::clamp(in.angle_trim_rad - angle_error, -kMaxAngleTrimRad, kMaxAngleTrimRad);
+        in.middle_shift_s = std::clamp(in.middle_shift_s - inertia * rate_error / (2.0 * in.torque_Nm),
                                        -kMaxMiddleShiftS, kMaxMiddleShiftS);
       }
       last_shift_s = in.middle_shift_s;

@@ -45,6 +45,9 @@ struct SlewDesignOptions {
   /// Robust option: the constraint holds on the nominal model and on every
   /// model with lambda1, lambda2, lambda4 scaled by these factors, [0.1, 10].
   std::vector<double> stiffness_scalings;
+  /// With stiffness_scalings: the final-angle and rate correction from the
+  /// errors averaged over all the models instead of the nominal model's.
+  bool robust_correction = false;
   int threads = 0;               ///< 0: all cores, else [1, 64]
   /// The candidates' simulations (looser than the verification's default).
   IntegratorOptions integrator = [] {

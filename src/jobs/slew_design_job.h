@@ -10,13 +10,39 @@
 #include <string>
 
 #include "design/slew_design.h"
+#include "jobs/response_job.h"
 #include "jobs/slew_job.h"
 
 namespace antenna {
 
+/// A damping design to choose from (design.damping_candidates: {name,
+/// units, values}); gains_si is set by the kind.
+struct SlewDampingCandidate {
+  std::string name;
+  Vector8d gains = Vector8d::Zero();
+  GainUnits units = GainUnits::kReport;
+  Vector8d gains_si = Vector8d::Zero();
+};
+
+/// Its time to quiet on the designed profile: nominal and the worst over
+/// the nominal model and slew.stiffness_scalings (absent: not quiet).
+struct SlewDampingChoice {
+  std::string name;
+  std::optional<double> time_to_quiet_s;
+  std::optional<double> worst_time_to_quiet_s;
+};
+
+inline constexpr int kMaxDampingCandidates = 16;
+
 struct SlewDesignJobInput {
   SlewJobInput slew;            ///< slew: (no profile: the design finds it)
   SlewDesignOptions design;     ///< design:
+  /// The damping designs to pick from by the worst time to quiet over the
+  /// nominal model and slew.stiffness_scalings (ties: the nominal time,
+  /// then the first listed). The profile is designed with the first; the
+  /// correction does not depend on the damping (it is off during the
+  /// slew). Empty: slew.damping, if any. Not both.
+  std::vector<SlewDampingCandidate> damping_candidates;
   bool IsValid(std::string* error) const;
 };
 
@@ -27,6 +53,8 @@ struct SlewDesignJobResult {
   std::optional<SlewJobInput> best_input;
   std::optional<SlewJobResult> verification;
   int verified_start = -1;
+  std::vector<SlewDampingChoice> damping_choices;  ///< one per candidate
+  int chosen_damping = -1;                        ///< index into the candidates
   bool converged = false;  ///< the verified start met the design constraint
   double wall_time_s = 0.0;
 };

@@ -32,6 +32,19 @@ SlewDesignKind::Input SlewDesignKind::Read(YamlMap& top) {
     o.output_step_s = d->Number("output_step_s", o.output_step_s);
     if (d->Has("stiffness_scalings")) o.stiffness_scalings = d->Numbers("stiffness_scalings");
     o.threads = d->Integer("threads", o.threads);
+    o.robust_correction = d->Boolean("robust_correction", o.robust_correction);
+    if (d->Has("damping_candidates")) {
+      std::vector<std::string> units;
+      for (const auto& entry : kGainUnitNames.entries) units.emplace_back(entry.second);
+      for (YamlMap& c : d->MapList("damping_candidates")) {
+        SlewDampingCandidate cand;
+        cand.name = c.String("name");
+        cand.units = *kGainUnitNames.Parse(c.Choice("units", units));
+        cand.gains = ReadGains(c, "values");
+        c.RejectUnknownKeys();
+        in.damping_candidates.push_back(cand);
+      }
+    }
     // The profile may be shaped on listed modes (slew.profile's shaper keys).
     if (d->Has("shaper")) {
       ReadShaperKeys(*d, &in.slew);
@@ -56,6 +69,12 @@ JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const
   in.design.control = &control;
   JobOutcome out;
   ResolveSlewGains(model, &in.slew, &out.summary);
+  for (size_t i = 0; i < in.damping_candidates.size(); ++i) {
+    SlewDampingCandidate& c = in.damping_candidates[i];
+    std::string error;
+    if (!GainsInSi(model, c.gains, c.units, &c.gains_si, &error))
+      throw JobInputError("design.damping_candidates[" + std::to_string(i) + "].values", error);
+  }
   SlewDesignJobResult r;
   try {
     r = RunSlewDesignJob(model, in);
@@ -84,12 +103,28 @@ JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const
                  {"window_s", in.design.window_s},
                  {"margin", in.design.margin},
                  {"stiffness_scalings", in.design.stiffness_scalings},
+                 {"robust_correction", in.design.robust_correction},
                  {"starts", starts},
                  {"best_start", r.design.best_start},
                  {"verified_start", r.verified_start},
                  {"converged", r.converged},
                  {"evaluations", r.design.evaluations},
                  {"design_wall_time_s", r.design.wall_time_s}};
+  if (!r.damping_choices.empty()) {
+    json choices = json::array();
+    for (const SlewDampingChoice& c : r.damping_choices) {
+      json j = {{"name", c.name}, {"quiet", c.time_to_quiet_s.has_value()}};
+      if (c.time_to_quiet_s) j["time_to_quiet_s"] = *c.time_to_quiet_s;
+      if (c.worst_time_to_quiet_s) j["worst_time_to_quiet_s"] = *c.worst_time_to_quiet_s;
+      choices.push_back(j);
+    }
+    design["damping_choices"] = choices;
+    design["chosen_damping"] = r.damping_choices[r.chosen_damping].name;
+    const SlewDampingCandidate& chosen = in.damping_candidates[r.chosen_damping];
+    out.summary["gains"] = {{"units_given", kGainUnitNames.Name(chosen.units)},
+                            {"report_units", VectorJson(chosen.gains_si / model.normalization_kgm2())},
+                            {"si", VectorJson(chosen.gains_si)}};
+  }
   out.summary["design"] = design;
   char why[200];
   std::snprintf(why, sizeof why, "no start found a slew after which the dish stays within %.3g urad for %.3g s",
