@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -166,6 +167,30 @@ TEST(SlewDesign, CorrectedZvdIsQuietAtItsEndAndStableUnderATighterTolerance) {
   // The corrections are small: a trim of a few hundred urad, a shift of ms.
   EXPECT_LT(std::abs(best.angle_trim_rad), 1e-3);
   EXPECT_LT(std::abs(best.middle_shift_s), 0.1);
+  // The correction's purpose, checked on the nonlinear model without
+  // damping: at the slew's end the rigid mode eta0 = th3 + (M31 th1 + M32 th2
+  // + M34 th4) / M33 is at 90 deg and at rest (its profile's rigid-body
+  // part is not: it carries the trim and the shift's rate).
+  {
+    SlewJobInput open_loop = *r.best_input;
+    open_loop.gains_si.reset();
+    open_loop.stiffness_scalings.clear();
+    open_loop.horizon_s = r.verification->slew_end_s + 1e-3;
+    open_loop.output_points = 2;
+    SlewJobResult end;
+    BuildSlewProfile(Report(), open_loop, &end);
+    SimulateSlew(Report(), open_loop, &end);
+    const State& x = end.simulation.integration.x.back();
+    const Eigen::Matrix4d m = Report().MassMatrix(Eigen::Vector4d(x[0], x[1], x[2], x[3]));
+    const double eta0 = x[2] + (m(2, 0) * x[0] + m(2, 1) * x[1] + m(2, 3) * x[3]) / m(2, 2);
+    const double rate = x[6] + (m(2, 0) * x[4] + m(2, 1) * x[5] + m(2, 3) * x[7]) / m(2, 2);
+    // The uncorrected ZVD slew ends 216 urad past the angle and drifting; five
+    // passes of a linear correction leave rounding of the integration.
+    EXPECT_NEAR(eta0, std::numbers::pi / 2, 1e-7);
+    EXPECT_NEAR(rate, 0.0, 1e-8);
+    std::printf("corrected ZVD: eta0 - 90 deg = %.3g rad, rate %.3g rad/s at the slew's end\n",
+                eta0 - std::numbers::pi / 2, rate);
+  }
   SlewJobInput tight = *r.best_input;
   tight.integrator.relative_tolerance = 1e-13;
   tight.integrator.absolute_tolerance = 1e-15;
