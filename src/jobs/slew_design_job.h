@@ -34,6 +34,17 @@ struct SlewDampingChoice {
 
 inline constexpr int kMaxDampingCandidates = 16;
 
+/// How a slew_design job ends: kCompleted (a start met the constraint and
+/// its verification is quiet, exit 0), kInfeasible (no start met it; the
+/// least-error start is verified and written, exit 3), kNotQuiet (the
+/// verification does not reach quiet within the horizon, exit 3).
+enum class SlewDesignJobTermination { kCompleted, kInfeasible, kNotQuiet };
+inline constexpr EnumNames<SlewDesignJobTermination, 3> kSlewDesignJobTerminationNames{{{
+    {SlewDesignJobTermination::kCompleted, "completed"},
+    {SlewDesignJobTermination::kInfeasible, "infeasible"},
+    {SlewDesignJobTermination::kNotQuiet, "not_quiet"},
+}}};
+
 struct SlewDesignJobInput {
   SlewJobInput slew;            ///< slew: (no profile: the design finds it)
   SlewDesignOptions design;     ///< design:

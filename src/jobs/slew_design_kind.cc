@@ -131,7 +131,7 @@ JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const
                 in.design.margin * in.slew.band_rad * 1e6, in.design.window_s);
   if (!r.verification) {
     out.success = false;
-    out.termination = "infeasible";
+    out.termination = kSlewDesignJobTerminationNames.Name(SlewDesignJobTermination::kInfeasible);
     out.failure = why;
     return out;
   }
@@ -143,7 +143,7 @@ JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const
   if (out.success && !r.converged) {
     const SlewDesignStart& v = r.design.starts[r.verified_start];
     out.success = false;
-    out.termination = "infeasible";
+    out.termination = kSlewDesignJobTerminationNames.Name(SlewDesignJobTermination::kInfeasible);
     char more[120];
     std::snprintf(more, sizeof more, " (least: %.3g urad, start %d, verified and written)",
                   v.max_pointing_error_rad * 1e6, r.verified_start);
@@ -151,7 +151,7 @@ JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const
   }
   if (out.success && !r.verification->time_to_quiet_s) {
     out.success = false;
-    out.termination = "not_quiet";
+    out.termination = kSlewDesignJobTerminationNames.Name(SlewDesignJobTermination::kNotQuiet);
     out.failure = "the designed slew does not reach quiet within the horizon";
   }
   return out;
