@@ -25,7 +25,7 @@ rows = sum(1 for _ in open(os.path.join(out, "maneuver.csv"))) - 1
 assert points <= rows <= points + 2, (points, rows)
 stems = ["theta1", "theta2", "theta3", "theta3_rate", "theta4", "energy", "gimbal_forces", "mast_moments"]
 names = set(os.listdir(out))
-expected = {"summary.json", "maneuver.csv"} | {f"{t}.{e}" for t in stems for e in ("png", "svg")}
+expected = {".antenna-output", "summary.json", "maneuver.csv"} | {f"{t}.{e}" for t in stems for e in ("png", "svg")}
 assert names == expected, names ^ expected
 PY
 }

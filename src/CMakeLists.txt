@@ -106,6 +106,9 @@ add_library(antenna_io STATIC
 target_link_libraries(antenna_io PUBLIC antenna_core antenna_identification antenna_solvers antenna_fe
   yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_options(antenna_io PRIVATE -Wall -Wextra -Wpedantic)
+# The version and build type go into every output marker and summary.
+target_compile_definitions(antenna_io PUBLIC ANTENNA_VERSION="${PROJECT_VERSION}"
+  ANTENNA_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 # MPI (OpenMPI from Debian): built by default when CMake finds it; only
 # drivers/mpi_ranks.cc sees it.
@@ -125,8 +128,7 @@ set(ANTENNA_MPI_BUILT ${MPI_CXX_FOUND} PARENT_SCOPE)
 add_executable(antenna cli/main.cc cli/commands.cc)
 target_link_libraries(antenna PRIVATE antenna_io CLI11::CLI11)
 target_compile_options(antenna PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(antenna PRIVATE ANTENNA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  ANTENNA_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(antenna PRIVATE ANTENNA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(antenna_io PUBLIC Threads::Threads)
 # GCC 12 reports false -Wmaybe-uninitialized inside Boost.Odeint's steppers.
 set_source_files_properties(sim/integrator.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

@@ -12,6 +12,7 @@ add_executable(antenna_tests
   formulation_test.cc
   golden_test.cc
   job_layer_test.cc
+  job_layer_reliability_test.cc
   linearization_test.cc
   mast_identification_test.cc
   problem_test.cc

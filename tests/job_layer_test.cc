@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_test_support.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -21,47 +23,9 @@ namespace fs = std::filesystem;
 const std::string kSource = ANTENNA_SOURCE_DIR;
 const std::string kReport = kSource + "/problems/report-1992";
 
-class JobLayer : public ::testing::Test {
+class JobLayer : public antenna::testing::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("antenna-job-layer-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string Problem(const std::string& text, const std::string& name = "p.yaml") {
-    const fs::path file = dir_ / name;
-    std::ofstream(file, std::ios::binary) << text;
-    return file.string();
-  }
-  // Runs the CLI with `args` (already quoted where needed).
-  int Antenna(const std::string& args, const std::string& env = "") {
-    const std::string cmd = env + " " + std::string(ANTENNA_CLI) + " " + args + " > " + (dir_ / "stdout").string() +
-                            " 2> " + (dir_ / "stderr").string() + " < /dev/null";
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  }
-  static std::string Read(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  }
-  std::string Err() { return Read(dir_ / "stderr"); }
-  std::string Out() { return Read(dir_ / "stdout"); }
-  nlohmann::json Summary(const fs::path& out) { return nlohmann::json::parse(Read(out / "summary.json")); }
-  // Bad input: exit 2, one stderr line containing `what`, nothing at `out`.
-  void ExpectBadInput(const std::string& args, const std::string& what) {
-    const fs::path out = dir_ / "out";
-    EXPECT_EQ(Antenna(args + " --out " + out.string()), 2) << args << "\n" << Err();
-    const std::string err = Err();
-    EXPECT_NE(err.find(what), std::string::npos) << err;
-    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-    EXPECT_EQ(err.find(":0:"), std::string::npos) << err;
-    EXPECT_FALSE(fs::exists(out)) << args;
-    EXPECT_EQ(Out(), "");
-  }
-  fs::path dir_;
+  JobLayer() : CliTest("antenna-job-layer-") {}
 };
 
 const char* kManeuver =
@@ -171,7 +135,7 @@ TEST_F(JobLayer, SiGainsLabelledReportAreRejectedAtTheirLine) {
   ExpectBadInput("run " + Problem("kind: response\nresponse:\n  initial_state: [0, 0, 0, 0, 0, 0, 0.01, 0]\n"
                                   "  gains:\n    units: report\n    values: [-3.2e4, 1.3e4, 7.1e3, -820, -2.3e5, "
                                   "7.1e4, 9.8e3, 5.5e3]\n"),
-                 ":6: response.gains.values: a gain is 2.3e+05 in report units, above the bound 10");
+                 ":6: response.gains.values: a gain is 230000 in report units, above the bound 10");
 }
 
 TEST_F(JobLayer, RunTimeInputErrorsNameTheirOwnKey) {

@@ -287,7 +287,7 @@ TEST(RobustDesign, BadInputIsOneLineAtItsKey) {
   const std::string head = "kind: design\nvariant: consistent\ndesign: {method: max_decay}\n";
   EXPECT_EQ(ErrorOf(head + "models: []\n"), "r.yaml:4: models: the model set is empty: give at least one model or "
                                             "leave the key out");
-  EXPECT_EQ(ErrorOf(head + "models:\n  - {name: a, weight: -1}\n"), "r.yaml:5: models[0].weight: must be in (0, 1000]");
+  EXPECT_EQ(ErrorOf(head + "models:\n  - {name: a, weight: -1}\n"), "r.yaml:5: models[0].weight: must be in (0, 1000] (found -1)");
   EXPECT_EQ(ErrorOf(head + "robust: {include_nominal: false}\n"),
             "r.yaml:4: robust.include_nominal: the model set is empty (no models, no uncertainty, include_nominal false)");
   EXPECT_NE(ErrorOf(head + "robust: {refinement: {iterations: 3}}\n").find("needs an uncertainty: box"),

@@ -1,7 +1,8 @@
 #include "cli/commands.h"
 
+#include <unistd.h>
+
 #include <cstdlib>
-#include <optional>
 
 #include <cstdio>
 #include <filesystem>
@@ -50,6 +51,39 @@ int Guarded(const std::string& what, const std::function<int()>& body) {
   }
 }
 
+// --time-limit: seconds in (0, 1e6]; "", 0, "1h" are bad input.
+double ParseTimeLimit(const std::string& text) {
+  char* end = nullptr;
+  const double v = text.empty() ? 0.0 : std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !(v > 0.0 && v <= 1e6)) {
+    throw OutputFolderError("--time-limit: '" + Printable(text) +
+                            "' is not a number of seconds in (0, 1e6]; leave the option out for no limit");
+  }
+  return v;
+}
+
+// A folder a command writes its files into (compare, bench): absent (made
+// when the files are written) or a folder; checked before the work starts.
+void RequireWritableDirectory(const std::string& dir, const std::string& option) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) throw OutputFolderError(option + ": the output folder must not be empty");
+  std::error_code ec;
+  for (fs::path p = fs::absolute(dir, ec); !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p, ec)) {
+      if (!fs::is_directory(p, ec)) {
+        throw OutputFolderError(option + " " + Printable(dir, 200) + ": " + Printable(p.string(), 200) +
+                                " is not a folder; nothing written");
+      }
+      if (::access(p.c_str(), W_OK | X_OK) != 0) {
+        throw OutputFolderError(option + " " + Printable(dir, 200) + ": " + Printable(p.string(), 200) +
+                                " is not writable; nothing written");
+      }
+      return;
+    }
+    if (p == p.root_path()) return;
+  }
+}
+
 std::string Pad(const std::string& s, size_t width) {
   return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
 }
@@ -61,13 +95,12 @@ int Run(const RunArguments& args, CleanupRegistry* cleanup) {
     if (args.out_dir && args.out_dir->empty()) {
       throw OutputFolderError("--out: the output folder must not be empty");
     }
-    if (!(args.time_limit_s >= 0.0 && args.time_limit_s <= 1e6)) {
-      throw OutputFolderError("--time-limit: must be in [0, 1e6] s");
-    }
+    const double time_limit_s = args.time_limit ? ParseTimeLimit(*args.time_limit) : 0.0;
     JobDistribution distribution;
-    if (!args.shard.empty()) {
+    if (args.shard) {
       std::string error;
-      if (!ParseShard(args.shard, std::getenv("SLURM_ARRAY_TASK_ID"), &distribution.shard_index,
+      if (args.shard->empty()) throw OutputFolderError("--shard: empty; give K/N (or N with SLURM_ARRAY_TASK_ID)");
+      if (!ParseShard(*args.shard, std::getenv("SLURM_ARRAY_TASK_ID"), &distribution.shard_index,
                       &distribution.shard_count, &error)) {
         throw OutputFolderError("--shard: " + error);
       }
@@ -90,17 +123,17 @@ int Run(const RunArguments& args, CleanupRegistry* cleanup) {
     std::optional<OutputFolder> folder;
     if (root) folder.emplace(dir, cleanup);
     RunControl control;
-    control.set_time_limit_s(args.time_limit_s);
+    control.set_time_limit_s(time_limit_s);
     control.set_distribution(distribution);
     if (!args.quiet && root) {
       const std::string name = problem.name;
       control.set_progress([name](const std::string& line) { std::cerr << name << ": " << line << std::endl; });
     }
-    const JobOutput out = RunProblem(problem, control);
+    JobOutput out = RunProblem(problem, control);
     if (!out.write || !folder) return kExitOk;  // an MPI rank other than 0: rank 0 reports
     const bool want_plots =
         args.plots == PlotChoice::kAlways || (args.plots == PlotChoice::kAsProblemSays && problem.plots);
-    WriteJobOutput(out, problem.name, want_plots, &*folder);
+    WriteJobOutput(&out, problem.name, want_plots, &*folder, control.RemainingS());
     const std::string plots =
         want_plots && !out.plots.empty() ? ", " + std::to_string(out.plots.size()) + " plots as PNG and SVG" : "";
     if (!out.success) {
@@ -127,10 +160,11 @@ int Merge(const std::vector<std::string>& dirs, const std::optional<std::string>
     } catch (const MergeError& e) {
       throw OutputFolderError(e.what());
     }
-    const std::string dir = out_dir ? *out_dir : (std::filesystem::path("results") / merged.problem_name).string();
-    OutputFolder folder(dir, cleanup);
+    const std::string dir =
+        out_dir ? *out_dir : (std::filesystem::path("results") / (merged.problem_name + "-merged")).string();
+    OutputFolder folder(dir, cleanup, dirs);
     const bool want_plots = plots == PlotChoice::kAlways || (plots == PlotChoice::kAsProblemSays && merged.plots);
-    WriteJobOutput(merged.output, merged.problem_name, want_plots, &folder);
+    WriteJobOutput(&merged.output, merged.problem_name, want_plots, &folder);
     if (!merged.output.success) {
       std::cerr << merged.problem_name << ": merged montecarlo job failed: " << merged.output.failure
                 << " (summary in " << folder.dir() << "/summary.json)\n";
@@ -147,10 +181,10 @@ int ReproduceReport(const std::string& problems_dir, const std::string& out_dir,
   const int status = Guarded("reproduce", [&] {
     report = Reproduce(problems_dir);
     if (!out_dir.empty()) {
-      for (const JobOutput& out : report.outputs) {
+      for (JobOutput& out : report.outputs) {
         const std::string name = out.summary.value("problem", "problem");
         OutputFolder folder((std::filesystem::path(out_dir) / name).string(), cleanup);
-        WriteJobOutput(out, name, false, &folder);
+        WriteJobOutput(&out, name, false, &folder);
       }
     }
     return kExitOk;
@@ -198,15 +232,25 @@ int ReproduceReport(const std::string& problems_dir, const std::string& out_dir,
   }
   os << (report.AllPassed() ? "REPRODUCED" : "NOT REPRODUCED") << "\n";
   std::cout << os.str();
-  return report.AllPassed() ? kExitOk : kExitFailedResult;
+  if (report.AllPassed()) return kExitOk;
+  std::string failed;
+  int shown = 0;
+  for (const ReproductionRow& row : report.rows) {
+    if (!row.checked || row.passed) continue;
+    if (++shown <= 3) failed += (failed.empty() ? "" : "; ") + row.problem + ": " + row.quantity;
+  }
+  std::cerr << "reproduce: " << report.failures << " checked row(s) outside tolerance: " << Printable(failed, 300)
+            << (shown > 3 ? "; ..." : "") << "\n";
+  return kExitFailedResult;
 }
 
 int CompareDesignsCommand(const std::string& problems_dir, const std::string& out_dir) {
   return Guarded("compare", [&] {
-    const nlohmann::json rows = CompareDesigns(problems_dir);
     const std::string name = std::filesystem::path(problems_dir).filename().string();
     const std::string dir =
         out_dir.empty() ? (std::filesystem::path("results") / name).string() : out_dir;
+    RequireWritableDirectory(dir, "--out");  // before minutes of designs
+    const nlohmann::json rows = CompareDesigns(problems_dir);
     const OutputFiles files = DesignComparisonFiles(rows, "Gain designs: " + name);
     WriteOutputFiles(dir, files);
     std::cout << files.front().second << "\nwrote " << dir << "/designs.md and designs.json\n";
@@ -217,10 +261,12 @@ int CompareDesignsCommand(const std::string& problems_dir, const std::string& ou
 int GoldenCommand(const std::string& golden_dir, const std::string& source_dir, bool update) {
   return Guarded("golden", [&] {
     int changed = 0;
+    std::string changed_files;
     for (const GoldenComparison& c : CheckGolden(golden_dir, source_dir)) {
       std::cout << c.Table() << "\n";
       if (c.passed) continue;
       ++changed;
+      changed_files += (changed_files.empty() ? "" : ", ") + std::filesystem::path(c.file).filename().string();
       if (update && !c.fixed) {
         WriteFileAtomically(c.file, c.updated.dump(2) + "\n");
         std::cout << "  updated " << c.file << "\n\n";
@@ -228,7 +274,10 @@ int GoldenCommand(const std::string& golden_dir, const std::string& source_dir, 
     }
     std::cout << changed << " golden file(s) differ" << (update ? " (non-fixed ones rewritten)" : "")
               << "\n";
-    return changed == 0 || update ? kExitOk : kExitFailedResult;
+    if (changed == 0 || update) return kExitOk;
+    std::cerr << "golden: " << changed << " golden file(s) outside tolerance: " << Printable(changed_files, 300)
+              << " (antenna golden --update rewrites them)\n";
+    return kExitFailedResult;
   });
 }
 
@@ -245,6 +294,7 @@ int BenchCommand(const std::string& problem_filter, const std::string& method_fi
       std::cerr << "bench: " << error << "\n";
       return kExitBadInput;
     }
+    RequireWritableDirectory(out_dir, "--out");
     const nlohmann::json rows =
         RunBenchmarks(o, [](const std::string& line) { std::cout << line << std::endl; });
     WriteOutputFiles(out_dir, BenchmarkFiles(rows, o));

@@ -36,10 +36,13 @@ struct RunArguments {
   std::optional<std::string> out_dir;
   std::vector<std::string> overrides;
   PlotChoice plots = PlotChoice::kAsProblemSays;
-  double time_limit_s = 0.0;  ///< 0: none
+  /// --time-limit as given (none: no limit): seconds, a number in
+  /// (0, 1e6]; anything else (0, "", "1h") is bad input.
+  std::optional<std::string> time_limit;
   bool quiet = false;
-  /// --shard K/N (or N, K from SLURM_ARRAY_TASK_ID); empty: the whole job.
-  std::string shard;
+  /// --shard K/N (or N, K from SLURM_ARRAY_TASK_ID); none: the whole job
+  /// ("" is bad input).
+  std::optional<std::string> shard;
   /// The MPI ranks when started by mpirun (null otherwise): every rank
   /// computes its part, rank 0 alone claims and writes the folder.
   const RankGroup* ranks = nullptr;
@@ -47,12 +50,15 @@ struct RunArguments {
 int Run(const RunArguments& args, CleanupRegistry* cleanup);
 
 /// `antenna merge DIR... [--out DIR] [--plots|--no-plots]`: MergeShards, then
-/// the merged folder (default results/<problem name>).
+/// the merged folder (default results/<problem name>-merged, beside the
+/// single run's results/<problem name>; never one of the shards, nor above
+/// or below one).
 int Merge(const std::vector<std::string>& dirs, const std::optional<std::string>& out_dir, PlotChoice plots,
           CleanupRegistry* cleanup);
 
 /// `antenna reproduce [--problems DIR] [--out DIR]`: Reproduce, then the
-/// table; exit 1 if any checked row is outside its tolerance.
+/// table; exit 3 with one stderr line naming the failed rows if any checked
+/// row is outside its tolerance.
 int ReproduceReport(const std::string& problems_dir, const std::string& out_dir, CleanupRegistry* cleanup);
 
 /// `antenna compare DIR [--out DIR2]`: CompareDesigns, then designs.md and
@@ -61,7 +67,8 @@ int CompareDesignsCommand(const std::string& problems_dir, const std::string& ou
 
 /// `antenna golden [--update]`: CheckGolden over tests/golden, printing old and
 /// new vectors side by side; with --update the files are rewritten (fixed
-/// entries never). Exit 1 if anything changed and not updated.
+/// entries never). Exit 3 with one stderr line naming the files if anything
+/// changed and was not updated; a malformed golden file is bad input (2).
 int GoldenCommand(const std::string& golden_dir, const std::string& source_dir, bool update);
 
 /// `antenna bench [--problem X] [--method Y] [--repeats R] [--out DIR]`:

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -32,6 +33,9 @@ int main(int argc, char** argv) {
   // Before any other thread: SIGINT/SIGTERM/SIGHUP go to the cleanup thread.
   antenna::CleanupRegistry cleanup;
   antenna::StartSignalCleanup(&cleanup);
+  // A reader of stdout or stderr that went away (antenna run ... | head)
+  // must not kill a job: a failed write is only a failed write.
+  std::signal(SIGPIPE, SIG_IGN);
 
   CLI::App app{"antenna: vibration-controller design for the Shuttle astro-mast antenna "
                "(Cranfield Report No. 9203)"};
@@ -51,7 +55,7 @@ int main(int argc, char** argv) {
   }
 
   antenna::cli::RunArguments run_args;
-  std::string out_dir;
+  std::string out_dir, time_limit, shard;
   CLI::App* run = app.add_subcommand("run", "Run the job of one problem file");
   run->add_option("file", run_args.file, "Problem file (YAML)")->required();
   run->add_option("--out", out_dir, "Output folder (default results/<problem name>); replaced as a whole");
@@ -59,13 +63,14 @@ int main(int argc, char** argv) {
                   "Override a key: path.to.key=value (YAML flow value; repeatable), recorded in the summary")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  run->add_option("--time-limit", run_args.time_limit_s,
-                  "Wall-clock limit in seconds: the job ends with termination time_limit (exit 3)");
+  run->add_option("--time-limit", time_limit,
+                  "Wall-clock limit in seconds, in (0, 1e6]: the job ends with termination time_limit (exit 3); "
+                  "leave it out for no limit");
   run->add_flag("--quiet", run_args.quiet, "No progress line on stderr, no done line on stdout");
   bool plots = false, no_plots = false;
   run->add_flag("--plots", plots, "Draw the plots even if the problem does not ask for them");
   run->add_flag("--no-plots", no_plots, "Do not draw plots");
-  run->add_option("--shard", run_args.shard,
+  run->add_option("--shard", shard,
                   "K/N: run shard K (0-based) of N of a montecarlo job (for batch arrays; antenna merge puts "
                   "the shards together); N alone takes K from SLURM_ARRAY_TASK_ID");
 
@@ -74,7 +79,8 @@ int main(int argc, char** argv) {
   bool merge_plots = false, merge_no_plots = false;
   CLI::App* merge = app.add_subcommand("merge", "Put the shards of one montecarlo job together (antenna run --shard)");
   merge->add_option("dirs", merge_dirs, "The shards' output folders")->required()->expected(1, -1);
-  merge->add_option("--out", merge_out, "Output folder (default results/<problem name>)");
+  merge->add_option("--out", merge_out,
+                    "Output folder (default results/<problem name>-merged; never one of the shards)");
   merge->add_flag("--plots", merge_plots, "Draw the plots even if the problem does not ask for them");
   merge->add_flag("--no-plots", merge_no_plots, "Do not draw plots");
 
@@ -131,6 +137,8 @@ int main(int argc, char** argv) {
     using antenna::cli::PlotChoice;
     run_args.plots = no_plots ? PlotChoice::kNever : (plots ? PlotChoice::kAlways : PlotChoice::kAsProblemSays);
     if (run->count("--out")) run_args.out_dir = out_dir;
+    if (run->count("--time-limit")) run_args.time_limit = time_limit;
+    if (run->count("--shard")) run_args.shard = shard;
     // Under mpirun every rank runs this; rank 0 writes (drivers/mpi_ranks.h).
     std::unique_ptr<antenna::MpiSession> mpi;
     try {

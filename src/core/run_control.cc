@@ -31,6 +31,38 @@ void RunControl::Report(const std::string& what, double done, double total, cons
                         Clock::time_point phase_start) const {
   if (!sink_) return;
   std::lock_guard<std::mutex> lock(report_mutex_);
+  if (progress_depth_ > 0) return;
+  Line(what, done, total, unit, phase_start);
+}
+
+RunControl::Progress::Progress(const RunControl* control, std::string what, double total, const char* unit)
+    : control_(control), what_(std::move(what)), total_(total), unit_(unit), start_(Clock::now()) {
+  if (!control_) return;
+  std::lock_guard<std::mutex> lock(control_->report_mutex_);
+  outermost_ = control_->progress_depth_ == 0;
+  ++control_->progress_depth_;
+}
+
+RunControl::Progress::~Progress() {
+  if (!control_) return;
+  std::lock_guard<std::mutex> lock(control_->report_mutex_);
+  --control_->progress_depth_;
+}
+
+void RunControl::Progress::Advance(double units) {
+  if (!control_ || !outermost_ || !control_->sink_) return;
+  double done = 0.0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_ += units;
+    done = done_;
+  }
+  std::lock_guard<std::mutex> lock(control_->report_mutex_);
+  control_->Line(what_, done, total_, unit_, start_);
+}
+
+void RunControl::Line(const std::string& what, double done, double total, const char* unit,
+                      Clock::time_point phase_start) const {
   const Clock::time_point now = Clock::now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   if (elapsed < quiet_s_ || std::chrono::duration<double>(now - last_report_).count() < 1.0) return;

@@ -62,9 +62,34 @@ class RunControl {
   double ElapsedS() const;
 
   /// "what: done / total unit (P %), about S s left" on the sink, throttled;
-  /// the time left is estimated from the time since `phase_start`.
+  /// the time left is estimated from the time since `phase_start`. Not
+  /// shown while a Progress of the whole job is active (an inner step's
+  /// count is not the job's).
   void Report(const std::string& what, double done, double total, const char* unit,
               Clock::time_point phase_start) const;
+
+  /// The job's own progress over `total` units (starts, members): while it
+  /// lives, the inner steps' Report lines are not shown, and Advance (from
+  /// any thread) reports the units done with the time left estimated from
+  /// the units done so far. Nested ones: the outermost is shown.
+  class Progress {
+   public:
+    Progress(const RunControl* control, std::string what, double total, const char* unit);
+    ~Progress();
+    Progress(const Progress&) = delete;
+    Progress& operator=(const Progress&) = delete;
+    void Advance(double units = 1.0);
+
+   private:
+    const RunControl* control_;
+    std::string what_;
+    double total_;
+    const char* unit_;
+    bool outermost_ = false;
+    Clock::time_point start_;
+    std::mutex mutex_;
+    double done_ = 0.0;
+  };
   void set_distribution(const JobDistribution& d) { distribution_ = d; }
   const JobDistribution& distribution() const { return distribution_; }
 
@@ -75,6 +100,8 @@ class RunControl {
   double quiet_s_ = 2.0;
   mutable std::mutex report_mutex_;  ///< Report is called from several threads
   mutable Clock::time_point last_report_;
+  mutable int progress_depth_ = 0;  ///< active Progress objects (under report_mutex_)
+  void Line(const std::string& what, double done, double total, const char* unit, Clock::time_point phase_start) const;
   JobDistribution distribution_;
 };
 

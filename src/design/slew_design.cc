@@ -33,6 +33,8 @@ bool SlewDesignOptions::IsValid(std::string* error) const {
   for (double f : stiffness_scalings)
     if (!(f >= 0.1 && f <= 10.0)) return fail("design.stiffness_scalings: each must be in [0.1, 10]");
   if (threads < 0 || threads > 64) return fail("design.threads: must be between 0 (all cores) and 64");
+  if (robust_correction && stiffness_scalings.empty())
+    return fail("design.robust_correction: has no effect without design.stiffness_scalings (the models it corrects over)");
   std::string inner;
   if (!integrator.IsValid(&inner)) return fail("design.integrator." + inner);
   return true;
@@ -336,7 +338,8 @@ double LinearObjective(const std::vector<double>& x, std::vector<double>&, void*
 // minimized by COBYLA (analytic, microseconds each), the solutions with
 // every residual cancelled (sum S_j^2 < 1e-8) ordered by T, distinct ones
 // (fractions 1e-3 apart) first; padded with random starts if too few.
-std::vector<std::vector<double>> LinearStarts(const LinearResidual& lr, int k, int wanted, unsigned seed) {
+std::vector<std::vector<double>> LinearStarts(const LinearResidual& lr, int k, int wanted, unsigned seed,
+                                              const RunControl* control) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.01, 0.49);
   struct Found {
@@ -358,6 +361,7 @@ std::vector<std::vector<double>> LinearStarts(const LinearResidual& lr, int k, i
   for (int i = 0; i + 1 < k; ++i) order[i].i = i;
   const int tries = 200 * k;
   for (int t = 0; t < tries; ++t) {
+    if (control && control->TimeUp()) break;  // the starts then end time_limit at once
     std::vector<double> x = random_start();
     nlopt::opt opt(nlopt::LN_COBYLA, k);
     opt.set_lower_bounds(std::vector<double>(k, kMinGap));
@@ -415,7 +419,7 @@ SlewDesignResult DesignSymmetricSlew(const AntennaModel& model, const SlewJobInp
       lr.omegas.push_back(modes.mode_frequencies_rad_s[j]);
   }
   const std::vector<std::vector<double>> initial =
-      o.switches == 0 ? std::vector<std::vector<double>>(o.starts) : LinearStarts(lr, o.switches, o.starts, o.seed);
+      o.switches == 0 ? std::vector<std::vector<double>>(o.starts) : LinearStarts(lr, o.switches, o.starts, o.seed, o.control);
   for (int s = 0; s < o.starts; ++s) result.starts[s].initial_fractions = initial[s];
   const int hardware = std::max(1u, std::thread::hardware_concurrency());
   const int threads = std::min(o.starts, o.threads > 0 ? o.threads : hardware);

@@ -15,10 +15,22 @@
 namespace antenna {
 namespace {
 
+// A golden file is input: unreadable, malformed JSON (a NaN literal
+// included) or a field missing is bad input (ProblemError, exit 2).
 nlohmann::json ReadJson(const std::string& file) {
   std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot read " + file);
-  return nlohmann::json::parse(in);
+  if (!in) ThrowProblemError(file, 0, "", "cannot read the golden file");
+  try {
+    nlohmann::json g = nlohmann::json::parse(in);
+    if (!g.is_object()) ThrowProblemError(file, 0, "", "not a golden file (expected a JSON object)");
+    for (const char* key : {"problem", "gains_report_units", "gain_tolerance_rel"}) {
+      if (!g.contains(key)) ThrowProblemError(file, 0, key, "missing required key of a golden file");
+    }
+    if (!g["problem"].is_string()) ThrowProblemError(file, 0, "problem", "expected the problem file's path");
+    return g;
+  } catch (const nlohmann::json::exception& e) {
+    ThrowProblemError(file, 0, "", std::string("not valid JSON: ") + Printable(e.what(), 160));
+  }
 }
 
 }  // namespace
@@ -55,8 +67,19 @@ std::vector<GoldenComparison> CheckGolden(const std::string& golden_dir,
     GoldenComparison c;
     c.file = file;
     c.problem = g.at("problem").get<std::string>();
-    c.fixed = g.value("fixed", false);
-    c.optimized_build_only = g.value("optimized_build_only", false);
+    try {
+      c.fixed = g.value("fixed", false);
+      c.optimized_build_only = g.value("optimized_build_only", false);
+      g.at("gains_report_units").get<std::vector<double>>();
+      g.at("gain_tolerance_rel").get<double>();
+      if (!c.fixed) {
+        g.at("eigenvalue_tolerance_abs").get<double>();
+        g.at("closed_loop_eigenvalues").get<std::vector<std::vector<double>>>();
+      }
+    } catch (const nlohmann::json::exception& e) {
+      ThrowProblemError(file, 0, "", std::string("a field of the golden file is malformed: ") +
+                                         Printable(e.what(), 160));
+    }
     const Problem problem = LoadProblem((fs::path(source_dir) / c.problem).string());
     const nlohmann::json summary = RunProblem(problem).summary;
     if (!summary.contains("gains")) {

@@ -1,6 +1,7 @@
 #include "drivers/run_job.h"
 
 #include <chrono>
+#include <cstdio>
 #include <stdexcept>
 
 #include "io/json_format.h"
@@ -20,6 +21,16 @@ JobOutput RunProblem(const Problem& problem, const RunControl& control) {
         problem.input);
   } catch (const JobInputError& e) {
     problem.Fail(e.key(), e.what());
+  } catch (const TimeLimitReached&) {
+    // A long step of the kind stopped at the limit (FE solve, FE slew):
+    // its partial results are not a result.
+    outcome = JobOutcome{};
+    outcome.success = false;
+    outcome.termination = "time_limit";
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%g", control.time_limit_s());
+    outcome.failure = std::string("the time limit was reached (--time-limit ") + limit + " s) before the " +
+                      problem.kind() + " job finished";
   }
   return FinishJobOutput(problem, std::move(outcome),
                          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -38,6 +49,10 @@ JobOutput FinishJobOutput(const Problem& problem, JobOutcome outcome, double wal
   if (!outcome.success) out.summary["failure"] = outcome.failure;
   if (!problem.overrides.empty()) out.summary["overrides"] = problem.overrides;
   out.summary.update(outcome.summary);
+  // What the result was computed from: the model after defaults and
+  // overrides, and the tool that computed it.
+  if (problem.uses_model) out.summary["resolved_model"] = SystemParametersJson(problem.variant, problem.system);
+  out.summary["tool"] = {{"name", "antenna"}, {"version", ANTENNA_VERSION}, {"build_type", ANTENNA_BUILD_TYPE}};
   out.summary["wall_time_s"] = wall_time_s;
   RequireFinite(out.summary);
   out.files.emplace_back("summary.json", out.summary.dump(2) + "\n");
@@ -49,11 +64,28 @@ JobOutput FinishJobOutput(const Problem& problem, JobOutcome outcome, double wal
   return out;
 }
 
-void WriteJobOutput(const JobOutput& out, const std::string& title, bool plots, OutputFolder* folder) {
-  folder->Write(out.files);
-  if (plots && !out.plot_csv.empty() && !out.plots.empty()) {
-    RenderPlots(folder->staging(), out.plot_csv, title, out.plots, folder->cleanup());
+void WriteJobOutput(JobOutput* out, const std::string& title, bool plots, OutputFolder* folder,
+                    double time_left_s) {
+  // The tables first, then the plots drawn from them, the summary last: a
+  // plot step stopped by the time limit turns the result into a failure.
+  OutputFiles tables;
+  for (const auto& file : out->files) {
+    if (file.first != "summary.json") tables.push_back(file);
   }
+  folder->Write(tables);
+  if (plots && !out->plot_csv.empty() && !out->plots.empty()) {
+    try {
+      RenderPlots(folder->staging(), out->plot_csv, title, out->plots, folder->cleanup(), time_left_s);
+    } catch (const TimeLimitReached&) {
+      out->success = false;
+      out->failure = "the time limit was reached while drawing the plots (none written)";
+      out->summary["success"] = false;
+      out->summary["termination"] = "time_limit";
+      out->summary["failure"] = out->failure;
+      out->plots.clear();
+    }
+  }
+  folder->Write({{"summary.json", out->summary.dump(2) + "\n"}});
   folder->Commit();
 }
 

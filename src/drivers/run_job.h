@@ -4,6 +4,7 @@
 // Runs the job of a problem file: problem -> model -> job -> summary, and
 // writes a job's output folder as a whole (drivers touch files; jobs do not).
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -40,7 +41,11 @@ JobOutput FinishJobOutput(const Problem& problem, JobOutcome outcome, double wal
 
 /// Writes `out` (files and, if `plots`, its diagrams) into `folder`'s
 /// staging directory and commits it: the folder appears whole or not at all.
-void WriteJobOutput(const JobOutput& out, const std::string& title, bool plots, OutputFolder* folder);
+/// If the plots are not done within `time_left_s` seconds, gnuplot is
+/// killed and `out` becomes a failure with termination time_limit (the
+/// folder is committed without plots).
+void WriteJobOutput(JobOutput* out, const std::string& title, bool plots, OutputFolder* folder,
+                    double time_left_s = std::numeric_limits<double>::infinity());
 
 }  // namespace antenna
 

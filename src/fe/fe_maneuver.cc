@@ -138,6 +138,7 @@ FeManeuverResult SimulateFeManeuver(const SystemParameters& p, const BeamMesh& m
   Eigen::VectorXd h(n);
   auto rhs = [&](const StateVector& y, StateVector& dy, double) {
     if (++evaluations > options.max_rhs_evaluations) throw EvaluationCap{};
+    if (options.control && evaluations % 256 == 0 && options.control->TimeUp()) throw TimeLimitReached{};
     const Eigen::Map<const Eigen::VectorXd> pos(y.data(), n), vel(y.data() + n, n);
     model.Terms(pos, vel, &mass, &h);
     Eigen::VectorXd force = -h - model.Restoring(pos, vel);

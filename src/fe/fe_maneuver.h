@@ -22,6 +22,7 @@
 
 #include <Eigen/Core>
 
+#include "core/run_control.h"
 #include "design/closed_loop.h"
 #include "fe/fe_analysis.h"
 #include "fe/fe_system.h"
@@ -37,6 +38,9 @@ struct FeManeuverOptions {
   double relative_tolerance = 1e-10;  ///< Odeint dopri5 error control
   double absolute_tolerance = 1e-12;
   long max_rhs_evaluations = 50000000;
+  /// The time limit, checked every 256 right-hand sides (throws
+  /// TimeLimitReached); null: none.
+  const RunControl* control = nullptr;
   bool IsValid(std::string* error) const;
 };
 

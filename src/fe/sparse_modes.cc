@@ -30,7 +30,8 @@ void Quiet(cholmod_common* common) {
 class CholmodShiftInvert {
  public:
   using Scalar = double;
-  CholmodShiftInvert(const SparseMatrixd& k, const SparseMatrixd& m) : k_(k), m_(m) {}
+  CholmodShiftInvert(const SparseMatrixd& k, const SparseMatrixd& m, const RunControl* control)
+      : k_(k), m_(m), control_(control) {}
   Eigen::Index rows() const { return k_.rows(); }
   Eigen::Index cols() const { return k_.cols(); }
 
@@ -67,6 +68,7 @@ class CholmodShiftInvert {
   }
 
   void perform_op(const double* x_in, double* y_out) const {
+    if (control_ && control_->TimeUp()) throw TimeLimitReached{};  // unwinds through Spectra's compute
     Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
     Eigen::Map<Eigen::VectorXd> y(y_out, rows());
     const Eigen::VectorXd xs = scale_.cwiseProduct(x);
@@ -81,6 +83,7 @@ class CholmodShiftInvert {
  private:
   const SparseMatrixd& k_;
   const SparseMatrixd& m_;
+  const RunControl* control_;
   std::unique_ptr<Eigen::CholmodSupernodalLLT<SparseMatrixd, Eigen::Lower>> llt_;
   std::unique_ptr<Eigen::CholmodSimplicialLDLT<SparseMatrixd, Eigen::Lower>> ldlt_;
   Eigen::VectorXd scale_;
@@ -120,7 +123,7 @@ SparseModes LowestModes(const SparseMatrixd& k, const SparseMatrixd& m, const Sp
   ncv = static_cast<int>(std::min<Eigen::Index>(ncv, n));
 
   SparseModes out;
-  CholmodShiftInvert op(k, m);
+  CholmodShiftInvert op(k, m, options.control);
   Spectra::SparseSymMatProd<double> bop(m);
   const double sigma = options.shift_rad2_per_s2;
   std::unique_ptr<Spectra::SymGEigsShiftSolver<CholmodShiftInvert, Spectra::SparseSymMatProd<double>,

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "core/enum_names.h"
+#include "core/run_control.h"
 #include "fe/beam.h"
 
 namespace antenna {
@@ -32,6 +33,9 @@ struct SparseModesOptions {
   int subspace = 0;
   int max_iterations = 1000;  ///< restarts, 1..100000
   double tolerance = 1e-12;   ///< Spectra's relative Ritz tolerance, (0, 1e-3]
+  /// The time limit, checked at every Lanczos step (throws
+  /// TimeLimitReached); null: none.
+  const RunControl* control = nullptr;
 
   /// Errors name the field (modes, shift_rad2_per_s2, ...).
   bool IsValid(std::string* error) const;

@@ -65,4 +65,27 @@ void RequireFinite(const json& j, const std::string& path) {
   }
 }
 
+nlohmann::json SystemParametersJson(ModelVariant variant, const SystemParameters& p) {
+  nlohmann::json j;
+  j["variant"] = ToString(variant);
+  j["mast"] = {{"length_m", p.mast.length_m},
+               {"mass_per_length_kg_per_m", p.mast.mass_per_length_kg_per_m},
+               {"tip_mass_kg", p.mast.tip_mass_kg},
+               {"tip_offset_m", p.mast.tip_offset_m},
+               {"length_ratio", p.mast.length_ratio},
+               {"base_stiffness_Nm_per_rad", p.mast.base_stiffness_Nm_per_rad},
+               {"joint_stiffness_Nm_per_rad", p.mast.joint_stiffness_Nm_per_rad}};
+  if (p.mast.listing_link1_length_m && p.mast.listing_link2_length_m) {
+    j["mast"]["listing_link_lengths_m"] = {*p.mast.listing_link1_length_m, *p.mast.listing_link2_length_m};
+  }
+  j["antenna"] = {{"boom_length_m", p.antenna.boom_length_m},
+                  {"boom_mass_kg", p.antenna.boom_mass_kg},
+                  {"dish_arm_length_m", p.antenna.dish_arm_length_m},
+                  {"dish_mass_kg", p.antenna.dish_mass_kg},
+                  {"dish_stiffness_Nm_per_rad", p.antenna.dish_stiffness_Nm_per_rad}};
+  j["gimbal"] = {{"stiffness_Nm_per_rad", p.gimbal.stiffness_Nm_per_rad},
+                 {"damping_Nms_per_rad", p.gimbal.damping_Nms_per_rad}};
+  return j;
+}
+
 }  // namespace antenna

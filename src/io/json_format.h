@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "model/parameters.h"
 #include "sim/integrator.h"
 
 namespace antenna {
@@ -19,6 +20,10 @@ nlohmann::json ComplexJson(const std::complex<double>& z);
 nlohmann::json MatrixJson(const Eigen::Matrix4d& m);
 nlohmann::json VectorJson(const Eigen::Matrix<double, 8, 1>& v);
 nlohmann::json StateJson(const State& x);
+/// Every model parameter (after defaults and overrides) with its unit in
+/// the key, as the problem file's model: section names them, and the
+/// variant.
+nlohmann::json SystemParametersJson(ModelVariant variant, const SystemParameters& p);
 /// The integrator's settings and what it did.
 nlohmann::json IntegratorJson(const IntegratorOptions& o, const IntegrationResult& r);
 

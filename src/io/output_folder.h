@@ -3,20 +3,33 @@
 
 // A job's output folder, written as a whole. The folder belongs to the job:
 //
-//  1. Claim: `dir` is checked (not empty, not an existing file, not an
-//     existing folder that holds anything but an earlier job's output) and
-//     locked through `<parent>/.<name>.lock` (flock; a second writer gets an
-//     error naming the holder's pid). Leftovers of killed runs
-//     (`.<name>.staging-*`) are removed.
-//  2. Write: every file goes into a fresh staging folder beside `dir`.
-//  3. Commit: the staging folder is swapped with `dir` in one
-//     renameat2(RENAME_EXCHANGE) and the old folder removed (rename(2) when
-//     `dir` is new). After a kill at any moment there is either the previous
-//     complete folder or the new complete one.
+//  1. Claim: `dir` is checked: not empty, not an existing file, and if it
+//     exists, the tool's own (it carries the marker file `.antenna-output`
+//     and holds no folder) or empty. No folder above it may be a job's
+//     output folder or be claimed by a running job (its commit would
+//     replace `dir` with it), and `dir` may not be one of `inputs` or lie
+//     above or below one. It is locked through `<parent>/.<name>.lock`
+//     (flock; a second writer gets an error naming the holder's pid).
+//     Leftovers of killed runs (`.<name>.staging-<pid>` folders holding
+//     only the marker or nothing, whose pid is dead) are removed; a folder
+//     of that prefix that is not the tool's own is never touched.
+//  2. Write: every file goes into a fresh staging folder beside `dir`,
+//     which starts with the marker.
+//  3. Commit: the target is checked again (a folder that appeared inside it,
+//     or in its place, while the job ran is refused: OutputFolderError), the
+//     staging folder is swapped with `dir` in one renameat2(RENAME_EXCHANGE)
+//     and the old folder removed (rename(2) when `dir` is new). After a kill
+//     at any moment there is either the previous complete folder or the new
+//     complete one.
+//
+// A claim that is never committed (bad input found while the job ran, a
+// failure) leaves nothing: the staging folder, the lock file and every
+// parent folder the claim created are removed again.
 
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "io/cleanup.h"
 #include "io/output_files.h"
@@ -30,17 +43,27 @@ class OutputFolderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The marker file that makes a folder a job's output (its content: one
+/// JSON object naming the tool and the version that wrote it).
+inline constexpr const char* kOutputMarker = ".antenna-output";
+
+/// True if `path` is a folder that carries kOutputMarker and holds no
+/// folder (a job's output is flat): one that a new job may replace whole.
+bool IsJobOutputFolder(const std::string& path);
+
 class OutputFolder {
  public:
   /// Claims `dir` (see above); throws OutputFolderError. `cleanup` (may be
-  /// null) learns the staging folder so that a signal removes it.
-  OutputFolder(const std::string& dir, CleanupRegistry* cleanup);
+  /// null) learns the staging folder so that a signal removes it. `inputs`:
+  /// folders the job reads (antenna merge's shards): `dir` may be none of
+  /// them, nor above or below one.
+  OutputFolder(const std::string& dir, CleanupRegistry* cleanup, const std::vector<std::string>& inputs = {});
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
 
   const std::string& dir() const { return dir_; }
-  /// The staging folder (created on first use).
+  /// The staging folder (created on first use, with the marker).
   const std::string& staging();
   CleanupRegistry* cleanup() { return cleanup_; }
 
@@ -51,7 +74,11 @@ class OutputFolder {
   void Commit();
 
  private:
-  std::string dir_, parent_, base_, staging_;
+  void CheckTargetIsStillOurs() const;
+
+  std::string dir_, parent_, base_, staging_, lock_path_;
+  bool existed_ = false;                 ///< `dir` existed when claimed
+  std::vector<std::string> created_;     ///< parent folders the claim made, deepest last
   int lock_fd_ = -1;
   bool committed_ = false;
   std::unique_ptr<CleanupRegistry> own_cleanup_;

@@ -2,11 +2,14 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <poll.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -14,6 +17,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/run_control.h"
 #include "io/cleanup.h"
 
 namespace antenna {
@@ -84,8 +88,50 @@ std::string FindOnPath(const std::string& name) {
   return "";
 }
 
+namespace {
+
+// Reads the whole of a small file ("" if it cannot be read).
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Why the plot file `path` is not whole ("" if it is): a PNG ends with its
+// IEND chunk, an SVG with its closing tag; each is flushed to the disk
+// (a full disk may only show at fsync).
+std::string IncompletePlot(const std::string& path, bool png) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return "missing";
+  const bool synced = ::fsync(fd) == 0;
+  ::close(fd);
+  if (!synced) return std::string("cannot be flushed to the disk: ") + std::strerror(errno);
+  const std::string content = ReadAll(path);
+  if (content.empty()) return "empty";
+  if (png) {
+    static const char kSignature[] = "\x89PNG\r\n\x1a\n";
+    static const char kEnd[] = "IEND\xae\x42\x60\x82";
+    if (content.compare(0, 8, kSignature, 8) != 0) return "not a PNG file";
+    if (content.size() < 20 || content.compare(content.size() - 8, 8, kEnd, 8) != 0) {
+      return "cut off after " + std::to_string(content.size()) + " bytes (no IEND chunk)";
+    }
+    return "";
+  }
+  const std::size_t last = content.find_last_not_of(" \t\r\n");
+  if (last == std::string::npos || last < 5 || content.compare(last - 5, 6, "</svg>") != 0) {
+    return "cut off after " + std::to_string(content.size()) + " bytes (no closing </svg>)";
+  }
+  return "";
+}
+
+}  // namespace
+
 void RenderPlots(const std::string& directory, const std::string& csv_name, const std::string& title_prefix,
-                 const std::vector<PlotSpec>& plots, CleanupRegistry* cleanup) {
+                 const std::vector<PlotSpec>& plots, CleanupRegistry* cleanup, double time_left_s) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point deadline =
+      std::isfinite(time_left_s)
+          ? Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_left_s))
+          : Clock::time_point::max();
   const std::string script = Script(csv_name, title_prefix, plots);
   const std::string log = "gnuplot.log";
   const std::string exe = FindOnPath("gnuplot");
@@ -131,17 +177,33 @@ void RenderPlots(const std::string& directory, const std::string& csv_name, cons
     throw std::runtime_error(cleanup && cleanup->stopped() ? std::string("stopped by a signal")
                                                            : std::string("cannot start gnuplot: fork failed"));
   }
-  // A broken pipe (gnuplot gone) shows as a write error, not as SIGPIPE.
-  sigset_t pipe_set, old_set;
+  // The script goes in without blocking (a gnuplot that stops reading must
+  // not hang the job past its limit); a broken pipe (gnuplot gone) shows as
+  // a write error, SIGPIPE being ignored by the CLI.
+  ::fcntl(in[1], F_SETFL, ::fcntl(in[1], F_GETFL) | O_NONBLOCK);
+  sigset_t pipe_set, old_set;  // for callers that do not ignore SIGPIPE
   sigemptyset(&pipe_set);
   sigaddset(&pipe_set, SIGPIPE);
   pthread_sigmask(SIG_BLOCK, &pipe_set, &old_set);
+  bool timed_out = false;
   size_t off = 0;
   while (off < script.size()) {
     const ssize_t w = ::write(in[1], script.data() + off, script.size() - off);
+    if (w > 0) {
+      off += static_cast<size_t>(w);
+      continue;
+    }
     if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) break;
-    off += static_cast<size_t>(w);
+    if (w < 0 && errno == EAGAIN) {
+      if (Clock::now() >= deadline) {
+        timed_out = true;
+        break;
+      }
+      struct pollfd pfd {in[1], POLLOUT, 0};
+      ::poll(&pfd, 1, 20);
+      continue;
+    }
+    break;  // gnuplot is gone: its status says why
   }
   ::close(in[1]);
   struct timespec zero {0, 0};
@@ -149,7 +211,17 @@ void RenderPlots(const std::string& directory, const std::string& csv_name, cons
   }
   pthread_sigmask(SIG_SETMASK, &old_set, nullptr);
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  for (;;) {
+    const pid_t r = ::waitpid(pid, &status, timed_out ? 0 : WNOHANG);
+    if (r == pid) break;
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0) break;
+    if (!timed_out && Clock::now() >= deadline) {
+      timed_out = true;
+      ::kill(pid, SIGKILL);
+      continue;
+    }
+    ::usleep(5000);
   }
   if (cleanup) cleanup->RemoveChild(pid);
   namespace fs = std::filesystem;
@@ -161,6 +233,12 @@ void RenderPlots(const std::string& directory, const std::string& csv_name, cons
   }
   std::error_code ignored;
   fs::remove(log_path, ignored);
+  if (timed_out) {
+    for (const PlotSpec& p : plots) {
+      for (const char* ext : {".png", ".svg"}) fs::remove(fs::path(directory) / (p.stem + ext), ignored);
+    }
+    throw TimeLimitReached{};
+  }
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
     throw std::runtime_error("cannot start gnuplot (" + exe + "): " + first);
   }
@@ -169,8 +247,10 @@ void RenderPlots(const std::string& directory, const std::string& csv_name, cons
   }
   for (const PlotSpec& p : plots) {
     for (const char* ext : {".png", ".svg"}) {
-      if (!fs::exists(fs::path(directory) / (p.stem + ext))) {
-        throw std::runtime_error("gnuplot did not write " + p.stem + ext + ": " + first);
+      const std::string why = IncompletePlot((fs::path(directory) / (p.stem + ext)).string(), ext[1] == 'p');
+      if (!why.empty()) {
+        throw std::runtime_error("gnuplot did not write " + p.stem + ext + " whole (" + why + ")" +
+                                 (first.empty() ? std::string() : ": " + first));
       }
     }
   }

@@ -5,6 +5,7 @@
 // (headless pngcairo and svg terminals). Each job kind brings its specs
 // (jobs/*_kind.cc); this draws them.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -41,10 +42,15 @@ struct PlotSpec {
 /// for each spec, from the CSV `csv_name` there. gnuplot is started without
 /// a shell (fork and execv of the gnuplot on PATH, working directory
 /// `directory`, the script on its standard input, dying with this process),
-/// registered with `cleanup` while it runs. Throws
-/// std::runtime_error with gnuplot's first error line if it fails.
+/// registered with `cleanup` while it runs. Each file is checked whole
+/// (a PNG ends with its IEND chunk, an SVG with </svg>, both flushed to the
+/// disk). Throws std::runtime_error with the reason and gnuplot's first
+/// error line if gnuplot fails or leaves a file missing or cut off; after
+/// `time_left_s` seconds (infinity: no limit) gnuplot is killed, its files
+/// are removed and TimeLimitReached is thrown.
 void RenderPlots(const std::string& directory, const std::string& csv_name, const std::string& title_prefix,
-                 const std::vector<PlotSpec>& plots, CleanupRegistry* cleanup);
+                 const std::vector<PlotSpec>& plots, CleanupRegistry* cleanup,
+                 double time_left_s = std::numeric_limits<double>::infinity());
 
 }  // namespace antenna
 

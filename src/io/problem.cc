@@ -159,6 +159,7 @@ Problem ReadProblem(YamlMap top, const std::vector<std::string>& overrides) {
   p.plots = top.Boolean("plots", false);
   bool uses_model = false;
   ReadKindFrom(JobKinds{}, kind, top, &p, &uses_model);
+  p.uses_model = uses_model;
   if (uses_model) {
     const std::string variant = top.Choice("variant", {"report-1992", "consistent"}, "consistent");
     p.variant = variant == "report-1992" ? ModelVariant::kReport1992 : ModelVariant::kConsistent;
@@ -209,7 +210,7 @@ std::vector<std::string> JobKindNames() { return NamesOf(JobKinds{}); }
 std::string Problem::kind() const { return JobKindNames().at(input.index()); }
 
 void Problem::Fail(const std::string& key, const std::string& problem) const {
-  if (source) source->Fail(key, problem);
+  if (source) source->FailWithValue(key, problem);
   ThrowProblemError(file, 0, key, problem);
 }
 

@@ -82,6 +82,7 @@ struct Problem {
   SystemParameters system;   ///< for kinds with kUsesModel
   /// Write PNG/SVG plots next to the tables (needs gnuplot).
   bool plots = false;
+  bool uses_model = false;   ///< the kind reads variant: and model: (system is its model)
   std::vector<PublishedValue> published;
   std::vector<std::string> overrides;  ///< the --set items, as given
   JobInput input;

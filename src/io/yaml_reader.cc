@@ -97,8 +97,13 @@ void CheckText(const std::string& text, const std::string& file, const std::stri
   ThrowProblemError(file, 0, "", where + ": holds " + what + " (" + hex + ")");
 }
 
+// A quoted scalar ("90", '90') or a block scalar is a string, never a
+// number or a boolean (yaml-cpp tags it "!"; a plain scalar is "?").
+bool IsQuoted(const YAML::Node& n) { return n.IsScalar() && n.Tag() == "!"; }
+
 std::string Describe(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
+  if (IsQuoted(n)) return "the quoted string \"" + Printable(n.Scalar()) + "\"";
   if (n.IsScalar()) return "'" + Printable(n.Scalar()) + "'";
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a map";
@@ -111,6 +116,10 @@ void CheckKeys(const YAML::Node& node, const std::string& file, const std::strin
                long* budget, int depth) {
   if (--*budget < 0) ThrowProblemError(file, node.Mark().line + 1, path, "too many YAML nodes (aliases expanding?)");
   if (depth > 64) ThrowProblemError(file, node.Mark().line + 1, path, "nested more than 64 levels deep");
+  if (const std::string& tag = node.Tag(); !tag.empty() && tag != "?" && tag != "!") {
+    ThrowProblemError(file, node.Mark().line + 1, path,
+                      "the YAML tag " + Printable(tag) + " is not supported (problem files are plain YAML)");
+  }
   if (node.IsMap()) {
     std::map<std::string, int> first_line;
     for (auto it = node.begin(); it != node.end(); ++it) {
@@ -133,6 +142,88 @@ void CheckKeys(const YAML::Node& node, const std::string& file, const std::strin
       CheckKeys(e, file, path + "[" + std::to_string(i++) + "]", budget, depth + 1);
     }
   }
+}
+
+// The line where flow collections ([ and {) nest more than `limit` deep, or
+// 0. yaml-cpp's parser recurses once per level and reports only "bad file"
+// past its own limit, so the depth is measured on the text first (quoted
+// strings and comments skipped).
+int FlowTooDeep(const std::string& text, int limit) {
+  int depth = 0, line = 1;
+  char quote = 0;
+  bool comment = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      comment = false;
+      if (quote == 0) continue;
+    }
+    if (comment) continue;
+    if (quote) {
+      if (quote == '"' && c == '\\') {
+        ++i;
+      } else if (c == quote) {
+        quote = 0;
+      }
+      continue;
+    }
+    if ((c == '"' || c == '\'') && (i == 0 || std::strchr(" \t[{,:\n", text[i - 1]))) {
+      quote = c;
+    } else if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n')) {
+      comment = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > limit) return line;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return 0;
+}
+
+// The line of a second YAML document in `text` (a "---" marker after
+// content, or content after a "..." end marker), or 0. yaml-cpp 0.7's
+// LoadAll loops forever on some malformed texts (found by the fuzz target),
+// so documents are found by their markers: a line starting "---" or "..."
+// is always a document marker at column 0.
+int SecondDocumentLine(const std::string& text) {
+  bool content = false, ended = false;
+  int line_number = 0;
+  for (std::size_t start = 0; start < text.size();) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(start, end - start);
+    ++line_number;
+    start = end + 1;
+    const bool marker = (line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) &&
+                        (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+    if (marker) {
+      if (content && line.rfind("---", 0) == 0) return line_number;
+      if (line.rfind("...", 0) == 0) ended = content;
+      continue;
+    }
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#' || (line[0] == '%' && !content)) continue;
+    if (ended) return line_number;
+    content = true;
+  }
+  return 0;
+}
+
+// Edit distance, for "did you mean".
+std::size_t Distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
 }
 
 bool IsKeyName(const std::string& s) {
@@ -189,9 +280,20 @@ std::string YamlMap::KeyPath(const std::string& key) const {
 }
 
 int YamlMap::LineOf(const std::string& dotted) const {
+  int line = this->line();
+  NodeAt(dotted, &line);
+  return line;
+}
+
+YAML::Node YamlMap::NodeAt(const std::string& dotted, int* line_out) const {
   YAML::Node current = node_;
   int line = this->line();
   std::size_t start = 0;
+  const YAML::Node none(YAML::NodeType::Undefined);  // a default Node() is a defined null
+  const auto done = [&](const YAML::Node& n) {
+    if (line_out) *line_out = line;
+    return n;
+  };
   while (start <= dotted.size()) {
     const std::size_t dot = dotted.find('.', start);
     std::string key = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
@@ -201,7 +303,7 @@ int YamlMap::LineOf(const std::string& dotted) const {
       index = std::strtol(key.c_str() + open + 1, nullptr, 10);
       key.resize(open);
     }
-    if (!current.IsMap()) return line;
+    if (!current.IsMap()) return done(none);
     bool found = false;
     for (auto it = current.begin(); it != current.end(); ++it) {
       if (it->first.IsScalar() && it->first.Scalar() == key) {
@@ -217,21 +319,47 @@ int YamlMap::LineOf(const std::string& dotted) const {
         break;
       }
     }
-    if (!found || dot == std::string::npos) return line;
+    if (!found) return done(none);
+    if (dot == std::string::npos) return done(current);
     start = dot + 1;
   }
-  return line;
+  return done(none);
 }
 
 void YamlMap::Fail(const std::string& key, const std::string& problem) const {
   const std::string path = KeyPath(key);
   for (const auto& [overridden, text] : origin_->overrides) {
     if (path == overridden || path.rfind(overridden + ".", 0) == 0 ||
-        path.rfind(overridden + "[", 0) == 0) {
+        path.rfind(overridden + "[", 0) == 0 || overridden.rfind(path + ".", 0) == 0) {
       ThrowProblemError(file(), 0, "", "--set " + Printable(text, 80) + ": " + path + ": " + problem);
     }
   }
   ThrowProblemError(file(), LineOf(key), path, problem);
+}
+
+void YamlMap::FailWithValue(const std::string& key, std::string problem) const {
+  // The value as written, so that a bound's message shows what failed.
+  std::string found;
+  const YAML::Node n = NodeAt(key, nullptr);
+  if (n.IsDefined() && n.IsScalar()) {
+    found = Printable(n.Scalar());
+  } else if (n.IsDefined() && n.IsSequence() && n.size() <= 12) {
+    for (const YAML::Node& e : n) {
+      if (!e.IsScalar()) {
+        found.clear();
+        break;
+      }
+      found += (found.empty() ? "[" : ", ") + Printable(e.Scalar(), 24);
+    }
+    if (!found.empty()) found += "]";
+  }
+  if (!n.IsDefined()) {
+    // A default the user never wrote: say which key to add.
+    problem += " (" + KeyPath(key) + " is not in the file: its default fails; add the key with a value that fits)";
+  } else if (!found.empty() && problem.find(found) == std::string::npos) {
+    problem += " (found " + found + ")";
+  }
+  Fail(key, problem);
 }
 
 void YamlMap::FailValidation(const std::string& message) const {
@@ -244,7 +372,7 @@ void YamlMap::FailValidation(const std::string& message) const {
         plain = false;
       }
     }
-    if (plain) Fail(key, message.substr(colon + 2));
+    if (plain) FailWithValue(key, message.substr(colon + 2));
   }
   ThrowProblemError(file(), line(), key_path_, message);
 }
@@ -259,7 +387,7 @@ YAML::Node YamlMap::Get(const std::string& key) {
 double YamlMap::Number(const std::string& key) {
   const YAML::Node n = Get(key);
   double v = 0.0;
-  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
+  if (!n.IsScalar() || IsQuoted(n) || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
     Fail(key, "expected a finite number, found " + Describe(n));
   }
   return v;
@@ -275,7 +403,7 @@ int YamlMap::Integer(const std::string& key, int fallback) {
   if (!Has(key)) return fallback;
   const YAML::Node n = Get(key);
   double v = 0.0;
-  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v) ||
+  if (!n.IsScalar() || IsQuoted(n) || !YAML::convert<double>::decode(n, v) || !std::isfinite(v) ||
       v != std::floor(v)) {
     Fail(key, "expected a whole number, found " + Describe(n));
   }
@@ -290,7 +418,7 @@ bool YamlMap::Boolean(const std::string& key, bool fallback) {
   if (!Has(key)) return fallback;
   const YAML::Node n = Get(key);
   bool v = false;
-  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
+  if (!n.IsScalar() || IsQuoted(n) || !YAML::convert<bool>::decode(n, v)) {
     Fail(key, "expected true or false, found " + Describe(n));
   }
   return v;
@@ -347,7 +475,7 @@ std::vector<double> YamlMap::Numbers(const std::string& key) {
   std::vector<double> out;
   for (const YAML::Node& e : n) {
     double v = 0.0;
-    if (!e.IsScalar() || !YAML::convert<double>::decode(e, v) || !std::isfinite(v)) {
+    if (!e.IsScalar() || IsQuoted(e) || !YAML::convert<double>::decode(e, v) || !std::isfinite(v)) {
       Fail(key, "expected a list of finite numbers, found the element " + Describe(e));
     }
     out.push_back(v);
@@ -396,7 +524,23 @@ std::vector<YamlMap> YamlMap::MapList(const std::string& key) {
 void YamlMap::RejectUnknownKeys() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.Scalar();
-    if (!used_.count(key)) Fail(key, "unknown key");
+    if (used_.count(key)) continue;
+    std::string nearest, allowed;
+    std::size_t best = std::string::npos;
+    for (const std::string& k : used_) {
+      allowed += (allowed.empty() ? "" : ", ") + k;
+      const std::size_t d = Distance(key, k);
+      if (d < best) {
+        best = d;
+        nearest = k;
+      }
+    }
+    if (used_.empty()) Fail(key, "unknown key (no keys are read here)");
+    // A near miss: at most a third of the letters differ (and at most 3).
+    const bool near = best <= std::min<std::size_t>(3, std::max<std::size_t>(1, key.size() / 3));
+    if (allowed.size() > 240) allowed = allowed.substr(0, 240) + "...";
+    Fail(key, std::string("unknown key") + (near ? "; did you mean " + nearest + "?" : "") + " (keys here: " +
+                  allowed + ")");
   }
 }
 
@@ -410,34 +554,11 @@ YamlMap ParseYamlMap(const std::string& text, const std::string& file,
     ThrowProblemError(file, 0, "", "larger than " + std::to_string(kMaxProblemFileBytes) + " bytes");
   }
   CheckText(text, file, "");
-  // One document. yaml-cpp 0.7's LoadAll loops forever on some malformed
-  // texts (found by the fuzz target), so the first document is parsed with
-  // Load and a second one is found by its marker: a line starting "---" or
-  // "..." (always a document marker at column 0) after content.
-  {
-    bool content = false, ended = false;
-    int line_number = 0;
-    for (std::size_t start = 0; start < text.size();) {
-      std::size_t end = text.find('\n', start);
-      if (end == std::string::npos) end = text.size();
-      const std::string line = text.substr(start, end - start);
-      ++line_number;
-      start = end + 1;
-      const bool marker = (line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) &&
-                          (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
-      if (marker) {
-        if (content && line.rfind("---", 0) == 0) {
-          ThrowProblemError(file, line_number, "", "a second YAML document; a problem file holds one");
-        }
-        if (line.rfind("...", 0) == 0) ended = content;
-        continue;
-      }
-      const std::size_t first = line.find_first_not_of(" \t\r");
-      if (first == std::string::npos || line[first] == '#' || (line[0] == '%' && !content)) continue;
-      if (ended) ThrowProblemError(file, line_number, "", "a second YAML document; a problem file holds one");
-      content = true;
-    }
+  // One document, flow collections at most 64 deep.
+  if (const int line = SecondDocumentLine(text)) {
+    ThrowProblemError(file, line, "", "a second YAML document; a problem file holds one");
   }
+  if (const int line = FlowTooDeep(text, 64)) ThrowProblemError(file, line, "", "nested more than 64 levels deep");
   std::vector<YAML::Node> documents;
   try {
     documents.push_back(YAML::Load(text));
@@ -468,6 +589,10 @@ YamlMap ParseYamlMap(const std::string& text, const std::string& file,
       for (const std::string& k : keys) {
         if (!IsKeyName(k)) ThrowProblemError(file, 0, "", shown + ": '" + Printable(k) + "' is not a key name");
       }
+      if (SecondDocumentLine(value_text)) {
+        ThrowProblemError(file, 0, "", shown + ": the value holds a second YAML document; give one value");
+      }
+      if (FlowTooDeep(value_text, 64)) ThrowProblemError(file, 0, "", shown + ": nested more than 64 levels deep");
       YAML::Node value;
       try {
         value = YAML::Load(value_text);
@@ -475,7 +600,19 @@ YamlMap ParseYamlMap(const std::string& text, const std::string& file,
         ThrowProblemError(file, 0, "", shown + ": YAML syntax error in the value: " + Printable(e.msg, 120));
       }
       long value_budget = 100000;
-      CheckKeys(value, file, path, &value_budget, 0);
+      try {
+        CheckKeys(value, file, path, &value_budget, 0);
+      } catch (const ProblemError& e) {
+        // Named by the override, not by a line of the file.
+        std::string m = e.what();
+        const std::string prefix = Printable(file, 200);
+        if (m.rfind(prefix, 0) == 0) {
+          m = m.substr(prefix.size());
+          const std::size_t c = m.find(": ");
+          if (c != std::string::npos) m = m.substr(c + 2);
+        }
+        ThrowProblemError(file, 0, "", shown + ": " + m);
+      }
       YAML::Node current = root;
       for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
         YAML::Node next = current[keys[i]];

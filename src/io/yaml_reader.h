@@ -100,6 +100,10 @@ class YamlMap {
   /// Throws the ProblemError for `key` (a dotted path below this map
   /// allowed) at its line, or at its override.
   [[noreturn]] void Fail(const std::string& key, const std::string& problem) const;
+  /// Fail, with the value as written appended to `problem` ("(found 7)"),
+  /// or, for a key the file does not have, the note that its default
+  /// fails and the key must be added.
+  [[noreturn]] void FailWithValue(const std::string& key, std::string problem) const;
   /// An IsValid() message "key: problem" (key relative to this map, dotted
   /// below it) as a ProblemError at that key; a message without a known key
   /// is reported at this map.
@@ -107,6 +111,10 @@ class YamlMap {
 
  private:
   YAML::Node Get(const std::string& key);
+  /// The node at `dotted` (a path below this map, "key[i]" for a list's
+  /// element; an invalid node if absent) and the line of the deepest part
+  /// of the path that exists.
+  YAML::Node NodeAt(const std::string& dotted, int* line) const;
 
   YAML::Node node_;
   std::shared_ptr<const YamlOrigin> origin_;

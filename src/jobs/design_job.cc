@@ -125,8 +125,8 @@ void VerifyDesign(const AntennaModel& model, const DesignJobInput& in, const For
   for (const ResponseJobResult* v : {&r->linear, &r->nonlinear}) {
     const IntegrationResult& traj = v->simulation.integration;
     if (traj.termination == IntegrationTermination::kTimeLimit) {
+      if (r->termination != DesignTermination::kTimeLimit) r->message += "; the verification reached the time limit";
       r->termination = DesignTermination::kTimeLimit;
-      r->message += "; the verification reached the time limit";
     } else if (!traj.completed()) {
       fail_verification(std::string(v == &r->linear ? "linear" : "nonlinear") + " simulation " +
                         ToString(traj.termination) + ": " + traj.message);
@@ -253,6 +253,7 @@ DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& membe
   const int threads = solver.algorithm == "ipopt" ? 1 : std::min(count, threads_wanted > 0 ? threads_wanted : hardware);
   std::atomic<int> next{0};
   std::vector<std::exception_ptr> errors(count);
+  RunControl::Progress progress(control, "design starts", count, "starts");
   const auto worker = [&] {
     for (int k; (k = next.fetch_add(1)) < count;) {
       try {
@@ -260,6 +261,7 @@ DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& membe
       } catch (...) {
         errors[k] = std::current_exception();
       }
+      progress.Advance();
     }
   };
   std::vector<std::thread> pool;

@@ -74,6 +74,7 @@ void Responses(const SystemParameters& p, const FeModesJobInput& in, const Anten
       BangBangProfile(opt.saturation_Nm, consistent.RigidAntennaInertia(), in.pitch_angle_rad);
   FeManeuverOptions mo;
   mo.beam_modes = opt.maneuver_beam_modes;
+  mo.control = in.control;
   FeSlew slew;
   slew.maneuver = SimulateFeManeuver(p, s.mesh, profile, in.pitch_angle_rad, mo);
   if (!slew.maneuver.completed) throw std::runtime_error("the FE slew reached its evaluation cap");
@@ -90,6 +91,7 @@ void Responses(const SystemParameters& p, const FeModesJobInput& in, const Anten
   const Eigen::VectorXd dish = (phi.row(s.top_slope()) + phi.row(s.gimbal()) + phi.row(s.dish())).transpose();
 
   for (size_t i = 0; i < r->controllers.size(); ++i) {
+    if (in.control && in.control->TimeUp()) throw TimeLimitReached{};
     FeControllerResult& cr = r->controllers[i];
     const AntennaModel& m = cr.controller.designed_on == ModelVariant::kConsistent ? consistent : report;
     MastSensorGeometry g;
@@ -201,6 +203,7 @@ FeModesJobResult RunFeModesJob(const SystemParameters& p, const FeModesJobInput&
 
   SparseModesOptions eigen = in.eigen;
   eigen.modes = in.modes + in.convergence_modes;
+  eigen.control = in.control;
   r.modes = LowestModes(r.system.stiffness, r.system.mass, eigen);
   if (r.modes.termination == SparseModesTermination::kShiftSingular)
     throw FeModesInputError("fe_modes.shift_rad2_per_s2",
@@ -253,6 +256,7 @@ FeModesJobResult RunFeModesJob(const SystemParameters& p, const FeModesJobInput&
     cr.four_dof_eigenvalues = SortByModulus(ClosedLoopEigenvalues(plant, cr.gains_report));
     r.controllers.push_back(cr);
   }
+  if (in.control && in.control->TimeUp()) throw TimeLimitReached{};
   if (in.response.enabled) Responses(p, in, consistent, report, &r);
   if (in.cantilever_check) CantileverCheck(in, &r);
   return r;

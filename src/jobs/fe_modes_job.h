@@ -67,6 +67,9 @@ struct FeModesJobInput {
   /// and its convergence on 2, 4, ..., 256 elements.
   bool cantilever_check = true;
   std::vector<FeController> controllers;
+  /// The time limit (set by the job runner): checked in the Lanczos steps,
+  /// the FE slew and between the controllers (TimeLimitReached).
+  const RunControl* control = nullptr;
   /// fe_modes.response: the bang-bang slew 0 -> pitch_angle_deg with
   /// +-saturation_Nm simulated on the FE mast (fe/fe_maneuver.h), then each
   /// controller's clipped closed loop on the modal model from that state,

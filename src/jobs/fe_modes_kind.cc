@@ -344,12 +344,14 @@ FeModesKind::Input FeModesKind::Read(YamlMap& top) {
   return in;
 }
 
-JobOutcome FeModesKind::Run(const Problem& problem, const Input& input, const RunControl&) {
+JobOutcome FeModesKind::Run(const Problem& problem, const Input& input, const RunControl& control) {
   // The 4-DOF model at this pitch angle is checked as every model job checks it.
   MakeModel(problem, input.pitch_angle_rad);
   FeModesJobResult r;
+  Input in = input;
+  in.control = &control;
   try {
-    r = RunFeModesJob(problem.system, input);
+    r = RunFeModesJob(problem.system, in);
   } catch (const FeModesInputError& e) {
     throw JobInputError(e.key, e.what());
   }

@@ -144,14 +144,19 @@ IdentifyKind::Input IdentifyKind::Read(YamlMap& top) {
   return in;
 }
 
-JobOutcome IdentifyKind::Run(const Problem&, const Input& input, const RunControl&) {
-  const IdentifyJobResult r = RunIdentifyJob(input);
+JobOutcome IdentifyKind::Run(const Problem&, const Input& input, const RunControl& control) {
+  Input in = input;
+  in.options.control = &control;
+  const IdentifyJobResult r = RunIdentifyJob(in);
   JobOutcome out;
   out.summary = Summary(r);
   out.tables.emplace_back("roots.csv", RootsCsv(r));
   out.tables.emplace_back("cantilever.csv", TipCasesCsv(r));
   out.termination = ToString(r.identification.termination);
-  if (r.identification.termination != IdentificationTermination::kConverged) {
+  if (r.identification.termination == IdentificationTermination::kTimeLimit) {
+    out.success = false;
+    out.failure = "the mast identification was stopped: " + r.identification.message;
+  } else if (r.identification.termination != IdentificationTermination::kConverged) {
     out.success = false;
     out.failure = "the mast identification found no root: " + r.identification.message;
   }

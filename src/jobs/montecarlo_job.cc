@@ -40,6 +40,17 @@ bool MonteCarloJobInput::IsValid(std::string* error) const {
     return fail("montecarlo.pitch_angle_deg: must be finite, |alpha| <= 360 deg");
   }
   if (!gains.allFinite()) return fail("montecarlo.gains.values: must be finite");
+  if (!(stability_floor_per_s >= 0.0 && stability_floor_per_s <= 1.0))
+    return fail("montecarlo.stability_floor_per_s: must be in [0, 1] 1/s");
+  if (require.stable_fraction && !(*require.stable_fraction > 0.0 && *require.stable_fraction <= 1.0))
+    return fail("montecarlo.require.stable_fraction: must be in (0, 1]");
+  if (require.min_decay_rate_per_s && !(*require.min_decay_rate_per_s >= 0.0 && *require.min_decay_rate_per_s <= 10.0))
+    return fail("montecarlo.require.min_decay_rate_per_s: must be in [0, 10] 1/s");
+  if (require.max_peak_torque_Nm) {
+    if (!(*require.max_peak_torque_Nm > 0.0 && *require.max_peak_torque_Nm <= kMaxTorqueNm))
+      return fail("montecarlo.require.max_peak_torque_Nm: must be in (0, 1e4] Nm");
+    if (!simulation) return fail("montecarlo.require.max_peak_torque_Nm: needs montecarlo.simulation (the peaks come from it)");
+  }
   if (threads < 0 || threads > kMaxThreads) return fail("montecarlo.threads: must be between 0 and 256 (0: all cores)");
   if (first_member < 0 || (end_member >= 0 && end_member < first_member)) {
     return fail("montecarlo: the member slice must have 0 <= first <= end");
@@ -85,7 +96,8 @@ bool SimulateMember(const AntennaModel& model, double pitch_angle_rad, const Vec
   return true;
 }
 
-MemberOutcome EvaluateMember(const AntennaModel& model, double pitch_angle_rad, const Vector8d& gains_si) {
+MemberOutcome EvaluateMember(const AntennaModel& model, double pitch_angle_rad, const Vector8d& gains_si,
+                             double stability_floor_per_s) {
   MemberOutcome m;
   const DesignPlant plant{Linearize(model, pitch_angle_rad), model.normalization_kgm2()};
   const Eigen::Matrix<std::complex<double>, 8, 1> l =
@@ -93,7 +105,7 @@ MemberOutcome EvaluateMember(const AntennaModel& model, double pitch_angle_rad, 
   if (!l.allFinite()) return m;
   m.evaluated = true;
   const double abscissa = l.real().maxCoeff();
-  m.stable = abscissa < 0.0;
+  m.stable = abscissa < -stability_floor_per_s;
   m.slowest_decay_rate_per_s = -abscissa;
   m.least_damping_ratio = 1.0;
   for (int k = 0; k < 8; ++k)
@@ -149,7 +161,7 @@ MonteCarloJobResult RunMonteCarloJob(const SystemParameters& nominal, ModelVaria
   }
   r.gains_report = r.gains_si / nominal_model.normalization_kgm2();
   const MemberSampler sampler(input.uncertainty, nominal);  // throws if not IsValidFor(nominal)
-  r.nominal = EvaluateMember(nominal_model, input.pitch_angle_rad, r.gains_si);
+  r.nominal = EvaluateMember(nominal_model, input.pitch_angle_rad, r.gains_si, input.stability_floor_per_s);
 
   const std::int64_t total = sampler.size();
   r.member_count = total;
@@ -179,7 +191,7 @@ MonteCarloJobResult RunMonteCarloJob(const SystemParameters& nominal, ModelVaria
         try {
           const AntennaModel model(sampler.Member(first + i), variant);
           MemberOutcome& m = r.members[static_cast<size_t>(i)];
-          m = EvaluateMember(model, input.pitch_angle_rad, r.gains_si);
+          m = EvaluateMember(model, input.pitch_angle_rad, r.gains_si, input.stability_floor_per_s);
           if (input.simulation && m.evaluated) {
             const auto t0 = std::chrono::steady_clock::now();
             SimulateMember(model, input.pitch_angle_rad, r.gains_si, *input.simulation, input.control, &m);

@@ -32,12 +32,25 @@ enum class MonteCarloTermination {
   kCompleted,      ///< every member evaluated
   kMemberFailed,   ///< some member's closed loop could not be evaluated
   kTimeLimit,      ///< stopped by --time-limit
+  kRequirementNotMet,  ///< completed, but montecarlo.require is not met
 };
-inline constexpr EnumNames<MonteCarloTermination, 3> kMonteCarloTerminationNames{{{
+inline constexpr EnumNames<MonteCarloTermination, 4> kMonteCarloTerminationNames{{{
     {MonteCarloTermination::kCompleted, "completed"},
     {MonteCarloTermination::kMemberFailed, "member_failed"},
     {MonteCarloTermination::kTimeLimit, "time_limit"},
+    {MonteCarloTermination::kRequirementNotMet, "requirement_not_met"},
 }}};
+
+/// What the controller must achieve over the model set (montecarlo.require;
+/// each unset entry is not required). A run that misses one is a failure
+/// (exit 3, termination requirement_not_met); a shard is judged only once
+/// merged.
+struct MonteCarloRequirement {
+  std::optional<double> stable_fraction;      ///< at least this fraction stable, in (0, 1]
+  std::optional<double> min_decay_rate_per_s;  ///< every member's slowest decay at least this, [0, 10]
+  std::optional<double> max_peak_torque_Nm;    ///< every simulated member's peak at most this (needs simulation)
+  bool any() const { return stable_fraction || min_decay_rate_per_s || max_peak_torque_Nm; }
+};
 
 /// The optional nonlinear check of every member (montecarlo.simulation):
 /// the member's own bang-bang maneuver (30 Nm, 0 to the pitch angle) to its
@@ -59,6 +72,11 @@ struct MonteCarloJobInput {
   Vector8d gains = Vector8d::Zero();  ///< as given (montecarlo.gains.values)
   GainUnits gain_units = GainUnits::kReport;
   UncertaintySpec uncertainty;
+  /// A member is stable if its slowest decay rate -max Re lambda exceeds
+  /// this (montecarlo.stability_floor_per_s, [0, 1]; default 1e-6 1/s, a
+  /// time constant of 11.6 days): a closed loop at 1e-7 1/s is marginal.
+  double stability_floor_per_s = 1e-6;
+  MonteCarloRequirement require;
   /// Threads (0: all cores), at most kMaxThreads.
   int threads = 0;
   static constexpr int kMaxThreads = 256;
@@ -77,7 +95,7 @@ struct MonteCarloJobInput {
 /// One member's closed loop.
 struct MemberOutcome {
   bool evaluated = false;    ///< false: no eigenvalues (model or eigensolver failed)
-  bool stable = false;       ///< every Re lambda < 0
+  bool stable = false;       ///< every Re lambda < -stability_floor_per_s
   double slowest_decay_rate_per_s = std::numeric_limits<double>::quiet_NaN();  ///< -max Re lambda
   /// min over the oscillatory modes of beta = -Re lambda / |lambda|; a
   /// closed loop whose modes are all real has 1.
@@ -134,7 +152,8 @@ void SummarizeMembers(MonteCarloJobResult* r, bool simulated = false);
 void ShardSlice(std::int64_t n, int index, int count, std::int64_t* first, std::int64_t* end);
 
 /// The closed loop of `gains_si` on one model (eigenvalues only).
-MemberOutcome EvaluateMember(const AntennaModel& model, double pitch_angle_rad, const Vector8d& gains_si);
+MemberOutcome EvaluateMember(const AntennaModel& model, double pitch_angle_rad, const Vector8d& gains_si,
+                             double stability_floor_per_s = 0.0);
 /// The nonlinear check of one member (MemberSimulationOptions) into `m`;
 /// false if the maneuver or the closed-loop run did not complete.
 bool SimulateMember(const AntennaModel& model, double pitch_angle_rad, const Vector8d& gains_si,

@@ -158,6 +158,16 @@ MonteCarloKind::Input MonteCarloKind::Read(YamlMap& top) {
   in.gains = ReadGains(g, "values");
   g.RejectUnknownKeys();
   in.threads = m.Integer("threads", in.threads);
+  in.stability_floor_per_s = m.Number("stability_floor_per_s", in.stability_floor_per_s);
+  if (std::optional<YamlMap> req = m.OptionalMap("require")) {
+    if (req->Has("stable_fraction")) in.require.stable_fraction = req->Number("stable_fraction");
+    if (req->Has("min_decay_rate_per_s")) in.require.min_decay_rate_per_s = req->Number("min_decay_rate_per_s");
+    if (req->Has("max_peak_torque_Nm")) in.require.max_peak_torque_Nm = req->Number("max_peak_torque_Nm");
+    req->RejectUnknownKeys();
+    if (!in.require.any()) {
+      m.Fail("require", "an empty requirement; give stable_fraction, min_decay_rate_per_s or max_peak_torque_Nm");
+    }
+  }
   if (std::optional<YamlMap> sim = m.OptionalMap("simulation")) {
     MemberSimulationOptions o;
     o.integrator = ReadIntegrator(top);
@@ -345,9 +355,54 @@ JobOutcome MonteCarloOutcome(const Problem& problem, const MonteCarloJobInput& i
          {{5, 1.0, "members", false, true}}, 4, "least damping ratio"},
     };
   }
+  j["stability_floor_per_s"] = input.stability_floor_per_s;
   if (r.termination != MonteCarloTermination::kCompleted) {
     out.success = false;
     out.failure = "the Monte Carlo ended with " + out.termination + ": " + r.message;
+    return out;
+  }
+  // The requirement, on a whole run (a shard is judged once merged).
+  if (input.require.any() && execution.shard_count <= 1) {
+    std::vector<std::string> missed;
+    json req;
+    char line[200];
+    if (input.require.stable_fraction) {
+      const bool met = r.evaluated == static_cast<std::int64_t>(r.members.size()) &&
+                       r.stable_fraction >= *input.require.stable_fraction;
+      req["stable_fraction"] = {{"required", *input.require.stable_fraction}, {"achieved", r.stable_fraction}, {"met", met}};
+      std::snprintf(line, sizeof line, "stable fraction %.6g < %.6g (%lld of %lld members stable)", r.stable_fraction,
+                    *input.require.stable_fraction, static_cast<long long>(r.stable),
+                    static_cast<long long>(r.members.size()));
+      if (!met) missed.emplace_back(line);
+    }
+    if (input.require.min_decay_rate_per_s) {
+      const double worst = r.evaluated > 0 ? r.decay.min : -std::numeric_limits<double>::infinity();
+      const bool met = r.evaluated > 0 && worst >= *input.require.min_decay_rate_per_s;
+      req["min_decay_rate_per_s"] = {{"required", *input.require.min_decay_rate_per_s}, {"met", met}};
+      if (r.evaluated > 0) req["min_decay_rate_per_s"]["achieved"] = worst;
+      std::snprintf(line, sizeof line, "slowest decay %.6g 1/s < %.6g 1/s (member %lld)", worst,
+                    *input.require.min_decay_rate_per_s, static_cast<long long>(r.worst_member));
+      if (!met) missed.emplace_back(line);
+    }
+    if (input.require.max_peak_torque_Nm) {
+      const bool all = r.simulated == static_cast<std::int64_t>(r.members.size());
+      const double peak = r.simulated > 0 ? r.peak_torque.max : std::numeric_limits<double>::infinity();
+      const bool met = all && peak <= *input.require.max_peak_torque_Nm;
+      req["max_peak_torque_Nm"] = {{"required", *input.require.max_peak_torque_Nm}, {"met", met}};
+      if (r.simulated > 0) req["max_peak_torque_Nm"]["achieved"] = peak;
+      std::snprintf(line, sizeof line, "peak torque %.6g Nm > %.6g Nm (%lld of %lld members simulated)", peak,
+                    *input.require.max_peak_torque_Nm, static_cast<long long>(r.simulated),
+                    static_cast<long long>(r.members.size()));
+      if (!met) missed.emplace_back(line);
+    }
+    req["met"] = missed.empty();
+    j["require"] = req;
+    if (!missed.empty()) {
+      out.success = false;
+      out.termination = kMonteCarloTerminationNames.Name(MonteCarloTermination::kRequirementNotMet);
+      out.failure = "the requirement is not met: " + missed.front() +
+                    (missed.size() > 1 ? " (and " + std::to_string(missed.size() - 1) + " more)" : "");
+    }
   }
   return out;
 }

@@ -55,7 +55,7 @@ bool GainsInSi(const AntennaModel& model, const Vector8d& gains, GainUnits units
     if (error) {
       char buf[200];
       std::snprintf(buf, sizeof buf,
-                    "a gain is %.3g in report units, above the bound %g (SI gains are m L^3 = %.4g "
+                    "a gain is %.10g in report units, above the bound %g (SI gains are m L^3 = %.4g "
                     "times larger: check units)",
                     report.cwiseAbs().maxCoeff(), kMaxGainReportUnits, n);
       *error = buf;

@@ -180,7 +180,8 @@ MemberEvaluation Evaluate(const PreparedMember& pm, const Vector8d& g, const For
 // Runs body(k) for k in [0, n) on `threads` threads; each k writes only
 // its own slot, so the result does not depend on the thread count.
 template <class Body>
-void ParallelFor(std::int64_t n, int threads, const RunControl* control, Body body) {
+void ParallelFor(std::int64_t n, int threads, const RunControl* control, const char* what, Body body) {
+  RunControl::Progress progress(control, what, static_cast<double>(n), "members");
   std::atomic<std::int64_t> next{0};
   std::vector<std::exception_ptr> errors(static_cast<size_t>(std::max(1, threads)));
   const auto worker = [&](int t) {
@@ -188,6 +189,7 @@ void ParallelFor(std::int64_t n, int threads, const RunControl* control, Body bo
       for (std::int64_t k; (k = next.fetch_add(1)) < n;) {
         if (control && control->TimeUp()) return;
         body(k);
+        progress.Advance();
       }
     } catch (...) {
       errors[t] = std::current_exception();
@@ -268,7 +270,7 @@ std::optional<StartPoint> CollocatedStart(const std::vector<FormulationMember>& 
   }
   std::vector<MembersRecheck> checks(grid.size());
   std::vector<char> ok(grid.size(), 0);
-  ParallelFor(static_cast<std::int64_t>(grid.size()), threads, control, [&](std::int64_t k) {
+  ParallelFor(static_cast<std::int64_t>(grid.size()), threads, control, "robust start grid", [&](std::int64_t k) {
     try {
       checks[k] = RecheckMembers(members, grid[k], f);
       ok[k] = std::isfinite(checks[k].objective) && std::isfinite(checks[k].constraint_violation);
@@ -424,7 +426,7 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
     const int p = static_cast<int>(o.uncertainty->parameters.size());
     pool_u = UnitLatinHypercube(o.search_samples, p, in.seed, 1);
     pool.resize(pool_u.size());
-    ParallelFor(static_cast<std::int64_t>(pool_u.size()), threads, in.control, [&](std::int64_t k) {
+    ParallelFor(static_cast<std::int64_t>(pool_u.size()), threads, in.control, "preparing the search pool", [&](std::int64_t k) {
       pool[k] = Prepare(box->Apply(box->ValuesAtUnit(pool_u[k])), nominal.variant(), normalization, *z0, in);
     });
   }
@@ -439,7 +441,7 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
     step.termination = ToString(design.termination);
     const int p = static_cast<int>(o.uncertainty->parameters.size());
     std::vector<double> shortfall(pool.size(), kUnbounded);
-    ParallelFor(static_cast<std::int64_t>(pool.size()), threads, in.control, [&](std::int64_t k) {
+    ParallelFor(static_cast<std::int64_t>(pool.size()), threads, in.control, "refinement: searching the pool", [&](std::int64_t k) {
       shortfall[k] =
           Evaluate(pool[k], design.gains, formulation, design.objective, member_weight, o.min_decay_rate_per_s).shortfall;
     });
@@ -593,7 +595,7 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
     DenseCheck c;
     c.samples = o.check_samples;
     c.members.resize(static_cast<size_t>(c.samples));
-    ParallelFor(c.samples, threads, in.control, [&](std::int64_t k) {
+    ParallelFor(c.samples, threads, in.control, "dense check", [&](std::int64_t k) {
       DenseCheckMember& m = c.members[static_cast<size_t>(k)];
       m.values = sampler.Values(k);
       const PreparedMember pm = Prepare(sampler.Apply(m.values), nominal.variant(), normalization, *z0, in);

@@ -59,6 +59,21 @@ SlewDesignJobResult RunSlewDesignJob(const AntennaModel& model, const SlewDesign
         SlewJobInput c = v;
         c.gains_si = in.damping_candidates[i].gains_si;
         SlewJobResult run = RunSlewJob(model, c);
+        const SlewStiffnessCase* broken = run.FirstIncompleteCase();
+        if (!run.simulation.integration.completed() || broken) {
+          r.incomplete_candidate =
+              broken ? broken->termination : run.simulation.integration.termination;
+          char what[160];
+          std::snprintf(what, sizeof what, "damping candidate %s: %s", in.damping_candidates[i].name.c_str(),
+                        broken ? ("the stiffness case x" + std::to_string(broken->scaling)).c_str()
+                               : "the nominal simulation");
+          r.incomplete_message = std::string(what) + " ended with " + ToString(*r.incomplete_candidate) + ": " +
+                                 (broken ? broken->message : run.simulation.integration.message);
+          r.best_input = c;
+          r.verification = std::move(run);
+          r.chosen_damping = -1;
+          break;
+        }
         SlewDampingChoice choice{in.damping_candidates[i].name, run.time_to_quiet_s, run.time_to_quiet_s};
         for (const SlewStiffnessCase& sc : run.stiffness_cases) {
           if (!sc.time_to_quiet_s || !choice.worst_time_to_quiet_s) {

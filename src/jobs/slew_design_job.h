@@ -67,6 +67,11 @@ struct SlewDesignJobResult {
   std::vector<SlewDampingChoice> damping_choices;  ///< one per candidate
   int chosen_damping = -1;                        ///< index into the candidates
   bool converged = false;  ///< the verified start met the design constraint
+  /// A damping candidate's run (nominal or a stiffness case) that did not
+  /// complete: the choice cannot be made, the job fails with this
+  /// termination and message (no other design is chosen instead).
+  std::optional<IntegrationTermination> incomplete_candidate;
+  std::string incomplete_message;
   double wall_time_s = 0.0;
 };
 

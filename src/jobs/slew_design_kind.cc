@@ -36,7 +36,11 @@ SlewDesignKind::Input SlewDesignKind::Read(YamlMap& top) {
     if (d->Has("damping_candidates")) {
       std::vector<std::string> units;
       for (const auto& entry : kGainUnitNames.entries) units.emplace_back(entry.second);
-      for (YamlMap& c : d->MapList("damping_candidates")) {
+      std::vector<YamlMap> candidates = d->MapList("damping_candidates");
+      if (candidates.empty()) {
+        d->Fail("damping_candidates", "an empty list; give at least one candidate, or leave the key out (then slew.damping, if any)");
+      }
+      for (YamlMap& c : candidates) {
         SlewDampingCandidate cand;
         cand.name = c.String("name");
         cand.units = *kGainUnitNames.Parse(c.Choice("units", units));
@@ -58,7 +62,13 @@ SlewDesignKind::Input SlewDesignKind::Read(YamlMap& top) {
     }
     d->RejectUnknownKeys();
   }
-  Validate(in, top);
+  // The shaper keys are read from design: (design.modes, design.shaper,
+  // design.ei_tolerance) into the slew's profile: an error names them there.
+  std::string error;
+  if (!in.IsValid(&error)) {
+    if (error.rfind("slew.profile.", 0) == 0 && top.Has("design")) error = "design." + error.substr(13);
+    top.FailValidation(error);
+  }
   return in;
 }
 
@@ -119,6 +129,8 @@ JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const
       choices.push_back(j);
     }
     design["damping_choices"] = choices;
+  }
+  if (r.chosen_damping >= 0 && !r.incomplete_candidate) {
     design["chosen_damping"] = r.damping_choices[r.chosen_damping].name;
     const SlewDampingCandidate& chosen = in.damping_candidates[r.chosen_damping];
     out.summary["gains"] = {{"units_given", kGainUnitNames.Name(chosen.units)},
@@ -129,6 +141,16 @@ JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const
   char why[200];
   std::snprintf(why, sizeof why, "no start found a slew after which the dish stays within %.3g urad for %.3g s",
                 in.design.margin * in.slew.band_rad * 1e6, in.design.window_s);
+  // Starts stopped by the time limit, none converged: the limit, not
+  // infeasibility, ended the job.
+  bool timed_out = false;
+  for (const SlewDesignStart& s : r.design.starts) timed_out = timed_out || s.termination == SlewDesignTermination::kTimeLimit;
+  if (!r.converged && (timed_out || control.TimeUp())) {
+    out.success = false;
+    out.termination = "time_limit";
+    out.failure = "the time limit was reached before a start met the design constraint";
+    if (!r.verification) return out;
+  }
   if (!r.verification) {
     out.success = false;
     out.termination = kSlewDesignJobTerminationNames.Name(SlewDesignJobTermination::kInfeasible);
@@ -139,7 +161,13 @@ JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const
   AddSlewTables(*r.verification, &out);
   out.plot_csv = "slew.csv";
   out.plots = SlewPlots(*r.verification);
-  SetIntegrationEnding(r.verification->simulation.integration, "the verification simulation", &out);
+  if (out.success) SetIntegrationEnding(r.verification->simulation.integration, "the verification simulation", &out);
+  if (out.success && r.incomplete_candidate) {
+    out.success = false;
+    out.termination = ToString(*r.incomplete_candidate);
+    out.failure = r.incomplete_message + " (no damping chosen)";
+  }
+  SetStiffnessCasesEnding(*r.verification, &out);
   if (out.success && !r.converged) {
     const SlewDesignStart& v = r.design.starts[r.verified_start];
     out.success = false;

@@ -153,7 +153,7 @@ void SimulateSlew(const AntennaModel& model, const SlewJobInput& in, SlewJobResu
   const IntegrationResult& traj = r.simulation.integration;
   r.pointing_error_rad.clear();
   r.peak_torque_Nm = 0.0;
-  r.residual_vibration_energy_J = 0.0;
+  r.residual_vibration_energy_J.reset();
   for (size_t i = 0; i < traj.t.size(); ++i) {
     const State& x = traj.x[i];
     r.pointing_error_rad.push_back(x[1] + x[2] + x[3] - in.angle_rad);
@@ -178,8 +178,16 @@ SlewJobResult RunSlewJob(const AntennaModel& model, const SlewJobInput& in) {
   for (double f : in.stiffness_scalings) {
     SlewJobResult scaled = r;  // the same profile
     SimulateSlew(ScaledStiffnessModel(model, f), in, &scaled);
-    r.stiffness_cases.push_back({f, scaled.time_to_quiet_s, scaled.residual_vibration_energy_J,
-                                 scaled.peak_torque_Nm, scaled.simulation.integration.completed()});
+    SlewStiffnessCase c;
+    c.scaling = f;
+    c.termination = scaled.simulation.integration.termination;
+    c.message = scaled.simulation.integration.message;
+    if (c.completed()) {
+      c.time_to_quiet_s = scaled.time_to_quiet_s;
+      c.residual_vibration_energy_J = scaled.residual_vibration_energy_J;
+      c.peak_torque_Nm = scaled.peak_torque_Nm;
+    }
+    r.stiffness_cases.push_back(c);
   }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

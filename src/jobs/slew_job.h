@@ -80,13 +80,17 @@ struct SlewJobInput {
   bool IsValid(std::string* error) const;
 };
 
-/// One re-simulation of the profile on a model with scaled stiffness.
+/// One re-simulation of the profile on a model with scaled stiffness. A
+/// case whose integration did not complete has its termination and message
+/// and no values (none is invented from a partial trajectory).
 struct SlewStiffnessCase {
   double scaling = 1.0;
   std::optional<double> time_to_quiet_s;
-  double residual_vibration_energy_J = 0.0;
-  double peak_torque_Nm = 0.0;
-  bool completed = true;
+  std::optional<double> residual_vibration_energy_J;
+  std::optional<double> peak_torque_Nm;
+  IntegrationTermination termination = IntegrationTermination::kCompleted;
+  std::string message;  ///< why it stopped, if not completed
+  bool completed() const { return termination == IntegrationTermination::kCompleted; }
 };
 
 struct SlewJobResult {
@@ -102,10 +106,19 @@ struct SlewJobResult {
   /// The first output time after which |pointing error| <= band until the
   /// horizon; unset if the last output is outside the band.
   std::optional<double> time_to_quiet_s;
-  /// T + V at the slew's end (the rigid antenna is at rest there).
-  double residual_vibration_energy_J = 0.0;
+  /// T + V at the slew's end (the rigid antenna is at rest there); unset
+  /// if the simulation did not reach the slew's end.
+  std::optional<double> residual_vibration_energy_J;
+  /// The largest |torque| over the simulation (only meaningful, and only
+  /// written, if the simulation completed).
   double peak_torque_Nm = 0.0;
   std::vector<SlewStiffnessCase> stiffness_cases;  ///< one per stiffness_scalings entry
+  /// The first stiffness case that did not complete (null if all did).
+  const SlewStiffnessCase* FirstIncompleteCase() const {
+    for (const SlewStiffnessCase& c : stiffness_cases)
+      if (!c.completed()) return &c;
+    return nullptr;
+  }
   double wall_time_s = 0.0;
 };
 

@@ -43,15 +43,22 @@ json Summary(const SlewJobInput& in, const SlewJobResult& r) {
   j["horizon_s"] = in.horizon_s;
   j["quiet"] = r.time_to_quiet_s.has_value();
   if (r.time_to_quiet_s) j["time_to_quiet_s"] = *r.time_to_quiet_s;
-  j["residual_vibration_energy_J"] = r.residual_vibration_energy_J;
-  j["peak_torque_Nm"] = r.peak_torque_Nm;
+  // Values of an unfinished simulation are absent, never partial.
+  const bool completed = r.simulation.integration.completed();
+  if (r.residual_vibration_energy_J) j["residual_vibration_energy_J"] = *r.residual_vibration_energy_J;
+  if (completed) j["peak_torque_Nm"] = r.peak_torque_Nm;
   if (!r.stiffness_cases.empty()) {
     json cases = json::array();
     for (const SlewStiffnessCase& c : r.stiffness_cases) {
-      json e = {{"scaling", c.scaling}, {"quiet", c.time_to_quiet_s.has_value()},
-                {"residual_vibration_energy_J", c.residual_vibration_energy_J},
-                {"peak_torque_Nm", c.peak_torque_Nm}, {"completed", c.completed}};
-      if (c.time_to_quiet_s) e["time_to_quiet_s"] = *c.time_to_quiet_s;
+      json e = {{"scaling", c.scaling}, {"completed", c.completed()}, {"termination", ToString(c.termination)}};
+      if (c.completed()) {
+        e["quiet"] = c.time_to_quiet_s.has_value();
+        if (c.time_to_quiet_s) e["time_to_quiet_s"] = *c.time_to_quiet_s;
+        if (c.residual_vibration_energy_J) e["residual_vibration_energy_J"] = *c.residual_vibration_energy_J;
+        if (c.peak_torque_Nm) e["peak_torque_Nm"] = *c.peak_torque_Nm;
+      } else {
+        e["message"] = c.message;
+      }
       cases.push_back(e);
     }
     j["stiffness_cases"] = cases;
@@ -190,6 +197,17 @@ void ResolveSlewGains(const AntennaModel& model, SlewJobInput* in, nlohmann::jso
 }
 
 nlohmann::json SlewSummary(const SlewJobInput& in, const SlewJobResult& r) { return Summary(in, r); }
+
+void SetStiffnessCasesEnding(const SlewJobResult& r, JobOutcome* out) {
+  if (!out->success) return;
+  if (const SlewStiffnessCase* c = r.FirstIncompleteCase()) {
+    out->success = false;
+    out->termination = ToString(c->termination);
+    char what[80];
+    std::snprintf(what, sizeof what, "the stiffness case x%g", c->scaling);
+    out->failure = std::string(what) + " ended with " + out->termination + ": " + c->message;
+  }
+}
 std::vector<PlotSpec> SlewPlots(const SlewJobResult& r) { return Plots(r); }
 void AddSlewTables(const SlewJobResult& r, JobOutcome* out) {
   out->tables.emplace_back("slew.csv", SlewCsv(r));
@@ -227,6 +245,7 @@ JobOutcome SlewKind::Run(const Problem& problem, const Input& input, const RunCo
   out.plot_csv = "slew.csv";
   out.plots = Plots(r);
   SetIntegrationEnding(r.simulation.integration, "the slew simulation", &out);
+  SetStiffnessCasesEnding(r, &out);
   return out;
 }
 

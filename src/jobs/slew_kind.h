@@ -24,6 +24,9 @@ void ResolveSlewGains(const AntennaModel& model, SlewJobInput* input, nlohmann::
 
 /// The slew job's summary, slew.csv and plots (shared with slew_design).
 nlohmann::json SlewSummary(const SlewJobInput& input, const SlewJobResult& result);
+/// A stiffness case that did not complete makes the job a failure with that
+/// case's termination (if it is not one already).
+void SetStiffnessCasesEnding(const SlewJobResult& result, JobOutcome* out);
 /// slew.csv, and sensitivity.csv if the profile is shaped.
 void AddSlewTables(const SlewJobResult& result, JobOutcome* out);
 std::vector<PlotSpec> SlewPlots(const SlewJobResult& result);

@@ -4,6 +4,7 @@
 #include <ceres/ceres.h>
 
 #include <algorithm>
+#include <mutex>
 #include <cmath>
 #include <sstream>
 
@@ -145,10 +146,23 @@ MastIdentificationSummary IdentifyMast(const MastModelData& mast,
   solver_options.gradient_tolerance = 1e-20;
   solver_options.logging_type = ceres::SILENT;
   solver_options.minimizer_progress_to_stdout = false;
+  // Ceres reports a start that wanders into an invalid region ("Error in
+  // evaluating the ResidualBlock") through glog on stderr; such a start is
+  // simply not a root here, and the tool alone speaks to the user.
+  static std::once_flag quiet;
+  std::call_once(quiet, [] { FLAGS_minloglevel = google::GLOG_FATAL; });
+  bool timed_out = false;
 
   for (double r0 : options.initial_length_ratios) {
     for (double s1 : options.initial_stiffnesses_Nm_per_rad) {
       for (double s2 : options.initial_stiffnesses_Nm_per_rad) {
+        if (options.control && options.control->TimeUp()) {
+          timed_out = true;
+          break;
+        }
+        if (options.control && std::isfinite(options.control->RemainingS())) {
+          solver_options.max_solver_time_in_seconds = std::max(1e-3, options.control->RemainingS());
+        }
         double p[3] = {s1 / n, s2 / n, r0};
         ceres::Problem problem;
         problem.AddResidualBlock(
@@ -201,6 +215,15 @@ MastIdentificationSummary IdentifyMast(const MastModelData& mast,
   }
   std::sort(summary.roots.begin(), summary.roots.end(),
             [](const MastRoot& a, const MastRoot& b) { return a.length_ratio < b.length_ratio; });
+  if (timed_out) {
+    summary.termination = IdentificationTermination::kTimeLimit;
+    summary.message = "the time limit was reached after " + std::to_string(summary.starts) + " of " +
+                      std::to_string(options.initial_length_ratios.size() * options.initial_stiffnesses_Nm_per_rad.size() *
+                                     options.initial_stiffnesses_Nm_per_rad.size()) +
+                      " starts";
+    summary.selection_reason = "not selected: the search was not finished";
+    return summary;
+  }
 
   if (summary.roots.empty()) {
     summary.termination = IdentificationTermination::kNoRoot;

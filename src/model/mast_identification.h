@@ -13,6 +13,8 @@
 
 #include <functional>
 #include <string>
+
+#include "core/run_control.h"
 #include <vector>
 
 #include <Eigen/Core>
@@ -54,6 +56,9 @@ struct MastIdentificationOptions {
   static constexpr std::size_t kMaxStarts = 10000;  ///< bound on the start grid
   static constexpr int kMaxIterations = 10000;      ///< bound on max_iterations
   /// Errors name the problem-file key (identify.starts) first.
+  /// The time limit (antenna run --time-limit), checked before each start
+  /// and inside Ceres; null: none.
+  const RunControl* control = nullptr;
   bool IsValid(std::string* error) const;
 };
 
@@ -79,10 +84,12 @@ struct MastRoot {
 enum class IdentificationTermination {
   kConverged,      ///< at least one root found
   kNoRoot,         ///< no start reached the residual tolerance
+  kTimeLimit,      ///< the time limit stopped the starts (the roots so far are reported)
 };
-inline constexpr EnumNames<IdentificationTermination, 2> kIdentificationTerminationNames{{{
+inline constexpr EnumNames<IdentificationTermination, 3> kIdentificationTerminationNames{{{
     {IdentificationTermination::kConverged, "converged"},
     {IdentificationTermination::kNoRoot, "no_root"},
+    {IdentificationTermination::kTimeLimit, "time_limit"},
 }}};
 inline const char* ToString(IdentificationTermination t) { return kIdentificationTerminationNames.Name(t); }
 
