@@ -1,6 +1,8 @@
 # The model, linear analysis and jobs: everything but Ceres and the I/O.
 add_library(antenna_core STATIC
   core/run_control.cc
+  core/parallel_for.cc
+  analysis/settling.cc
   model/parameters.cc
   model/cantilever.cc
   model/mast_sensors.cc

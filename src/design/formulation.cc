@@ -12,6 +12,13 @@
 
 namespace antenna {
 
+FormulationKind FormulationKindOf(const std::string& method) {
+  if (const std::optional<FormulationKind> kind = kFormulationKindNames.Parse(method)) return *kind;
+  throw std::invalid_argument("design.method: '" + method + "' is not an optimization method (" +
+                              kFormulationKindNames.List() + ")");
+}
+
+
 bool FormulationOptions::IsValid(std::string* error) const {
   auto fail = [error](const char* what) {
     if (error) *error = what;

@@ -59,6 +59,10 @@ inline constexpr EnumNames<FormulationKind, 3> kFormulationKindNames{{{
     {FormulationKind::kMinPeakTorque, "min_peak_torque"},
 }}};
 inline const char* ToString(FormulationKind kind) { return kFormulationKindNames.Name(kind); }
+/// The formulation of an optimization method's name (design.method);
+/// throws std::invalid_argument for a name that is not one (eigop is not
+/// an optimization): never a silent default.
+FormulationKind FormulationKindOf(const std::string& method);
 
 /// How |u(t)| <= U on [0, T] becomes constraint rows.
 enum class TorqueConstraint {

@@ -6,6 +6,8 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include <chrono>
+
 
 namespace antenna {
 namespace {
@@ -81,6 +83,18 @@ class GainTnlp : public Ipopt::TNLP {
     x_.assign(x, x + n);
     objective_ = obj_value;
   }
+  // Ipopt 3.11 caps only CPU time, checked between iterations: the wall
+  // clock (max_time_s) and the job's time limit are checked here.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number,
+                             Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    if (control_ && control_->TimeUp()) return false;
+    return std::chrono::steady_clock::now() < deadline_;
+  }
+  void set_limits(const RunControl* control, double max_time_s) {
+    control_ = control;
+    deadline_ = std::chrono::steady_clock::now() +
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(max_time_s));
+  }
 
   Ipopt::SolverReturn status_ = Ipopt::UNASSIGNED;
   std::vector<double> x_;
@@ -90,6 +104,8 @@ class GainTnlp : public Ipopt::TNLP {
  private:
   const GainFormulation& f_;
   std::vector<double> x0_;
+  const RunControl* control_ = nullptr;
+  std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
 };
 
 // L-BFGS pairs kept (Ipopt's default is 6: too few for 8 gains and a slack).
@@ -126,6 +142,7 @@ OptimizationResult SolveWithIpopt(const GainFormulation& f, const std::vector<do
     throw std::invalid_argument("SolveWithIpopt: x0 has the wrong size");
   }
   Ipopt::SmartPtr<GainTnlp> nlp = new GainTnlp(f, x0);
+  nlp->set_limits(options.control, options.max_time_s);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::SmartPtr<Ipopt::OptionsList> o = app->Options();
   o->SetStringValue("hessian_approximation", "limited-memory");
@@ -161,7 +178,8 @@ OptimizationResult SolveWithIpopt(const GainFormulation& f, const std::vector<do
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
   const bool converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   r.ending = converged ? SolverEnding::kConverged
-             : status == Ipopt::Maximum_Iterations_Exceeded || status == Ipopt::Maximum_CpuTime_Exceeded
+             : status == Ipopt::Maximum_Iterations_Exceeded || status == Ipopt::Maximum_CpuTime_Exceeded ||
+                       status == Ipopt::User_Requested_Stop  // the wall clock or the time limit
                  ? SolverEnding::kBudgetExhausted
                  : SolverEnding::kFailed;
   r.termination = IpoptStatusName(status);

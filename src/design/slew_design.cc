@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/parallel_for.h"
 #include "jobs/maneuver_job.h"
 #include "sim/torque_profile.h"
 
@@ -421,25 +422,13 @@ SlewDesignResult DesignSymmetricSlew(const AntennaModel& model, const SlewJobInp
   const std::vector<std::vector<double>> initial =
       o.switches == 0 ? std::vector<std::vector<double>>(o.starts) : LinearStarts(lr, o.switches, o.starts, o.seed, o.control);
   for (int s = 0; s < o.starts; ++s) result.starts[s].initial_fractions = initial[s];
-  const int hardware = std::max(1u, std::thread::hardware_concurrency());
-  const int threads = std::min(o.starts, o.threads > 0 ? o.threads : hardware);
-  std::atomic<int> next{0};
-  std::vector<std::exception_ptr> errors(o.starts);
-  const auto worker = [&] {
-    for (int k; (k = next.fetch_add(1)) < o.starts;) {
-      try {
-        SolveStart(models, base, o, &result.starts[k]);
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  // Every start runs (each ends time_limit by itself at the limit).
+  RunControl::Progress progress(o.control, "slew design starts", o.starts, "starts");
+  ParallelForOptions parallel;
+  parallel.threads = o.threads;
+  parallel.progress = &progress;
+  ParallelFor(o.starts, parallel,
+              [&](std::int64_t k) { SolveStart(models, base, o, &result.starts[static_cast<size_t>(k)]); });
   for (int s = 0; s < o.starts; ++s) {
     const SlewDesignStart& st = result.starts[s];
     result.evaluations += st.evaluations;

@@ -1,24 +1,27 @@
 #ifndef ANTENNA_DESIGN_SLEW_DESIGN_H_
 #define ANTENNA_DESIGN_SLEW_DESIGN_H_
 
-// The time-optimal symmetric multi-switch slew on the nonlinear model
-// (issue 12; design/slew.md): the switch fractions of
-// SymmetricSwitchProfile and the final-angle trim as NLopt variables
-// (LN_COBYLA), every candidate simulated on the nonlinear 4-DOF model with
-// the damping that follows the slew.
+// The slew design on the nonlinear model (design/slew.md): a symmetric
+// rest-to-rest profile (SymmetricSwitchProfile), optionally shaped, whose
+// final-angle trim and middle-switch shift bring the rigid mode to rest at
+// the target, and whose switch fractions (design.switches > 0) are NLopt
+// LN_COBYLA variables; every candidate is simulated on the nonlinear 4-DOF
+// model with the damping that follows the slew.
 //
 //   minimize   T(s, trim)                       (closed form, torque_profile.h)
 //   subject to e_max(s, trim) = max over the models and t in [T, T + window]
 //              of |dish pointing error(t)| <= margin * band
 //              s_1 < s_2 < ... < s_k inside (0, 1/2)
 //
-// A candidate that meets the constraint is quiet at the end of its slew in
-// the window; the job's verification then simulates the whole horizon.
-// Each start runs two phases: first e_max is minimized until it meets the
-// constraint (COBYLA from an infeasible start rarely finds the narrow
-// feasible set by itself), then T is minimized inside it. Starts are spread
-// over threads; each start is deterministic, so the result does not depend
-// on the thread count.
+// What works on this structure is switches: 0 with a shaper (ZVD on mode 1,
+// ZV on modes 2 and 3): only the corrections are designed (quiet in 160.6 s
+// on report-1992). The multi-switch design (switches > 0, the default 2)
+// is kept for comparison: switch-time cancellation needs phase coherence
+// over the 150 s slew while the modes move (0.455 -> 0.490 rad/s), and it
+// leaves 2.5 mrad (design/slew.md). Each start runs two phases: first e_max
+// is minimized until it meets the constraint, then T inside it. Starts run
+// on the pool (core/parallel_for.h); each is deterministic, so the result
+// does not depend on the thread count.
 
 #include <optional>
 #include <string>

@@ -25,6 +25,26 @@ bool SolverOptions::IsValid(std::string* error) const {
   return true;
 }
 
+SolverTraits SolverTraitsOf(const std::string& algorithm) {
+  // Ipopt's linear solver (MUMPS) is not safe in several threads at once;
+  // COBYLA needs no gradients; SLSQP and Ipopt take equality rows.
+  struct Row {
+    const char* name;
+    SolverTraits traits;
+  };
+  static constexpr Row kTable[] = {
+      {"LD_SLSQP", {true, false, true}}, {"LD_MMA", {true, false, false}},   {"LD_CCSAQ", {true, false, false}},
+      {"LN_COBYLA", {true, true, true}}, {"AUGLAG", {true, false, true}},    {"ipopt", {false, false, true}},
+  };
+  for (const Row& row : kTable)
+    if (algorithm == row.name) return row.traits;
+  throw std::invalid_argument("solver: unknown algorithm '" + algorithm + "'");
+}
+
+std::string SolverDisplayName(const std::string& algorithm) {
+  return algorithm == "ipopt" ? algorithm : "nlopt " + algorithm;
+}
+
 OptimizationResult SolveGainProblem(const GainFormulation& f, const SolverOptions& options) {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument(error);

@@ -64,6 +64,20 @@ struct OptimizationResult {
 /// LD_MMA, LD_CCSAQ, LN_COBYLA, AUGLAG).
 bool IsKnownNloptAlgorithm(const std::string& name);
 
+/// What a solver can do, from one table (no solver name is compared
+/// anywhere else): safe to run in several threads at once, needs no
+/// derivatives, takes equality constraints.
+struct SolverTraits {
+  bool thread_safe = true;
+  bool derivative_free = false;
+  bool equality_constraints = false;
+};
+/// The traits of a design.solver name (SolverOptions::algorithm); throws
+/// std::invalid_argument for a name that is not one.
+SolverTraits SolverTraitsOf(const std::string& algorithm);
+/// The solver as summaries name it: "ipopt", "nlopt LD_SLSQP".
+std::string SolverDisplayName(const std::string& algorithm);
+
 /// Solves `f` from f.StartingPoint() with options.algorithm, restarting
 /// after solver errors (SolverOptions::max_restarts). Throws
 /// std::invalid_argument for invalid options.

@@ -61,14 +61,6 @@ class WorldRanks : public RankGroup {
 
 }  // namespace
 
-bool MpiBuilt() {
-#ifdef ANTENNA_WITH_MPI
-  return true;
-#else
-  return false;
-#endif
-}
-
 MpiSession::MpiSession() = default;
 
 std::unique_ptr<MpiSession> MpiSession::StartIfLaunched(int* argc, char*** argv) {

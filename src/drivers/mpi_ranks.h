@@ -32,9 +32,6 @@ class MpiSession {
   std::unique_ptr<RankGroup> ranks_;
 };
 
-/// True when this build has MPI.
-bool MpiBuilt();
-
 }  // namespace antenna
 
 #endif  // ANTENNA_DRIVERS_MPI_RANKS_H_

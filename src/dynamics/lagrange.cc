@@ -41,11 +41,6 @@ LagrangeTerms EvaluateLagrangeTerms(const AntennaModel& model, const Eigen::Vect
   return LagrangeTermsFromDerivatives(mass, dm, qd);
 }
 
-Eigen::Vector4d VelocityTerms(const AntennaModel& model, const Eigen::Vector4d& q,
-                              const Eigen::Vector4d& qd) {
-  return EvaluateLagrangeTerms(model, q, qd).velocity_terms;
-}
-
 Eigen::Vector4d Accelerations(const AntennaModel& model, const Eigen::Vector4d& q,
                               const Eigen::Vector4d& qd, double torque_Nm,
                               double gimbal_rest_rad) {

@@ -35,10 +35,6 @@ LagrangeTerms LagrangeTermsFromDerivatives(const Eigen::Matrix4d& mass,
                                            const std::array<Eigen::Matrix4d, 4>& mass_derivatives,
                                            const Eigen::Vector4d& qd);
 
-/// h(q, q') = M'(q, q') q' - dT/dq [Nm], the centrifugal and Coriolis terms.
-Eigen::Vector4d VelocityTerms(const AntennaModel& model, const Eigen::Vector4d& q,
-                              const Eigen::Vector4d& qd);
-
 /// q'' [rad/s^2] for the motor torque u [Nm], with the gimbal spring at rest
 /// at gimbal_rest_rad. Solves M(q) q'' = ... by Cholesky (no inverse).
 /// Throws std::runtime_error if M(q) is not positive definite.

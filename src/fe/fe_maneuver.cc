@@ -10,7 +10,7 @@
 #include <Eigen/Cholesky>
 
 #include "dynamics/lagrange.h"
-#include "jobs/response_job.h"
+#include "analysis/settling.h"
 #include "model/antenna_model.h"
 
 namespace antenna {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/parallel_for.h"
 #include "jobs/modes_job.h"
 
 #include "design/closed_loop_response.h"
@@ -248,28 +249,14 @@ DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& membe
     }
     st->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
-  // Ipopt (MUMPS) is not safe to run in several threads at once.
-  const int hardware = std::max(1u, std::thread::hardware_concurrency());
-  const int threads = solver.algorithm == "ipopt" ? 1 : std::min(count, threads_wanted > 0 ? threads_wanted : hardware);
-  std::atomic<int> next{0};
-  std::vector<std::exception_ptr> errors(count);
+  // A solver that is not thread safe (Ipopt: MUMPS) runs its starts one
+  // after the other. Every start runs (each honours the time limit itself
+  // and ends time_limit), so no start is left without a termination.
   RunControl::Progress progress(control, "design starts", count, "starts");
-  const auto worker = [&] {
-    for (int k; (k = next.fetch_add(1)) < count;) {
-      try {
-        solve_start(&result.starts[k]);
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
-      progress.Advance();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  ParallelForOptions parallel;
+  parallel.threads = SolverTraitsOf(solver.algorithm).thread_safe ? threads_wanted : 1;
+  parallel.progress = &progress;
+  ParallelFor(count, parallel, [&](std::int64_t k) { solve_start(&result.starts[static_cast<size_t>(k)]); });
   // The best converged start that passes the re-check (the lowest index
   // among equals); if none, the first start that could be evaluated, as
   // it ended; if none could, best_start = -1.
@@ -303,9 +290,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
     r.closed_loop = AnalyzeClosedLoop(plant, r.gains_report);
     AddLoopMargins(plant, &r);
     FormulationOptions f = in.formulation;
-    f.kind = in.method == "min_norm"    ? FormulationKind::kMinNorm
-             : in.method == "max_decay" ? FormulationKind::kMaxDecay
-                                        : FormulationKind::kMinPeakTorque;
+    f.kind = FormulationKindOf(in.method);
     VerifyDesign(model, in, &f, &r);
     r.success = r.termination == DesignTermination::kConverged;
     return r;
@@ -326,9 +311,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
   std::optional<FormulationOptions> formulation;
   if (in.method != "eigop") {
     formulation = in.formulation;
-    formulation->kind = in.method == "min_norm"    ? FormulationKind::kMinNorm
-                        : in.method == "max_decay" ? FormulationKind::kMaxDecay
-                                                   : FormulationKind::kMinPeakTorque;
+    formulation->kind = FormulationKindOf(in.method);
     for (int i = 0; i < 8; ++i) formulation->initial_deviation(i) = (*z0)[i];
   }
   if (in.method == "eigop") {
@@ -370,7 +353,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
       r.iterations += st.iterations;
       r.evaluations += st.evaluations;
     }
-    r.solver = solver.algorithm == "ipopt" ? "ipopt" : "nlopt " + solver.algorithm;
+    r.solver = SolverDisplayName(solver.algorithm);
     if (r.best_start < 0) {
       r.best_start = 0;
       r.termination = r.starts[0].termination == DesignTermination::kStartFailed ? DesignTermination::kStartFailed

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/parallel_for.h"
 #include "linear/eigen_analysis.h"
 #include "jobs/maneuver_job.h"
 #include "linear/linearization.h"
@@ -171,43 +172,33 @@ MonteCarloJobResult RunMonteCarloJob(const SystemParameters& nominal, ModelVaria
   r.first_member = first;
   const std::int64_t n = std::max<std::int64_t>(0, last - first);
   r.members.assign(static_cast<size_t>(n), MemberOutcome{});
-  const int hardware = std::max(1u, std::thread::hardware_concurrency());
-  r.threads = static_cast<int>(std::max<std::int64_t>(1, std::min<std::int64_t>(n, input.threads > 0 ? input.threads : hardware)));
-  // Members in chunks from a shared counter; each member writes only its
-  // own slot, so the result does not depend on the thread count.
+  // Members in chunks of 256 (about 2.5 ms of eigenvalues) on the pool;
+  // each member writes only its own slot, so the result does not depend on
+  // the thread count.
   constexpr std::int64_t kChunk = 256;
-  std::atomic<std::int64_t> next{0};
-  std::atomic<bool> time_up{false};
+  r.threads = ParallelThreads(input.threads, (n + kChunk - 1) / kChunk);
   std::atomic<long long> simulation_ns{0};
-  const auto phase = std::chrono::steady_clock::now();
-  const auto worker = [&] {
-    for (std::int64_t begin; (begin = next.fetch_add(kChunk)) < n;) {
-      if (input.control && input.control->TimeUp()) {
-        time_up = true;
-        return;
+  RunControl::Progress progress(input.control, "members", static_cast<double>(n), "members");
+  ParallelForOptions parallel;
+  parallel.threads = input.threads;
+  parallel.chunk = kChunk;
+  parallel.control = input.control;
+  parallel.progress = &progress;
+  const bool finished = ParallelFor(n, parallel, [&](std::int64_t i) {
+    try {
+      const AntennaModel model(sampler.Member(first + i), variant);
+      MemberOutcome& m = r.members[static_cast<size_t>(i)];
+      m = EvaluateMember(model, input.pitch_angle_rad, r.gains_si, input.stability_floor_per_s);
+      if (input.simulation && m.evaluated) {
+        const auto t0 = std::chrono::steady_clock::now();
+        SimulateMember(model, input.pitch_angle_rad, r.gains_si, *input.simulation, input.control, &m);
+        simulation_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
       }
-      const std::int64_t end = std::min(n, begin + kChunk);
-      for (std::int64_t i = begin; i < end; ++i) {
-        try {
-          const AntennaModel model(sampler.Member(first + i), variant);
-          MemberOutcome& m = r.members[static_cast<size_t>(i)];
-          m = EvaluateMember(model, input.pitch_angle_rad, r.gains_si, input.stability_floor_per_s);
-          if (input.simulation && m.evaluated) {
-            const auto t0 = std::chrono::steady_clock::now();
-            SimulateMember(model, input.pitch_angle_rad, r.gains_si, *input.simulation, input.control, &m);
-            simulation_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
-          }
-        } catch (const std::exception&) {
-          // A member whose model or eigensolution fails stays unevaluated.
-        }
-      }
-      if (input.control) input.control->Report("members", static_cast<double>(end), static_cast<double>(n), "", phase);
+    } catch (const std::exception&) {
+      // A member whose model or eigensolution fails stays unevaluated.
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < r.threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  });
+  const bool time_up = !finished;
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (time_up || (input.control && input.control->TimeUp())) {
     r.termination = MonteCarloTermination::kTimeLimit;

@@ -12,18 +12,6 @@
 
 namespace antenna {
 
-double SettlingTime(const std::vector<double>& t, const std::vector<double>& y, double fraction) {
-  double peak = 0.0;
-  for (double v : y) peak = std::max(peak, std::abs(v));
-  if (peak == 0.0) return t.empty() ? -1.0 : t.front();
-  const double band = fraction * peak;
-  if (std::abs(y.back()) >= band) return -1.0;
-  for (size_t i = y.size(); i-- > 0;) {
-    if (std::abs(y[i]) >= band) return t[i + 1];
-  }
-  return t.front();
-}
-
 bool ResponseJobInput::IsValid(std::string* error) const {
   auto fail = [error](const std::string& what) {
     if (error) *error = what;

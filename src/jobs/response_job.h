@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/settling.h"
 #include "core/enum_names.h"
 #include "design/closed_loop.h"
 #include "model/antenna_model.h"
@@ -65,10 +66,6 @@ struct ResponseJobResult {
 };
 
 ResponseJobResult RunResponseJob(const AntennaModel& model, const ResponseJobInput& input);
-
-/// The 1 % settling time of a signal: the first output time after which
-/// |y| < fraction * max|y| for good; -1 if the last sample is not below it.
-double SettlingTime(const std::vector<double>& t, const std::vector<double>& y, double fraction);
 
 }  // namespace antenna
 

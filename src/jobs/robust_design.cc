@@ -12,6 +12,7 @@
 
 #include <nlopt.h>
 
+#include "core/parallel_for.h"
 #include "design/multi_start.h"
 #include "jobs/design_job.h"
 #include "linear/linearization.h"
@@ -177,31 +178,17 @@ MemberEvaluation Evaluate(const PreparedMember& pm, const Vector8d& g, const For
   return e;
 }
 
-// Runs body(k) for k in [0, n) on `threads` threads; each k writes only
-// its own slot, so the result does not depend on the thread count.
-template <class Body>
-void ParallelFor(std::int64_t n, int threads, const RunControl* control, const char* what, Body body) {
+// The members of one phase (`what`) on the pool, its progress counted in
+// members; each k writes only its own slot. At the time limit no new member
+// starts (the caller checks the limit after the phase).
+void ForEachMember(std::int64_t n, int threads, const RunControl* control, const char* what,
+                   const std::function<void(std::int64_t)>& body) {
   RunControl::Progress progress(control, what, static_cast<double>(n), "members");
-  std::atomic<std::int64_t> next{0};
-  std::vector<std::exception_ptr> errors(static_cast<size_t>(std::max(1, threads)));
-  const auto worker = [&](int t) {
-    try {
-      for (std::int64_t k; (k = next.fetch_add(1)) < n;) {
-        if (control && control->TimeUp()) return;
-        body(k);
-        progress.Advance();
-      }
-    } catch (...) {
-      errors[t] = std::current_exception();
-      next = n;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-  worker(0);
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  ParallelForOptions options;
+  options.threads = threads;
+  options.control = control;
+  options.progress = &progress;
+  ParallelFor(n, options, body);
 }
 
 // Latin-hypercube points in the unit cube: n points, p axes, from (seed,
@@ -270,7 +257,7 @@ std::optional<StartPoint> CollocatedStart(const std::vector<FormulationMember>& 
   }
   std::vector<MembersRecheck> checks(grid.size());
   std::vector<char> ok(grid.size(), 0);
-  ParallelFor(static_cast<std::int64_t>(grid.size()), threads, control, "robust start grid", [&](std::int64_t k) {
+  ForEachMember(static_cast<std::int64_t>(grid.size()), threads, control, "robust start grid", [&](std::int64_t k) {
     try {
       checks[k] = RecheckMembers(members, grid[k], f);
       ok[k] = std::isfinite(checks[k].objective) && std::isfinite(checks[k].constraint_violation);
@@ -325,9 +312,7 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
   }
   r.initial_deviation = *z0;
   FormulationOptions formulation = WithState(in.formulation, *z0);
-  formulation.kind = in.method == "min_norm"    ? FormulationKind::kMinNorm
-                     : in.method == "max_decay" ? FormulationKind::kMaxDecay
-                                                : FormulationKind::kMinPeakTorque;
+  formulation.kind = FormulationKindOf(in.method);
   const int hardware = std::max(1u, std::thread::hardware_concurrency());
   const int threads = in.threads > 0 ? in.threads : hardware;
   rr.objective = o.objective;
@@ -426,7 +411,7 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
     const int p = static_cast<int>(o.uncertainty->parameters.size());
     pool_u = UnitLatinHypercube(o.search_samples, p, in.seed, 1);
     pool.resize(pool_u.size());
-    ParallelFor(static_cast<std::int64_t>(pool_u.size()), threads, in.control, "preparing the search pool", [&](std::int64_t k) {
+    ForEachMember(static_cast<std::int64_t>(pool_u.size()), threads, in.control, "preparing the search pool", [&](std::int64_t k) {
       pool[k] = Prepare(box->Apply(box->ValuesAtUnit(pool_u[k])), nominal.variant(), normalization, *z0, in);
     });
   }
@@ -441,7 +426,7 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
     step.termination = ToString(design.termination);
     const int p = static_cast<int>(o.uncertainty->parameters.size());
     std::vector<double> shortfall(pool.size(), kUnbounded);
-    ParallelFor(static_cast<std::int64_t>(pool.size()), threads, in.control, "refinement: searching the pool", [&](std::int64_t k) {
+    ForEachMember(static_cast<std::int64_t>(pool.size()), threads, in.control, "refinement: searching the pool", [&](std::int64_t k) {
       shortfall[k] =
           Evaluate(pool[k], design.gains, formulation, design.objective, member_weight, o.min_decay_rate_per_s).shortfall;
     });
@@ -543,7 +528,7 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
     r.iterations += st.iterations;
     r.evaluations += st.evaluations;
   }
-  r.solver = solver.algorithm == "ipopt" ? "ipopt" : "nlopt " + solver.algorithm;
+  r.solver = SolverDisplayName(solver.algorithm);
   if (!design.has_gains) {
     r.best_start = 0;
     r.termination = r.starts.empty() || r.starts[0].termination == DesignTermination::kStartFailed
@@ -595,7 +580,7 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
     DenseCheck c;
     c.samples = o.check_samples;
     c.members.resize(static_cast<size_t>(c.samples));
-    ParallelFor(c.samples, threads, in.control, "dense check", [&](std::int64_t k) {
+    ForEachMember(c.samples, threads, in.control, "dense check", [&](std::int64_t k) {
       DenseCheckMember& m = c.members[static_cast<size_t>(k)];
       m.values = sampler.Values(k);
       const PreparedMember pm = Prepare(sampler.Apply(m.values), nominal.variant(), normalization, *z0, in);

@@ -53,13 +53,6 @@ bool SlewJobInput::IsValid(std::string* error) const {
   return true;
 }
 
-std::optional<double> TimeToQuiet(const std::vector<double>& t, const std::vector<double>& e, double band) {
-  if (t.empty() || std::abs(e.back()) > band) return std::nullopt;
-  size_t first = t.size() - 1;
-  while (first > 0 && std::abs(e[first - 1]) <= band) --first;
-  return t[first];
-}
-
 AntennaModel ScaledStiffnessModel(const AntennaModel& model, double scaling) {
   SystemParameters p = model.parameters();
   p.mast.base_stiffness_Nm_per_rad *= scaling;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/settling.h"
 #include "core/enum_names.h"
 #include "jobs/response_job.h"
 #include "model/antenna_model.h"
@@ -138,10 +139,6 @@ void SimulateSlew(const AntennaModel& model, const SlewJobInput& input, SlewJobR
 /// Runs the slew. Throws std::invalid_argument for input that fails IsValid
 /// or a shaped mode the model does not have.
 SlewJobResult RunSlewJob(const AntennaModel& model, const SlewJobInput& input);
-
-/// The first t_i after which |e| <= band for good; unset if e's last sample
-/// is outside.
-std::optional<double> TimeToQuiet(const std::vector<double>& t, const std::vector<double>& e, double band);
 
 }  // namespace antenna
 

@@ -1,8 +1,10 @@
 #ifndef ANTENNA_SIM_INTEGRATOR_H_
 #define ANTENNA_SIM_INTEGRATOR_H_
 
-// Integration of x' = f(x, t) with Boost.Odeint, restarting at every
-// breakpoint so that no step crosses a discontinuity of f.
+// Integration of x' = f(x, t) for the 8-state model: DOP853 with its dense
+// output (sim/dop853.h, the default), Boost.Odeint's steppers, or SUNDIALS
+// CVODE Adams (sim/sundials_integrator.h), restarting at every breakpoint
+// so that no step crosses a discontinuity of f.
 
 #include <array>
 #include <functional>
@@ -26,8 +28,8 @@ enum class IntegratorMethod {
   kCvodeAdams,          ///< SUNDIALS CVODE, Adams-Moulton (orders 1-12), fixed-point iteration
 };
 
-/// The problem files' names: bulirsch_stoer_dense, bulirsch_stoer, dopri5,
-/// fehlberg78.
+/// The problem files' names: dop853 (the default), bulirsch_stoer_dense,
+/// cvode_adams, bulirsch_stoer, dopri5, fehlberg78.
 inline constexpr EnumNames<IntegratorMethod, 6> kIntegratorMethodNames{{{
     {IntegratorMethod::kDop853, "dop853"},
     {IntegratorMethod::kBulirschStoerDense, "bulirsch_stoer_dense"},
