@@ -6,12 +6,12 @@
 #include <cmath>
 #include <exception>
 #include <limits>
-#include <nlopt.hpp>
 #include <random>
 #include <stdexcept>
 #include <thread>
 
 #include "core/parallel_for.h"
+#include "design/nlp_solver.h"
 #include "jobs/maneuver_job.h"
 #include "sim/torque_profile.h"
 
@@ -177,51 +177,20 @@ struct Evaluator {
   }
 };
 
-struct Callback {
-  Evaluator* evaluator;
-  std::exception_ptr error;
-  nlopt::opt* opt = nullptr;
-};
-
-double PhaseAObjective(const std::vector<double>& x, std::vector<double>&, void* data) {
-  auto* cb = static_cast<Callback*>(data);
-  try {
-    return cb->evaluator->Constraint(x);
-  } catch (...) {
-    cb->error = std::current_exception();
-    cb->opt->force_stop();
-    return kInvalidPenalty;
-  }
+// The ordering rows s_i + gap - s_{i+1} <= 0 into c[first..].
+void OrderingRows(const double* x, int k, double* c) {
+  for (int i = 0; i + 1 < k; ++i) c[i] = x[i] + kMinGap - x[i + 1];
 }
 
-double PhaseBObjective(const std::vector<double>& x, std::vector<double>&, void* data) {
-  auto* cb = static_cast<Callback*>(data);
-  const double t = cb->evaluator->Duration(x);
-  return std::isfinite(t) ? t : 1e9;
-}
-
-struct OrderingData {
-  int i;
-};
-double OrderingConstraint(const std::vector<double>& x, std::vector<double>&, void* data) {
-  const int i = static_cast<OrderingData*>(data)->i;
-  return x[i] + kMinGap - x[i + 1];  // s_i + gap <= s_{i+1}
-}
-
-// One COBYLA run; returns false if it threw (the message says why).
-bool RunCobyla(nlopt::opt& opt, std::vector<double>& x, Callback& cb, std::string* message) {
-  double f = 0.0;
-  try {
-    opt.optimize(x, f);
-  } catch (const nlopt::forced_stop&) {
-  } catch (const nlopt::roundoff_limited&) {
-    // COBYLA's rounding limit: the point reached is kept.
-  } catch (const std::exception& e) {
-    *message = std::string("NLopt: ") + e.what();
-    if (cb.error) std::rethrow_exception(cb.error);
+// One COBYLA run through NlpSolver; false (with the message) if it failed
+// other than at its rounding limit (whose point is kept).
+bool RunCobyla(const NlpProblem& problem, const NlpOptions& options, std::vector<double>* x, std::string* message) {
+  const NlpResult r = MakeNlpSolver("LN_COBYLA")->Solve(problem, *x, options);
+  *x = r.x;
+  if (r.ending == SolverEnding::kFailed && !r.roundoff_limited) {
+    *message = "NLopt: " + r.termination;
     return false;
   }
-  if (cb.error) std::rethrow_exception(cb.error);
   return true;
 }
 
@@ -233,8 +202,6 @@ void SolveStart(const std::vector<AntennaModel>& models, const SlewJobInput& bas
   std::vector<double> lb(n, kMinGap), ub(n, 0.5 - kMinGap);
   std::vector<double> step(n, 0.01);
   std::vector<double> x = st->initial_fractions;
-  std::vector<OrderingData> order(std::max(0, k - 1));
-  for (int i = 0; i + 1 < k; ++i) order[i].i = i;
   auto finish = [&](SlewDesignTermination t, const std::string& message) {
     st->fractions = ev.Fractions(x);
     st->angle_trim_rad = ev.last_trim_rad;
@@ -256,19 +223,21 @@ void SolveStart(const std::vector<AntennaModel>& models, const SlewJobInput& bas
                                                  std::to_string(st->max_pointing_error_rad * 1e6) + " urad"
                                            : "");
     }
-    // Phase A: into the feasible set.
+    // Phase A: into the feasible set (e_max - margin band down to 0).
     {
-      nlopt::opt opt(nlopt::LN_COBYLA, n);
-      Callback cb{&ev, nullptr, &opt};
-      opt.set_lower_bounds(lb);
-      opt.set_upper_bounds(ub);
-      opt.set_min_objective(PhaseAObjective, &cb);
-      for (OrderingData& d : order) opt.add_inequality_constraint(OrderingConstraint, &d, 0.0);
-      opt.set_stopval(0.0);
-      opt.set_maxeval(o.max_evaluations);
-      opt.set_xtol_rel(1e-8);
-      opt.set_initial_step(step);
-      if (!RunCobyla(opt, x, cb, &message)) return finish(SlewDesignTermination::kSolverFailed, message);
+      NlpProblem a;
+      a.variables = n;
+      a.lower = lb;
+      a.upper = ub;
+      a.objective = [&](const double* xx, double*) { return ev.Constraint(std::vector<double>(xx, xx + n)); };
+      a.inequalities = std::max(0, k - 1);
+      a.constraints = [k](const double* xx, double* c, double*) { OrderingRows(xx, k, c); };
+      NlpOptions ao;
+      ao.stop_value = 0.0;
+      ao.max_evaluations = o.max_evaluations;
+      ao.xtol_rel = 1e-8;
+      ao.initial_step = step;
+      if (!RunCobyla(a, ao, &x, &message)) return finish(SlewDesignTermination::kSolverFailed, message);
     }
     st->max_pointing_error_rad = (ev.Constraint(x) + o.margin) * base.band_rad;
     if (ev.Constraint(x) > 0.0)
@@ -277,20 +246,27 @@ void SolveStart(const std::vector<AntennaModel>& models, const SlewJobInput& bas
                         std::to_string(st->max_pointing_error_rad * 1e6) + " urad after the slew");
     // Phase B: the shortest slew inside it.
     {
-      nlopt::opt opt(nlopt::LN_COBYLA, n);
-      Callback cb{&ev, nullptr, &opt};
-      opt.set_lower_bounds(lb);
-      opt.set_upper_bounds(ub);
-      opt.set_min_objective(PhaseBObjective, &cb);
-      opt.add_inequality_constraint(PhaseAObjective, &cb, 0.0);  // e_max <= margin band
-      for (OrderingData& d : order) opt.add_inequality_constraint(OrderingConstraint, &d, 0.0);
-      opt.set_maxeval(o.max_evaluations);
-      opt.set_xtol_rel(1e-8);
-      std::vector<double> small = step;
-      for (double& s : small) s *= 0.2;
-      opt.set_initial_step(small);
+      NlpProblem b;
+      b.variables = n;
+      b.lower = lb;
+      b.upper = ub;
+      b.objective = [&](const double* xx, double*) {
+        const double t = ev.Duration(std::vector<double>(xx, xx + n));
+        return std::isfinite(t) ? t : 1e9;
+      };
+      // Row 0: e_max <= margin band; then the ordering rows.
+      b.inequalities = 1 + std::max(0, k - 1);
+      b.constraints = [&, k](const double* xx, double* c, double*) {
+        c[0] = ev.Constraint(std::vector<double>(xx, xx + n));
+        OrderingRows(xx, k, c + 1);
+      };
+      NlpOptions bo;
+      bo.max_evaluations = o.max_evaluations;
+      bo.xtol_rel = 1e-8;
+      bo.initial_step = step;
+      for (double& s : bo.initial_step) s *= 0.2;
       const std::vector<double> feasible = x;
-      if (!RunCobyla(opt, x, cb, &message)) return finish(SlewDesignTermination::kSolverFailed, message);
+      if (!RunCobyla(b, bo, &x, &message)) return finish(SlewDesignTermination::kSolverFailed, message);
       // COBYLA may end at an infeasible point; keep the last feasible one then.
       if (ev.Constraint(x) > 0.0 || ev.Invalidity(x) > 0.0) x = feasible;
     }
@@ -328,11 +304,10 @@ struct LinearResidual {
   }
 };
 
-double LinearObjective(const std::vector<double>& x, std::vector<double>&, void* data) {
-  const auto* lr = static_cast<const LinearResidual*>(data);
+double LinearObjective(const LinearResidual& lr, const std::vector<double>& x) {
   for (size_t i = 0; i < x.size(); ++i)
     if (!(x[i] > (i == 0 ? 0.0 : x[i - 1]) && x[i] < 0.5)) return 1e6;
-  return lr->Value(x);
+  return lr.Value(x);
 }
 
 // Starting fractions from the linear residual: `tries` seeded random starts
@@ -358,26 +333,25 @@ std::vector<std::vector<double>> LinearStarts(const LinearResidual& lr, int k, i
              !(SymmetricSwitchAngleFactor(f) > 0.05));
     return f;
   };
-  std::vector<OrderingData> order(std::max(0, k - 1));
-  for (int i = 0; i + 1 < k; ++i) order[i].i = i;
+  NlpProblem problem;
+  problem.variables = k;
+  problem.lower.assign(k, kMinGap);
+  problem.upper.assign(k, 0.5 - kMinGap);
+  problem.objective = [&lr, k](const double* x, double*) { return LinearObjective(lr, std::vector<double>(x, x + k)); };
+  problem.inequalities = std::max(0, k - 1);
+  problem.constraints = [k](const double* x, double* c, double*) { OrderingRows(x, k, c); };
+  NlpOptions options;
+  options.max_evaluations = 2000;
+  options.xtol_rel = 1e-12;
+  options.initial_step.assign(k, 0.01);
+  const std::unique_ptr<NlpSolver> cobyla = MakeNlpSolver("LN_COBYLA");
   const int tries = 200 * k;
   for (int t = 0; t < tries; ++t) {
     if (control && control->TimeUp()) break;  // the starts then end time_limit at once
-    std::vector<double> x = random_start();
-    nlopt::opt opt(nlopt::LN_COBYLA, k);
-    opt.set_lower_bounds(std::vector<double>(k, kMinGap));
-    opt.set_upper_bounds(std::vector<double>(k, 0.5 - kMinGap));
-    opt.set_min_objective(LinearObjective, const_cast<LinearResidual*>(&lr));
-    for (OrderingData& d : order) opt.add_inequality_constraint(OrderingConstraint, &d, 0.0);
-    opt.set_maxeval(2000);
-    opt.set_xtol_rel(1e-12);
-    opt.set_initial_step(std::vector<double>(k, 0.01));
-    double f = 0.0;
-    try {
-      opt.optimize(x, f);
-    } catch (const std::exception&) {
-      continue;
-    }
+    const NlpResult r = cobyla->Solve(problem, random_start(), options);
+    if (r.ending == SolverEnding::kFailed) continue;  // NLopt's failure codes, its rounding limit included
+    const std::vector<double>& x = r.x;
+    const double f = r.objective;
     if (f < 1e-8 && SymmetricSwitchAngleFactor(x) > 0.0)
       found.push_back({std::sqrt(lr.inertia * lr.angle / (lr.torque * SymmetricSwitchAngleFactor(x))), x});
   }

@@ -27,18 +27,10 @@ bool SolverOptions::IsValid(std::string* error) const {
 
 SolverTraits SolverTraitsOf(const std::string& algorithm) {
   // Ipopt's linear solver (MUMPS) is not safe in several threads at once;
-  // COBYLA needs no gradients; SLSQP and Ipopt take equality rows.
-  struct Row {
-    const char* name;
-    SolverTraits traits;
-  };
-  static constexpr Row kTable[] = {
-      {"LD_SLSQP", {true, false, true}}, {"LD_MMA", {true, false, false}},   {"LD_CCSAQ", {true, false, false}},
-      {"LN_COBYLA", {true, true, true}}, {"AUGLAG", {true, false, true}},    {"ipopt", {false, false, true}},
-  };
-  for (const Row& row : kTable)
-    if (algorithm == row.name) return row.traits;
-  throw std::invalid_argument("solver: unknown algorithm '" + algorithm + "'");
+  // it takes equality rows. The NLopt algorithms' traits are their solver's.
+  if (algorithm == "ipopt") return {false, false, true};
+  if (!IsKnownNloptAlgorithm(algorithm)) throw std::invalid_argument("solver: unknown algorithm '" + algorithm + "'");
+  return MakeNlpSolver(algorithm)->traits();
 }
 
 std::string SolverDisplayName(const std::string& algorithm) {

@@ -1,8 +1,9 @@
 #ifndef ANTENNA_DESIGN_SOLVE_GAIN_PROBLEM_H_
 #define ANTENNA_DESIGN_SOLVE_GAIN_PROBLEM_H_
 
-// One solver run on a GainFormulation: NLopt (design/nlopt_adapter.h) or
-// Ipopt (design/ipopt_adapter.h) behind one entry point, SolveGainProblem.
+// One solver run on a GainFormulation: NLopt (through NlpSolver,
+// design/nlp_solver.h) or Ipopt (design/ipopt_adapter.h) behind one entry
+// point, SolveGainProblem.
 
 #include <string>
 #include <vector>
@@ -10,20 +11,9 @@
 #include "core/enum_names.h"
 #include "core/run_control.h"
 #include "design/formulation.h"
+#include "design/nlp_solver.h"
 
 namespace antenna {
-
-/// How a solver run ended, in the solver's own terms mapped to three cases.
-enum class SolverEnding {
-  kConverged,        ///< its convergence criterion was met (NLopt SUCCESS/FTOL/XTOL/STOPVAL, Ipopt Solve_Succeeded/Acceptable)
-  kBudgetExhausted,  ///< evaluation, iteration or time cap
-  kFailed,           ///< any other ending (errors, infeasibility, roundoff)
-};
-inline constexpr EnumNames<SolverEnding, 3> kSolverEndingNames{{{
-    {SolverEnding::kConverged, "converged"},
-    {SolverEnding::kBudgetExhausted, "budget_exhausted"},
-    {SolverEnding::kFailed, "failed"},
-}}};
 
 struct SolverOptions {
   std::string algorithm = "LD_SLSQP";  ///< NLopt name, or "ipopt"
@@ -64,14 +54,6 @@ struct OptimizationResult {
 /// LD_MMA, LD_CCSAQ, LN_COBYLA, AUGLAG).
 bool IsKnownNloptAlgorithm(const std::string& name);
 
-/// What a solver can do, from one table (no solver name is compared
-/// anywhere else): safe to run in several threads at once, needs no
-/// derivatives, takes equality constraints.
-struct SolverTraits {
-  bool thread_safe = true;
-  bool derivative_free = false;
-  bool equality_constraints = false;
-};
 /// The traits of a design.solver name (SolverOptions::algorithm); throws
 /// std::invalid_argument for a name that is not one.
 SolverTraits SolverTraitsOf(const std::string& algorithm);

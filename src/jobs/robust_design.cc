@@ -10,10 +10,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include <nlopt.h>
-
 #include "core/parallel_for.h"
 #include "design/multi_start.h"
+#include "design/nlp_solver.h"
 #include "jobs/design_job.h"
 #include "linear/linearization.h"
 
@@ -441,9 +440,6 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
     // Local search from the worst candidate (BOBYQA; COBYLA for one axis,
     // which BOBYQA does not take), maximizing the shortfall in the unit cube.
     if (o.local_evaluations > 0 && worst_value < kUnbounded) {
-      struct Context {
-        const std::function<double(const std::vector<double>&)>* f;
-      };
       const std::function<double(const std::vector<double>&)> objective = [&](const std::vector<double>& x) {
         ++step.candidates;
         const std::vector<double> v = box->ValuesAtUnit(x);
@@ -457,27 +453,23 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
         }
         return s;
       };
-      Context ctx{&objective};
-      nlopt_opt opt = nlopt_create(p >= 2 ? NLOPT_LN_BOBYQA : NLOPT_LN_COBYLA, static_cast<unsigned>(p));
-      std::vector<double> lo(p, 0.0), hi(p, 1.0), x = worst_u, step0(p, 0.02);
-      nlopt_set_lower_bounds(opt, lo.data());
-      nlopt_set_upper_bounds(opt, hi.data());
-      nlopt_set_initial_step(opt, step0.data());
-      nlopt_set_maxeval(opt, o.local_evaluations);
-      nlopt_set_xtol_rel(opt, 1e-4);
-      nlopt_set_max_objective(
-          opt,
-          [](unsigned n, const double* xx, double*, void* data) {
-            const auto* c = static_cast<Context*>(data);
-            // NLopt keeps the iterates inside the bounds, rounding aside.
-            std::vector<double> inside(xx, xx + n);
-            for (double& q : inside) q = std::clamp(q, 0.0, 1.0);
-            return (*c->f)(inside);
-          },
-          &ctx);
-      double value = 0.0;
-      nlopt_optimize(opt, x.data(), &value);  // the best point seen is kept by `objective`
-      nlopt_destroy(opt);
+      NlpProblem search;
+      search.variables = p;
+      search.lower.assign(p, 0.0);
+      search.upper.assign(p, 1.0);
+      search.maximize = true;
+      search.objective = [&](const double* xx, double*) {
+        // The iterates stay inside the bounds, rounding aside.
+        std::vector<double> inside(xx, xx + p);
+        for (double& q : inside) q = std::clamp(q, 0.0, 1.0);
+        return objective(inside);
+      };
+      NlpOptions local;
+      local.initial_step.assign(p, 0.02);
+      local.max_evaluations = o.local_evaluations;
+      local.xtol_rel = 1e-4;
+      // The best point seen is kept by `objective`; the ending does not matter.
+      MakeNlpSolver(p >= 2 ? "LN_BOBYQA" : "LN_COBYLA")->Solve(search, worst_u, local);
     }
     step.worst_shortfall = worst_value;
     step.worst_values = box->ValuesAtUnit(worst_u);
