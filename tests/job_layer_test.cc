@@ -119,7 +119,7 @@ TEST_F(JobLayer, DesignEngineKeysHaveBounds) {
       {"min-peak-torque-10pct", "design.min_decay_rate_per_s=-1", "design.min_decay_rate_per_s: must be in [0, 10] 1/s"},
       {"max-decay-30Nm", "design.min_decay_rate_per_s=0.1", "design.min_decay_rate_per_s: not used by method max_decay"},
       {"max-decay-30Nm", "design.aggregation_rho=0.5", "design.aggregation_rho: must be in [1, 1e6]"},
-      {"max-decay-30Nm", "design.seed=-1", "design.seed: must be a non-negative whole number"},
+      {"max-decay-30Nm", "design.seed=-1", "design.seed: a seed must be a whole number in [0, 2^31 - 1], found -1"},
   };
   for (const Case& c : cases) {
     ExpectBadInput("run " + kReport + "/" + c.problem + ".yaml --set " + c.set, c.message);

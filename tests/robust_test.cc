@@ -368,7 +368,7 @@ TEST(MonteCarlo, BadInputIsOneLineAtItsKey) {
             std::string::npos);
   EXPECT_NE(ErrorOf(with("factor: [0.8, 1.2]", "factor: [-0.8, 1.2]")).find("reaches an impossible model"),
             std::string::npos);
-  EXPECT_EQ(ErrorOf(with("samples: 10", "seed: -1")), "mc.yaml:7: uncertainty.seed: must be a non-negative whole number");
+  EXPECT_EQ(ErrorOf(with("samples: 10", "seed: -1")), "mc.yaml:7: uncertainty.seed: a seed must be a whole number in [0, 2^31 - 1], found -1");
   EXPECT_NE(ErrorOf(with("sampling: random\n  samples: 10", "sampling: grid\n  grid_points: 1")).find("grid_points"),
             std::string::npos);
   EXPECT_NE(ErrorOf(with("sampling: random", "sampling: random\n  grid_points: 3")).find("belongs to grid sampling"),

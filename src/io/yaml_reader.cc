@@ -413,6 +413,12 @@ int YamlMap::Integer(const std::string& key, int fallback) {
   return static_cast<int>(v);
 }
 
+std::uint32_t YamlMap::Seed(const std::string& key, std::uint32_t fallback) {
+  const int seed = Integer(key, static_cast<int>(std::min<std::uint32_t>(fallback, INT_MAX)));
+  if (seed < 0) Fail(key, "a seed must be a whole number in [0, 2^31 - 1], found " + std::to_string(seed));
+  return static_cast<std::uint32_t>(seed);
+}
+
 bool YamlMap::Boolean(const std::string& key, bool fallback) {
   used_.insert(key);
   if (!Has(key)) return fallback;

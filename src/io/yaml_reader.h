@@ -11,6 +11,7 @@
 // an error in an overridden value names the override instead of a line.
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <set>
@@ -74,6 +75,8 @@ class YamlMap {
   /// A whole number in int range (1e3 and 1000 both read as 1000).
   int Integer(const std::string& key, int fallback);
   bool Boolean(const std::string& key, bool fallback);
+  /// A random seed: a whole number in [0, 2^31 - 1] (every seed key).
+  std::uint32_t Seed(const std::string& key, std::uint32_t fallback);
   std::string String(const std::string& key);
   std::string String(const std::string& key, const std::string& fallback);
   /// A string that must be one of `choices` (required, or with a fallback).

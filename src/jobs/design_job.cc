@@ -258,13 +258,21 @@ DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& membe
   parallel.progress = &progress;
   ParallelFor(count, parallel, [&](std::int64_t k) { solve_start(&result.starts[static_cast<size_t>(k)]); });
   // The best converged start that passes the re-check (the lowest index
-  // among equals); if none, the first start that could be evaluated, as
-  // it ended; if none could, best_start = -1.
+  // among equals). If none converged, the best point any start reached is
+  // kept with its termination: the best objective among the feasible ones
+  // (re-check violation <= 1e-6), else the least violation. If no start
+  // could be evaluated, best_start = -1.
   const bool maximize = formulation.kind == FormulationKind::kMaxDecay;
-  for (int k = 0; k < count && result.best_start < 0; ++k) {
-    if (std::isfinite(result.starts[k].objective) && std::isfinite(result.starts[k].constraint_violation)) {
-      result.best_start = k;
-    }
+  const auto better = [&](const DesignStart& a, const DesignStart& b) {  // a strictly better than b
+    const bool fa = a.constraint_violation <= 1e-6, fb = b.constraint_violation <= 1e-6;
+    if (fa != fb) return fa;
+    if (!fa) return a.constraint_violation < b.constraint_violation;
+    return maximize ? a.objective > b.objective : a.objective < b.objective;
+  };
+  for (int k = 0; k < count; ++k) {
+    const DesignStart& st = result.starts[k];
+    if (!std::isfinite(st.objective) || !std::isfinite(st.constraint_violation)) continue;
+    if (result.best_start < 0 || better(st, result.starts[result.best_start])) result.best_start = k;
   }
   if (result.best_start < 0) return result;
   for (int k = 0; k < count; ++k) {
@@ -373,6 +381,12 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
     r.termination = best.termination;
     r.message = ToString(formulation->kind) + std::string(" by ") + r.solver + ": " + best.solver_termination;
     if (!best.message.empty()) r.message += "; " + best.message;
+    if (!solved.found) {
+      r.message += best.constraint_violation <= 1e-6
+                       ? "; no start converged: the best feasible point any start reached is reported (polish it "
+                         "with design.initial_gains and design.starts: 1)"
+                       : "; no start converged and none is feasible: the least violation is reported";
+    }
     if (in.starts > 1) {
       r.message += " (start " + std::to_string(r.best_start) + " of " + std::to_string(in.starts) + ")";
     }

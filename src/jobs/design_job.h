@@ -177,8 +177,9 @@ void VerifyDesign(const AntennaModel& model, const DesignJobInput& in, const For
 struct DesignStartsResult {
   std::vector<DesignStart> starts;  ///< one per point, in order
   /// The best converged start that passes the re-check (the lowest index
-  /// among equals; found = true); if none, the first start that could be
-  /// evaluated (found = false); -1 if none could.
+  /// among equals; found = true); if none, the best point any start
+  /// reached (found = false): the best objective among the feasible ones,
+  /// else the least re-check violation; -1 if no start could be evaluated.
   int best_start = -1;
   bool found = false;
 };

@@ -430,9 +430,7 @@ RobustDesignOptions ReadRobust(YamlMap& top) {
     }
     if (std::optional<YamlMap> c = r->OptionalMap("check")) {
       o.check_samples = c->Integer("samples", static_cast<int>(o.check_samples));
-      const int seed = c->Integer("seed", static_cast<int>(o.check_seed));
-      if (seed < 0) c->Fail("seed", "must be a non-negative whole number");
-      o.check_seed = static_cast<std::uint64_t>(seed);
+      o.check_seed = c->Seed("seed", static_cast<std::uint32_t>(o.check_seed));
       c->RejectUnknownKeys();
     }
     r->RejectUnknownKeys();
@@ -480,9 +478,7 @@ DesignKind::Input DesignKind::Read(YamlMap& top) {
     f.aggregation_rho = m.Number("aggregation_rho", f.aggregation_rho);
     in.starts = m.Integer("starts", in.starts);
     {
-      const int seed = m.Integer("seed", static_cast<int>(in.seed));
-      if (seed < 0) m.Fail("seed", "must be a non-negative whole number");
-      in.seed = static_cast<std::uint64_t>(seed);
+      in.seed = m.Seed("seed", static_cast<std::uint32_t>(in.seed));
     }
     in.threads = m.Integer("threads", in.threads);
     if (m.Has("weights")) f.weights = ReadGains(m, "weights");

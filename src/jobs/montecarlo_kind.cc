@@ -101,9 +101,7 @@ UncertaintySpec ReadUncertainty(YamlMap& top) {
       u.Choice("sampling", samplings, kSamplingKindNames.Name(spec.sampling)));
   spec.samples = u.Integer("samples", static_cast<int>(spec.samples));
   spec.grid_points = u.Integer("grid_points", spec.grid_points);
-  const int seed = u.Integer("seed", static_cast<int>(spec.seed));
-  if (seed < 0) u.Fail("seed", "must be a non-negative whole number");
-  spec.seed = static_cast<std::uint64_t>(seed);
+  spec.seed = u.Seed("seed", static_cast<std::uint32_t>(spec.seed));
   if (spec.sampling == SamplingKind::kCorners || spec.sampling == SamplingKind::kGrid) {
     u.Reject("samples", std::string("the number of members follows from the parameters with ") +
                             kSamplingKindNames.Name(spec.sampling) + " sampling");

@@ -288,146 +288,195 @@ std::optional<StartPoint> CollocatedStart(const std::vector<FormulationMember>& 
   return StartPoint{grid[best], "collocated pd"};
 }
 
-}  // namespace
+// The robust design in its three parts, each a method on the state they
+// share: the design set (nominal, models, the uncertainty's members) and
+// the designs on its starts; the worst-case refinement; the dense check of
+// the box. Each part that can end the job says so by returning false, with
+// the termination in the result.
+class RobustDesigner {
+ public:
+  RobustDesigner(const AntennaModel& nominal, const DesignJobInput& in, DesignJobResult* result)
+      : nominal_(nominal),
+        in_(in),
+        o_(*in.robust),
+        r_(*result),
+        normalization_(nominal.normalization_kgm2()),
+        p0_(nominal.parameters()),
+        nominal_plant_{Linearize(nominal, in.pitch_angle_rad), normalization_},
+        threads_(in.threads > 0 ? in.threads : ParallelThreads(0, 1 << 30)),
+        member_weight_(o_.objective == RobustObjective::kNominal ? 0.0 : o_.nominal_weight) {
+    r_.variant = nominal.variant();
+    r_.method = in.method;
+    r_.robust.emplace();
+    r_.robust->member_state = o_.member_state;
+    r_.robust->objective = o_.objective;
+  }
 
-DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobInput& in) {
-  const RobustDesignOptions& o = *in.robust;
-  DesignJobResult r;
-  r.variant = nominal.variant();
-  r.method = in.method;
-  r.robust.emplace();
-  RobustDesignResult& rr = *r.robust;
-  rr.member_state = o.member_state;
-  const auto start = std::chrono::steady_clock::now();
-  const double normalization = nominal.normalization_kgm2();
-  const SystemParameters& p0 = nominal.parameters();
-  const DesignPlant nominal_plant{Linearize(nominal, in.pitch_angle_rad), normalization};
+  /// The post-maneuver state, the formulation and the design set.
+  bool BuildSet();
+  /// The starts and the design on the set from them.
+  bool DesignFromStarts();
+  /// The worst-case refinement: members of the box short of the design are
+  /// added and the design is solved again, until none is.
+  void Refine();
+  /// The job's result from the final set design, every member at it.
+  bool TakeDesign();
+  /// The dense Latin-hypercube check of the box.
+  void CheckBox();
+
+ private:
+  void AddMember(RobustMember m, const PreparedMember* ready = nullptr);
+  std::vector<FormulationMember> FormulationMembers() const;
+  SetDesign DesignOnSet(const std::vector<StartPoint>& points) const;
+
+  const AntennaModel& nominal_;
+  const DesignJobInput& in_;
+  const RobustDesignOptions& o_;
+  DesignJobResult& r_;
+  const double normalization_;
+  const SystemParameters& p0_;
+  const DesignPlant nominal_plant_;
+  const int threads_;
+  const double member_weight_;  ///< of every member but the nominal (and the models' own)
+  const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::optional<State> z0_;
+  FormulationOptions formulation_;
+  std::optional<MemberSampler> box_;
+  std::vector<PreparedMember> prepared_;
+  Vector8d start_gains_ = Vector8d::Zero();
+  std::vector<StartPoint> points_;
+  SolverOptions solver_;
+  SetDesign design_;
+};
+
+void RobustDesigner::AddMember(RobustMember m, const PreparedMember* ready) {
+  prepared_.push_back(ready ? *ready : Prepare(m.parameters, m.variant, normalization_, *z0_, in_));
+  if (!prepared_.back().ok) {
+    throw std::runtime_error("member " + m.origin + ": " + prepared_.back().message);
+  }
+  r_.robust->members.push_back(std::move(m));
+}
+
+std::vector<FormulationMember> RobustDesigner::FormulationMembers() const {
+  std::vector<FormulationMember> fm;
+  for (size_t k = 0; k < prepared_.size(); ++k) {
+    Vector8d zz;
+    for (int i = 0; i < 8; ++i) zz(i) = prepared_[k].z0[i];
+    fm.push_back({prepared_[k].plant, zz, r_.robust->members[k].weight, o_.min_decay_rate_per_s});
+  }
+  return fm;
+}
+
+SetDesign RobustDesigner::DesignOnSet(const std::vector<StartPoint>& points) const {
+  SetDesign d;
+  d.starts = SolveDesignStarts(FormulationMembers(), formulation_, solver_, points, in_.threads, in_.control);
+  if (d.starts.best_start < 0) return d;
+  const DesignStart& best = d.starts.starts[d.starts.best_start];
+  d.has_gains = true;
+  d.gains = best.gains;
+  d.objective = best.objective;
+  d.violation = best.constraint_violation;
+  d.termination = best.termination;
+  return d;
+}
+
+bool RobustDesigner::BuildSet() {
   std::string why;
-  const std::optional<State> z0 = DesignPostManeuverState(nominal, in, &why);
-  if (!z0) {
-    r.termination = DesignTermination::kStartFailed;
-    r.message = why;
-    return r;
+  z0_ = DesignPostManeuverState(nominal_, in_, &why);
+  if (!z0_) {
+    r_.termination = DesignTermination::kStartFailed;
+    r_.message = why;
+    return false;
   }
-  r.initial_deviation = *z0;
-  FormulationOptions formulation = WithState(in.formulation, *z0);
-  formulation.kind = FormulationKindOf(in.method);
-  const int hardware = std::max(1u, std::thread::hardware_concurrency());
-  const int threads = in.threads > 0 ? in.threads : hardware;
-  rr.objective = o.objective;
-  // The weight of every member but the nominal (and the models' own).
-  const double member_weight = o.objective == RobustObjective::kNominal ? 0.0 : o.nominal_weight;
-
-  // The design set.
-  std::optional<MemberSampler> box;
-  if (o.uncertainty) {
-    for (const UncertainParameter& p : o.uncertainty->parameters) rr.uncertain_keys.push_back(p.key);
-    box.emplace(BoxSampler(*o.uncertainty, p0));
+  r_.initial_deviation = *z0_;
+  formulation_ = WithState(in_.formulation, *z0_);
+  formulation_.kind = FormulationKindOf(in_.method);
+  RobustDesignResult& rr = *r_.robust;
+  if (o_.uncertainty) {
+    for (const UncertainParameter& p : o_.uncertainty->parameters) rr.uncertain_keys.push_back(p.key);
+    box_.emplace(BoxSampler(*o_.uncertainty, p0_));
   }
-  std::vector<PreparedMember> prepared;
-  const auto add_member = [&](RobustMember m, const PreparedMember* ready = nullptr) {
-    prepared.push_back(ready ? *ready : Prepare(m.parameters, m.variant, normalization, *z0, in));
-    if (!prepared.back().ok) {
-      throw std::runtime_error("member " + m.origin + ": " + prepared.back().message);
-    }
-    rr.members.push_back(std::move(m));
-  };
   try {
-    if (o.include_nominal) add_member({"nominal", nominal.variant(), p0, {}, o.nominal_weight, {}, {}});
-    for (const ModelSetEntry& e : o.models) {
-      SystemParameters p = p0;
+    if (o_.include_nominal) AddMember({"nominal", nominal_.variant(), p0_, {}, o_.nominal_weight, {}, {}});
+    for (const ModelSetEntry& e : o_.models) {
+      SystemParameters p = p0_;
       for (const auto& [key, value] : e.values) FindModelParameter(key)->set(&p, value);
-      add_member({"model " + e.name, e.variant.value_or(nominal.variant()), p, {},
-                  o.objective == RobustObjective::kNominal ? 0.0 : e.weight, {}, {}});
+      AddMember({"model " + e.name, e.variant.value_or(nominal_.variant()), p, {},
+                  o_.objective == RobustObjective::kNominal ? 0.0 : e.weight, {}, {}});
     }
-    if (o.uncertainty) {
-      const MemberSampler set(*o.uncertainty, p0);
+    if (o_.uncertainty) {
+      const MemberSampler set(*o_.uncertainty, p0_);
       for (std::int64_t k = 0; k < set.size(); ++k) {
-        add_member({"uncertainty " + std::to_string(k), nominal.variant(), set.Member(k), set.Values(k),
-                    member_weight, {}, {}});
+        AddMember({"uncertainty " + std::to_string(k), nominal_.variant(), set.Member(k), set.Values(k),
+                    member_weight_, {}, {}});
       }
     }
   } catch (const std::exception& e) {
-    r.termination = DesignTermination::kStartFailed;
-    r.message = e.what();
-    return r;
+    r_.termination = DesignTermination::kStartFailed;
+    r_.message = e.what();
+    return false;
   }
-  const auto formulation_members = [&] {
-    std::vector<FormulationMember> fm;
-    for (size_t k = 0; k < prepared.size(); ++k) {
-      Vector8d zz;
-      for (int i = 0; i < 8; ++i) zz(i) = prepared[k].z0[i];
-      fm.push_back({prepared[k].plant, zz, rr.members[k].weight, o.min_decay_rate_per_s});
-    }
-    return fm;
-  };
+  return true;
+}
 
+bool RobustDesigner::DesignFromStarts() {
   // Starts: the given gains or the nominal EIGOP design, its family, random.
-  Vector8d start_gains;
-  if (in.initial_gains) {
-    start_gains = *in.initial_gains;
+  if (in_.initial_gains) {
+    start_gains_ = *in_.initial_gains;
   } else {
-    r.eigop = DesignEigop(nominal_plant, in.eigop);
-    if (r.eigop.termination != EigopTermination::kConverged) {
-      r.termination = DesignTermination::kStartFailed;
-      r.solver_termination = ToString(r.eigop.termination);
-      r.message = "the EIGOP start of the optimization failed: " + r.eigop.message;
-      return r;
+    r_.eigop = DesignEigop(nominal_plant_, in_.eigop);
+    if (r_.eigop.termination != EigopTermination::kConverged) {
+      r_.termination = DesignTermination::kStartFailed;
+      r_.solver_termination = ToString(r_.eigop.termination);
+      r_.message = "the EIGOP start of the optimization failed: " + r_.eigop.message;
+      return false;
     }
-    start_gains = r.eigop.gains;
+    start_gains_ = r_.eigop.gains;
   }
-  SolverOptions solver = in.solver;
-  solver.control = in.control;
-  if (in.control) solver.max_time_s = std::min(solver.max_time_s, std::max(1e-3, in.control->RemainingS()));
-  std::vector<StartPoint> points = MultiStartPoints(nominal_plant, start_gains, in.eigop, in.starts, in.seed);
+  solver_ = in_.solver;
+  solver_.control = in_.control;
+  if (in_.control) solver_.max_time_s = std::min(solver_.max_time_s, std::max(1e-3, in_.control->RemainingS()));
+  points_ = MultiStartPoints(nominal_plant_, start_gains_, in_.eigop, in_.starts, in_.seed);
   // A robust design also starts from the best collocated PD (in place of
   // the last random start, or added to a single start).
-  if (std::optional<StartPoint> pd = CollocatedStart(formulation_members(), nominal_plant.InputColumn(), start_gains,
-                                                     formulation, threads, in.control)) {
-    if (points.size() > 1) points.pop_back();
-    points.insert(points.begin() + 1, *pd);
+  if (std::optional<StartPoint> pd = CollocatedStart(FormulationMembers(), nominal_plant_.InputColumn(), start_gains_,
+                                                     formulation_, threads_, in_.control)) {
+    if (points_.size() > 1) points_.pop_back();
+    points_.insert(points_.begin() + 1, *pd);
   }
-  const auto design_on_set = [&](const std::vector<StartPoint>& pts) {
-    SetDesign d;
-    d.starts = SolveDesignStarts(formulation_members(), formulation, solver, pts, in.threads, in.control);
-    if (d.starts.best_start < 0) return d;
-    const DesignStart& best = d.starts.starts[d.starts.best_start];
-    d.has_gains = true;
-    d.gains = best.gains;
-    d.objective = best.objective;
-    d.violation = best.constraint_violation;
-    d.termination = best.termination;
-    return d;
-  };
-  SetDesign design = design_on_set(points);
+  design_ = DesignOnSet(points_);
+  return true;
+}
 
+void RobustDesigner::Refine() {
+  RobustDesignResult& rr = *r_.robust;
   // Worst-case refinement. The search pool (Latin-hypercube members of the
   // box) is prepared once: a member's post-maneuver state does not depend on
   // the gains, so each search costs eigenvalues and torques only.
   std::vector<std::vector<double>> pool_u;
   std::vector<PreparedMember> pool;
-  if (o.uncertainty && o.refinement_iterations > 0) {
-    const int p = static_cast<int>(o.uncertainty->parameters.size());
-    pool_u = UnitLatinHypercube(o.search_samples, p, in.seed, 1);
+  if (o_.uncertainty && o_.refinement_iterations > 0) {
+    const int p = static_cast<int>(o_.uncertainty->parameters.size());
+    pool_u = UnitLatinHypercube(o_.search_samples, p, in_.seed, 1);
     pool.resize(pool_u.size());
-    ForEachMember(static_cast<std::int64_t>(pool_u.size()), threads, in.control, "preparing the search pool", [&](std::int64_t k) {
-      pool[k] = Prepare(box->Apply(box->ValuesAtUnit(pool_u[k])), nominal.variant(), normalization, *z0, in);
+    ForEachMember(static_cast<std::int64_t>(pool_u.size()), threads_, in_.control, "preparing the search pool", [&](std::int64_t k) {
+      pool[k] = Prepare(box_->Apply(box_->ValuesAtUnit(pool_u[k])), nominal_.variant(), normalization_, *z0_, in_);
     });
   }
-  for (int it = 0; o.uncertainty && it < o.refinement_iterations; ++it) {
-    if (!design.has_gains || !design.starts.found) break;
-    if (in.control && in.control->TimeUp()) break;
+  for (int it = 0; o_.uncertainty && it < o_.refinement_iterations; ++it) {
+    if (!design_.has_gains || !design_.starts.found) break;
+    if (in_.control && in_.control->TimeUp()) break;
     const auto t0 = std::chrono::steady_clock::now();
     RefinementStep step;
     step.iteration = it;
     step.members = static_cast<int>(rr.members.size());
-    step.objective = design.objective;
-    step.termination = ToString(design.termination);
-    const int p = static_cast<int>(o.uncertainty->parameters.size());
+    step.objective = design_.objective;
+    step.termination = ToString(design_.termination);
+    const int p = static_cast<int>(o_.uncertainty->parameters.size());
     std::vector<double> shortfall(pool.size(), kUnbounded);
-    ForEachMember(static_cast<std::int64_t>(pool.size()), threads, in.control, "refinement: searching the pool", [&](std::int64_t k) {
+    ForEachMember(static_cast<std::int64_t>(pool.size()), threads_, in_.control, "refinement: searching the pool", [&](std::int64_t k) {
       shortfall[k] =
-          Evaluate(pool[k], design.gains, formulation, design.objective, member_weight, o.min_decay_rate_per_s).shortfall;
+          Evaluate(pool[k], design_.gains, formulation_, design_.objective, member_weight_, o_.min_decay_rate_per_s).shortfall;
     });
     step.candidates = static_cast<int>(pool.size());
     std::vector<size_t> order(pool.size());
@@ -439,13 +488,13 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
     std::optional<PreparedMember> local_best;
     // Local search from the worst candidate (BOBYQA; COBYLA for one axis,
     // which BOBYQA does not take), maximizing the shortfall in the unit cube.
-    if (o.local_evaluations > 0 && worst_value < kUnbounded) {
+    if (o_.local_evaluations > 0 && worst_value < kUnbounded) {
       const std::function<double(const std::vector<double>&)> objective = [&](const std::vector<double>& x) {
         ++step.candidates;
-        const std::vector<double> v = box->ValuesAtUnit(x);
-        PreparedMember pm = Prepare(box->Apply(v), nominal.variant(), normalization, *z0, in);
+        const std::vector<double> v = box_->ValuesAtUnit(x);
+        PreparedMember pm = Prepare(box_->Apply(v), nominal_.variant(), normalization_, *z0_, in_);
         const double s =
-            Evaluate(pm, design.gains, formulation, design.objective, member_weight, o.min_decay_rate_per_s).shortfall;
+            Evaluate(pm, design_.gains, formulation_, design_.objective, member_weight_, o_.min_decay_rate_per_s).shortfall;
         if (s > worst_value) {
           worst_value = s;
           worst_u = x;
@@ -466,14 +515,14 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
       };
       NlpOptions local;
       local.initial_step.assign(p, 0.02);
-      local.max_evaluations = o.local_evaluations;
+      local.max_evaluations = o_.local_evaluations;
       local.xtol_rel = 1e-4;
       // The best point seen is kept by `objective`; the ending does not matter.
       MakeNlpSolver(p >= 2 ? "LN_BOBYQA" : "LN_COBYLA")->Solve(search, worst_u, local);
     }
     step.worst_shortfall = worst_value;
-    step.worst_values = box->ValuesAtUnit(worst_u);
-    step.added = worst_value > o.refinement_tolerance;
+    step.worst_values = box_->ValuesAtUnit(worst_u);
+    step.added = worst_value > o_.refinement_tolerance;
     if (!step.added) {
       rr.refinement_converged = true;
       step.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -484,15 +533,15 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
     // more than the tolerance), at most members_per_iteration.
     std::vector<std::pair<std::vector<double>, const PreparedMember*>> adds;
     adds.emplace_back(step.worst_values, local_best ? &*local_best : &pool[worst]);
-    for (size_t r = local_best ? 0 : 1; r < order.size() && static_cast<int>(adds.size()) < o.members_per_iteration;
+    for (size_t r = local_best ? 0 : 1; r < order.size() && static_cast<int>(adds.size()) < o_.members_per_iteration;
          ++r) {
-      if (!(shortfall[order[r]] > o.refinement_tolerance)) break;
-      adds.emplace_back(box->ValuesAtUnit(pool_u[order[r]]), &pool[order[r]]);
+      if (!(shortfall[order[r]] > o_.refinement_tolerance)) break;
+      adds.emplace_back(box_->ValuesAtUnit(pool_u[order[r]]), &pool[order[r]]);
     }
     for (size_t a = 0; a < adds.size(); ++a) {
       if (!adds[a].second->ok) continue;  // no maneuver there: the check reports it
-      add_member({"refinement " + std::to_string(it + 1) + (a ? "." + std::to_string(a) : ""), nominal.variant(),
-                  box->Apply(adds[a].first), adds[a].first, member_weight, {}, {}},
+      AddMember({"refinement " + std::to_string(it + 1) + (a ? "." + std::to_string(a) : ""), nominal_.variant(),
+                  box_->Apply(adds[a].first), adds[a].first, member_weight_, {}, {}},
                  adds[a].second);
       ++step.added_members;
     }
@@ -502,81 +551,85 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
       rr.refinement.push_back(step);
       break;
     }
-    std::vector<StartPoint> pts{{design.gains, "previous design"}};
-    if (std::optional<StartPoint> pd = CollocatedStart(formulation_members(), nominal_plant.InputColumn(), start_gains,
-                                                       formulation, threads, in.control)) {
+    std::vector<StartPoint> pts{{design_.gains, "previous design"}};
+    if (std::optional<StartPoint> pd = CollocatedStart(FormulationMembers(), nominal_plant_.InputColumn(), start_gains_,
+                                                       formulation_, threads_, in_.control)) {
       pts.push_back(*pd);
     }
-    for (int k = 0; k + 1 < o.refinement_starts && k < static_cast<int>(points.size()); ++k) pts.push_back(points[k]);
-    design = design_on_set(pts);
+    for (int k = 0; k + 1 < o_.refinement_starts && k < static_cast<int>(points_.size()); ++k) pts.push_back(points_[k]);
+    design_ = DesignOnSet(pts);
     step.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rr.refinement.push_back(step);
   }
+}
 
-  // The design job's result from the final set design.
-  r.starts = design.starts.starts;
-  r.best_start = design.starts.best_start;
-  for (const DesignStart& st : r.starts) {
-    r.iterations += st.iterations;
-    r.evaluations += st.evaluations;
+bool RobustDesigner::TakeDesign() {
+  RobustDesignResult& rr = *r_.robust;
+  r_.starts = design_.starts.starts;
+  r_.best_start = design_.starts.best_start;
+  for (const DesignStart& st : r_.starts) {
+    r_.iterations += st.iterations;
+    r_.evaluations += st.evaluations;
   }
-  r.solver = SolverDisplayName(solver.algorithm);
-  if (!design.has_gains) {
-    r.best_start = 0;
-    r.termination = r.starts.empty() || r.starts[0].termination == DesignTermination::kStartFailed
-                        ? DesignTermination::kStartFailed
-                        : DesignTermination::kSolverFailed;
-    r.message = "no start could be evaluated on the model set" + (r.starts.empty() ? "" : ": " + r.starts[0].message);
-    r.design_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return r;
+  r_.solver = SolverDisplayName(solver_.algorithm);
+  if (!design_.has_gains) {
+    r_.best_start = 0;
+    r_.termination = r_.starts.empty() || r_.starts[0].termination == DesignTermination::kStartFailed
+                         ? DesignTermination::kStartFailed
+                         : DesignTermination::kSolverFailed;
+    r_.message = "no start could be evaluated on the model set" + (r_.starts.empty() ? "" : ": " + r_.starts[0].message);
+    r_.design_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    return false;
   }
-  const DesignStart& best = r.starts[r.best_start];
-  r.objective = best.objective;
-  r.objective_at_start = best.objective_at_start;
-  r.constraint_violation = best.constraint_violation;
-  r.solver_termination = best.solver_termination;
-  r.gains_report = best.gains;
-  r.has_gains = true;
-  r.termination = best.termination;
-  r.message = "robust " + std::string(ToString(formulation.kind)) + " on " + std::to_string(rr.members.size()) +
-              " models by " + r.solver + ": " + best.solver_termination;
-  if (!best.message.empty()) r.message += "; " + best.message;
-  if (r.termination == DesignTermination::kConverged && r.constraint_violation > 1e-6) {
-    r.termination = DesignTermination::kRecheckFailed;
+  const DesignStart& best = r_.starts[r_.best_start];
+  r_.objective = best.objective;
+  r_.objective_at_start = best.objective_at_start;
+  r_.constraint_violation = best.constraint_violation;
+  r_.solver_termination = best.solver_termination;
+  r_.gains_report = best.gains;
+  r_.has_gains = true;
+  r_.termination = best.termination;
+  r_.message = "robust " + std::string(ToString(formulation_.kind)) + " on " + std::to_string(rr.members.size()) +
+               " models by " + r_.solver + ": " + best.solver_termination;
+  if (!best.message.empty()) r_.message += "; " + best.message;
+  if (r_.termination == DesignTermination::kConverged && r_.constraint_violation > 1e-6) {
+    r_.termination = DesignTermination::kRecheckFailed;
   }
-  if (o.uncertainty && o.refinement_iterations > 0 && !rr.refinement_converged) {
-    r.message += "; the worst-case search still finds members short of the design after " +
+  if (o_.uncertainty && o_.refinement_iterations > 0 && !rr.refinement_converged) {
+    r_.message += "; the worst-case search still finds members short of the design after " +
                  std::to_string(rr.refinement.size()) + " refinements";
   }
   for (size_t k = 0; k < rr.members.size(); ++k) {
     RobustMember& m = rr.members[k];
-    m.at_design = Evaluate(prepared[k], r.gains_report, formulation, r.objective, m.weight, o.min_decay_rate_per_s);
+    m.at_design = Evaluate(prepared_[k], r_.gains_report, formulation_, r_.objective, m.weight, o_.min_decay_rate_per_s);
     if (m.at_design.evaluated && m.at_design.closed_loop.stable) {
       try {
-        m.margins = ComputeLoopMargins(prepared[k].plant, r.gains_report);
+        m.margins = ComputeLoopMargins(prepared_[k].plant, r_.gains_report);
       } catch (const std::exception&) {
         m.margins = LoopMargins{};  // closed_loop_stable false: no margins reported
       }
     }
   }
-  r.design_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r_.design_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return true;
+}
 
-  // The dense check of the box.
-  if (o.uncertainty && o.check_samples > 0) {
+void RobustDesigner::CheckBox() {
+  if (o_.uncertainty && o_.check_samples > 0) {
     const auto t0 = std::chrono::steady_clock::now();
-    UncertaintySpec spec = *o.uncertainty;
+    UncertaintySpec spec = *o_.uncertainty;
     spec.sampling = SamplingKind::kLatinHypercube;
-    spec.samples = o.check_samples;
-    spec.seed = o.check_seed;
-    const MemberSampler sampler(spec, p0);
+    spec.samples = o_.check_samples;
+    spec.seed = o_.check_seed;
+    const MemberSampler sampler(spec, p0_);
     DenseCheck c;
-    c.samples = o.check_samples;
+    c.samples = o_.check_samples;
     c.members.resize(static_cast<size_t>(c.samples));
-    ForEachMember(c.samples, threads, in.control, "dense check", [&](std::int64_t k) {
+    ForEachMember(c.samples, threads_, in_.control, "dense check", [&](std::int64_t k) {
       DenseCheckMember& m = c.members[static_cast<size_t>(k)];
       m.values = sampler.Values(k);
-      const PreparedMember pm = Prepare(sampler.Apply(m.values), nominal.variant(), normalization, *z0, in);
-      const MemberEvaluation e = Evaluate(pm, r.gains_report, formulation, r.objective, member_weight, o.min_decay_rate_per_s);
+      const PreparedMember pm = Prepare(sampler.Apply(m.values), nominal_.variant(), normalization_, *z0_, in_);
+      const MemberEvaluation e = Evaluate(pm, r_.gains_report, formulation_, r_.objective, member_weight_, o_.min_decay_rate_per_s);
       m.evaluated = e.evaluated && std::isfinite(e.peak_torque_Nm);
       m.stable = e.evaluated && e.closed_loop.stable;
       m.slowest_decay_rate_per_s = e.closed_loop.slowest_decay_rate_per_s;
@@ -585,13 +638,13 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
       m.shortfall = e.shortfall;
     });
     c.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (in.control && in.control->TimeUp()) {
-      r.termination = DesignTermination::kTimeLimit;
-      r.message += "; the time limit passed during the dense check";
-      return r;
+    if (in_.control && in_.control->TimeUp()) {
+      r_.termination = DesignTermination::kTimeLimit;
+      r_.message += "; the time limit passed during the dense check";
+      return;
     }
     std::vector<double> decay, damping, peak;
-    const double limit = formulation.max_torque_Nm * (1.0 + 1e-6);
+    const double limit = formulation_.max_torque_Nm * (1.0 + 1e-6);
     for (std::int64_t k = 0; k < c.samples; ++k) {
       const DenseCheckMember& m = c.members[static_cast<size_t>(k)];
       c.max_shortfall = std::max(c.max_shortfall, m.shortfall);
@@ -621,14 +674,25 @@ DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobI
     // Stability and the motor limit are hard on every member of the box:
     // a check member that breaks either fails the design (loudly).
     const std::int64_t broken = c.samples - std::min(c.stable, c.within_torque);
-    if (r.termination == DesignTermination::kConverged && broken > 0) {
-      r.termination = DesignTermination::kVerificationFailed;
-      r.message += "; the dense check finds " + std::to_string(c.samples - c.stable) + " of " +
+    if (r_.termination == DesignTermination::kConverged && broken > 0) {
+      r_.termination = DesignTermination::kVerificationFailed;
+      r_.message += "; the dense check finds " + std::to_string(c.samples - c.stable) + " of " +
                    std::to_string(c.samples) + " members unstable or not evaluated and " +
                    std::to_string(c.evaluated - c.within_torque) + " above max_torque_Nm";
     }
-    rr.check = std::move(c);
+    r_.robust->check = std::move(c);
   }
+}
+
+}  // namespace
+
+DesignJobResult RunRobustDesignJob(const AntennaModel& nominal, const DesignJobInput& in) {
+  DesignJobResult r;
+  RobustDesigner designer(nominal, in, &r);
+  if (!designer.BuildSet() || !designer.DesignFromStarts()) return r;
+  designer.Refine();
+  if (!designer.TakeDesign()) return r;
+  designer.CheckBox();
   return r;
 }
 

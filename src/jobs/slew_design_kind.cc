@@ -23,9 +23,7 @@ SlewDesignKind::Input SlewDesignKind::Read(YamlMap& top) {
     SlewDesignOptions& o = in.design;
     o.switches = d->Integer("switches", o.switches);
     o.starts = d->Integer("starts", o.starts);
-    const int seed = d->Integer("seed", static_cast<int>(o.seed));
-    if (seed < 0) d->Fail("seed", "must be a non-negative integer");
-    o.seed = static_cast<unsigned>(seed);
+    o.seed = d->Seed("seed", o.seed);
     o.window_s = d->Number("window_s", o.window_s);
     o.margin = d->Number("margin", o.margin);
     o.max_evaluations = d->Integer("max_evaluations", o.max_evaluations);
