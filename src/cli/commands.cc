@@ -113,10 +113,13 @@ int Run(const RunArguments& args, CleanupRegistry* cleanup) {
                               ": only montecarlo jobs divide their members; run a " + problem.kind() +
                               " job as one process");
     }
+    // Defaults: results/<name> for a whole run; a shard's beside it,
+    // results/<name>-shards/shard-K-of-N (never inside the whole run's
+    // folder, which its next run replaces whole).
     std::string dir = args.out_dir ? *args.out_dir : (std::filesystem::path("results") / problem.name).string();
     if (!args.out_dir && distribution.shard_count > 1) {
-      dir = (std::filesystem::path(dir) / ("shard-" + std::to_string(distribution.shard_index) + "-of-" +
-                                           std::to_string(distribution.shard_count)))
+      dir = (std::filesystem::path("results") / (problem.name + "-shards") /
+             ("shard-" + std::to_string(distribution.shard_index) + "-of-" + std::to_string(distribution.shard_count)))
                 .string();
     }
     // Claimed before the job runs (a busy folder fails at once), by rank 0 only.

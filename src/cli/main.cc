@@ -72,7 +72,8 @@ int main(int argc, char** argv) {
   run->add_flag("--no-plots", no_plots, "Do not draw plots");
   run->add_option("--shard", shard,
                   "K/N: run shard K (0-based) of N of a montecarlo job (for batch arrays; antenna merge puts "
-                  "the shards together); N alone takes K from SLURM_ARRAY_TASK_ID");
+                  "the shards together); N alone takes K from SLURM_ARRAY_TASK_ID; default folder "
+                  "results/<problem name>-shards/shard-K-of-N");
 
   std::vector<std::string> merge_dirs;
   std::string merge_out;
