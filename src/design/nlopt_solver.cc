@@ -8,7 +8,7 @@
 #include <type_traits>
 
 #include "design/nlp_solver.h"
-#include "design/nlopt_adapter.h"
+#include "design/solver_families.h"
 
 namespace antenna {
 namespace {
@@ -21,13 +21,17 @@ struct Algorithm {
 
 // Every NLopt algorithm the project uses, and what it can do.
 constexpr Algorithm kAlgorithms[] = {
-    {"LD_SLSQP", NLOPT_LD_SLSQP, {true, false, true}},
-    {"LD_MMA", NLOPT_LD_MMA, {true, false, false}},
-    {"LD_CCSAQ", NLOPT_LD_CCSAQ, {true, false, false}},
-    {"AUGLAG", NLOPT_LD_AUGLAG, {true, false, true}},
-    {"LN_COBYLA", NLOPT_LN_COBYLA, {true, true, true}},
-    {"LN_BOBYQA", NLOPT_LN_BOBYQA, {true, true, false}},
+    {"LD_SLSQP", NLOPT_LD_SLSQP, {true, false, true, true}},
+    {"LD_MMA", NLOPT_LD_MMA, {true, false, false, true}},
+    {"LD_CCSAQ", NLOPT_LD_CCSAQ, {true, false, false, true}},
+    {"AUGLAG", NLOPT_LD_AUGLAG, {true, false, true, true}},
+    {"LN_COBYLA", NLOPT_LN_COBYLA, {true, true, true, true}},
+    {"LN_BOBYQA", NLOPT_LN_BOBYQA, {true, true, false, false}},
 };
+
+/// Cap on NLopt's inner dual iterations of MMA/CCSAQ (its default, 100000,
+/// spends seconds on one subproblem near a kink of the constraints).
+constexpr int kDualMaxEvaluations = 1000;
 
 const char* ResultName(nlopt_result r) {
   switch (r) {
@@ -100,6 +104,7 @@ class NloptSolver : public NlpSolver {
  public:
   explicit NloptSolver(const Algorithm& a) : name_(a.name), algorithm_(a.algorithm), traits_(a.traits) {}
   const std::string& name() const override { return name_; }
+  std::string display_name() const override { return "nlopt " + name_; }
   SolverTraits traits() const override { return traits_; }
 
   NlpResult Solve(const NlpProblem& problem, const std::vector<double>& x0, const NlpOptions& options) const override {
@@ -153,6 +158,7 @@ class NloptSolver : public NlpSolver {
                           : SolverEnding::kFailed;
     r.objective = f;
     r.evaluations = ctx.evaluations;
+    r.iterations = ctx.evaluations;
     return r;
   }
 
@@ -164,12 +170,10 @@ class NloptSolver : public NlpSolver {
 
 }  // namespace
 
-std::unique_ptr<NlpSolver> MakeNlpSolver(const std::string& name) {
+std::unique_ptr<NlpSolver> MakeNloptSolver(const std::string& name) {
   for (const Algorithm& a : kAlgorithms)
     if (name == a.name) return std::make_unique<NloptSolver>(a);
-  std::string list;
-  for (const Algorithm& a : kAlgorithms) list += (list.empty() ? "" : ", ") + std::string(a.name);
-  throw std::invalid_argument("unknown solver '" + name + "' (" + list + ")");
+  return nullptr;
 }
 
 }  // namespace antenna

@@ -6,7 +6,9 @@
 // the robust worst-case refinement (jobs/robust_design.cc), the slew design
 // and its linear starts (design/slew_design.cc). The mast identification
 // stays on Ceres (a least-squares problem). A solver is made by name from
-// one registry (MakeNlpSolver); what it can do is its SolverTraits.
+// one registry (MakeNlpSolver, design/nlp_solver.cc); what it can do is its
+// SolverTraits. The families: NLopt (design/nlopt_solver.cc) and Ipopt
+// (design/ipopt_solver.cc).
 //
 //   minimize (or maximize)  f(x)
 //   subject to              c_i(x) <= 0,  i < inequalities
@@ -42,6 +44,8 @@ struct SolverTraits {
   bool thread_safe = true;
   bool derivative_free = false;
   bool equality_constraints = false;
+  /// Takes inequality rows c(x) <= 0 (LN_BOBYQA takes bounds only).
+  bool inequality_constraints = true;
 };
 
 struct NlpProblem {
@@ -54,12 +58,16 @@ struct NlpProblem {
   /// c(x) into `values` (inequalities rows); when `jacobian` is not null,
   /// also dc/dx row-major (inequalities x variables).
   std::function<void(const double* x, double* values, double* jacobian)> constraints;
+  /// Asked after `constraints` at x: true when the functions could not be
+  /// evaluated there (their values are then a step-back signal). Ipopt is
+  /// told the point is invalid and shortens its step. Null: always valid.
+  std::function<bool()> last_point_invalid;
 };
 
 struct NlpOptions {
-  double xtol_rel = 1e-8;    ///< 0: not used
+  double xtol_rel = 1e-8;    ///< 0: not used (Ipopt: its `tol` is the larger of the two)
   double ftol_rel = 0.0;     ///< 0: not used
-  int max_evaluations = 1000;
+  int max_evaluations = 1000;  ///< NLopt: objective evaluations; Ipopt: iterations
   double max_time_s = 0.0;   ///< 0: no cap of the solver's own
   /// Stop once f reaches this (minimize: at or below); unset: not used.
   std::optional<double> stop_value;
@@ -81,13 +89,18 @@ struct NlpResult {
   std::vector<double> x;     ///< where it ended
   double objective = 0.0;    ///< f(x) as the solver last saw it
   int evaluations = 0;       ///< objective evaluations
+  /// What NlpOptions::max_evaluations counts: NLopt's objective
+  /// evaluations, Ipopt's iterations.
+  int iterations = 0;
 };
 
 class NlpSolver {
  public:
   virtual ~NlpSolver() = default;
-  /// The registry name ("LD_SLSQP", "LN_BOBYQA", ...).
+  /// The registry name ("LD_SLSQP", "LN_BOBYQA", "ipopt", ...).
   virtual const std::string& name() const = 0;
+  /// As summaries name it: "nlopt LD_SLSQP", "ipopt".
+  virtual std::string display_name() const = 0;
   virtual SolverTraits traits() const = 0;
   /// Solves from x0. An exception thrown by the problem's functions stops
   /// the solver and is rethrown from here (TimeLimitReached included); a
@@ -98,8 +111,11 @@ class NlpSolver {
 
 /// The solver of `name`: the NLopt algorithms LD_SLSQP, LD_MMA, LD_CCSAQ,
 /// AUGLAG (LD_AUGLAG with LD_MMA inside), LN_COBYLA, LN_BOBYQA (bounds
-/// only). Throws std::invalid_argument for another name.
+/// only), and ipopt. Throws std::invalid_argument for another name, listing
+/// the names.
 std::unique_ptr<NlpSolver> MakeNlpSolver(const std::string& name);
+/// Every name MakeNlpSolver accepts, in registry order.
+std::vector<std::string> NlpSolverNames();
 
 }  // namespace antenna
 

@@ -5,18 +5,71 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "design/ipopt_adapter.h"
-#include "design/nlopt_adapter.h"
-
 namespace antenna {
+namespace {
+
+// The design solvers: those of the registry that take inequality rows.
+bool IsDesignSolver(const std::string& name) {
+  for (const std::string& known : NlpSolverNames())
+    if (name == known) return MakeNlpSolver(name)->traits().inequality_constraints;
+  return false;
+}
+
+std::string DesignSolverList() {
+  std::string list;
+  for (const std::string& name : NlpSolverNames())
+    if (IsDesignSolver(name)) list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
+// One solver run on the formulation from x0.
+OptimizationResult SolveOnce(const NlpSolver& solver, const GainFormulation& f, const std::vector<double>& x0,
+                             const SolverOptions& options) {
+  const int n = f.num_variables(), m = f.num_constraints();
+  if (static_cast<int>(x0.size()) != n) throw std::invalid_argument("SolveGainProblem: x0 has the wrong size");
+  FormulationWorkspace workspace;
+  NlpProblem problem;
+  problem.variables = n;
+  problem.lower = f.LowerBounds();
+  problem.upper = f.UpperBounds();
+  problem.objective = [&f](const double* x, double* grad) { return f.Objective(x, grad); };
+  problem.inequalities = m;
+  problem.constraints = [&f, &workspace](const double* x, double* c, double* jac) {
+    f.Constraints(x, c, jac, &workspace);
+  };
+  // Where the closed loop has no eigendecomposition (GainFormulation::Constraints).
+  problem.last_point_invalid = [&workspace] { return workspace.failed; };
+  NlpOptions o;
+  o.xtol_rel = options.relative_tolerance;
+  o.ftol_rel = options.relative_tolerance;
+  o.max_evaluations = options.max_evaluations;
+  o.max_time_s = options.max_time_s;
+  o.constraint_tolerance = 1e-9;
+  // Derivative-free methods: start with steps of 10 % of the scaled variables.
+  o.initial_step.assign(static_cast<size_t>(n), 0.1);
+  o.control = options.control;
+  o.progress_what = "optimizing (" + options.algorithm + ")";
+  const NlpResult solved = solver.Solve(problem, x0, o);
+  OptimizationResult r;
+  r.solver = solver.display_name();
+  r.x = solved.x;
+  r.termination = solved.termination;
+  r.ending = solved.ending;
+  r.objective = solved.objective;
+  r.iterations = solved.iterations;
+  r.evaluations = workspace.evaluations;
+  return r;
+}
+
+}  // namespace
 
 bool SolverOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& what) {
     if (error) *error = what;
     return false;
   };
-  if (algorithm != "ipopt" && !IsKnownNloptAlgorithm(algorithm)) {
-    return fail("solver: unknown algorithm '" + algorithm + "' (LD_SLSQP, LD_MMA, LD_CCSAQ, LN_COBYLA, AUGLAG, ipopt)");
+  if (!IsDesignSolver(algorithm)) {
+    return fail("solver: unknown algorithm '" + algorithm + "' (" + DesignSolverList() + ")");
   }
   if (!(relative_tolerance >= 1e-15 && relative_tolerance <= 0.1)) return fail("solver_tolerance: must be in [1e-15, 0.1]");
   if (max_evaluations < 1 || max_evaluations > kMaxEvaluations) return fail("max_evaluations: must be between 1 and 1000000");
@@ -26,25 +79,18 @@ bool SolverOptions::IsValid(std::string* error) const {
 }
 
 SolverTraits SolverTraitsOf(const std::string& algorithm) {
-  // Ipopt's linear solver (MUMPS) is not safe in several threads at once;
-  // it takes equality rows. The NLopt algorithms' traits are their solver's.
-  if (algorithm == "ipopt") return {false, false, true};
-  if (!IsKnownNloptAlgorithm(algorithm)) throw std::invalid_argument("solver: unknown algorithm '" + algorithm + "'");
+  if (!IsDesignSolver(algorithm)) throw std::invalid_argument("solver: unknown algorithm '" + algorithm + "'");
   return MakeNlpSolver(algorithm)->traits();
 }
 
-std::string SolverDisplayName(const std::string& algorithm) {
-  return algorithm == "ipopt" ? algorithm : "nlopt " + algorithm;
-}
+std::string SolverDisplayName(const std::string& algorithm) { return MakeNlpSolver(algorithm)->display_name(); }
 
 OptimizationResult SolveGainProblem(const GainFormulation& f, const SolverOptions& options) {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  const std::unique_ptr<NlpSolver> solver = MakeNlpSolver(options.algorithm);
   const auto started = std::chrono::steady_clock::now();
-  const auto run = [&](const std::vector<double>& x0, const SolverOptions& o) {
-    return o.algorithm == "ipopt" ? SolveWithIpopt(f, x0, o) : SolveWithNlopt(f, x0, o);
-  };
-  OptimizationResult total = run(f.StartingPoint(), options);
+  OptimizationResult total = SolveOnce(*solver, f, f.StartingPoint(), options);
   // Restart after a solver error, from where it ended, while it moves and
   // the budget lasts. A quasi-Newton method whose line search failed at a
   // kink often converges from there with a fresh Hessian approximation.
@@ -58,7 +104,7 @@ OptimizationResult SolveGainProblem(const GainFormulation& f, const SolverOption
     o.max_time_s = options.max_time_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (o.max_evaluations < 1 || !(o.max_time_s > 0.0)) break;
     if (options.control && options.control->TimeUp()) break;
-    const OptimizationResult next = run(from, o);
+    const OptimizationResult next = SolveOnce(*solver, f, from, o);
     bool moved = false;
     for (size_t i = 0; i < from.size(); ++i) {
       if (std::abs(next.x[i] - from[i]) > 1e-12 * std::max(1.0, std::abs(from[i]))) moved = true;

@@ -1,9 +1,9 @@
 #ifndef ANTENNA_DESIGN_SOLVE_GAIN_PROBLEM_H_
 #define ANTENNA_DESIGN_SOLVE_GAIN_PROBLEM_H_
 
-// One solver run on a GainFormulation: NLopt (through NlpSolver,
-// design/nlp_solver.h) or Ipopt (design/ipopt_adapter.h) behind one entry
-// point, SolveGainProblem.
+// One solver run on a GainFormulation, through NlpSolver
+// (design/nlp_solver.h): any solver of the registry that takes inequality
+// rows (NLopt's LD_SLSQP, LD_MMA, LD_CCSAQ, AUGLAG, LN_COBYLA, and Ipopt).
 
 #include <string>
 #include <vector>
@@ -16,7 +16,7 @@
 namespace antenna {
 
 struct SolverOptions {
-  std::string algorithm = "LD_SLSQP";  ///< NLopt name, or "ipopt"
+  std::string algorithm = "LD_SLSQP";  ///< a name of MakeNlpSolver's registry that takes inequality rows
   double relative_tolerance = 1e-8;
   /// NLopt: evaluations; Ipopt: iterations. Shared by the restarts.
   int max_evaluations = 3000;
@@ -49,10 +49,6 @@ struct OptimizationResult {
   int evaluations = 0;     ///< closed-loop evaluations
   int restarts = 0;
 };
-
-/// True for the NLopt algorithm names the NLopt adapter accepts (LD_SLSQP,
-/// LD_MMA, LD_CCSAQ, LN_COBYLA, AUGLAG).
-bool IsKnownNloptAlgorithm(const std::string& name);
 
 /// The traits of a design.solver name (SolverOptions::algorithm); throws
 /// std::invalid_argument for a name that is not one.
