@@ -56,7 +56,7 @@ target_compile_options(antenna_identification PRIVATE -Wall -Wextra)
 find_package(NLopt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-add_library(antenna_solvers STATIC design/nlp_solver.cc design/nlopt_solver.cc design/ipopt_solver.cc design/solve_gain_problem.cc
+add_library(antenna_solvers STATIC design/nlp_solver.cc design/kkt_check.cc design/nlopt_solver.cc design/ipopt_solver.cc design/solve_gain_problem.cc
             jobs/design_job.cc jobs/robust_design.cc design/slew_design.cc jobs/slew_design_job.cc)
 target_link_libraries(antenna_solvers PUBLIC antenna_core PRIVATE NLopt::nlopt PkgConfig::IPOPT)
 target_compile_options(antenna_solvers PRIVATE -Wall -Wextra)

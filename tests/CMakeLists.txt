@@ -14,6 +14,7 @@ add_executable(antenna_tests
   job_layer_test.cc
   job_layer_reliability_test.cc
   linearization_test.cc
+  nlp_solver_test.cc
   mast_identification_test.cc
   problem_test.cc
   reproduce_test.cc

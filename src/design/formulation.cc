@@ -126,7 +126,6 @@ GainFormulation::GainFormulation(std::vector<FormulationMember> members, const F
   const Vector8d xs = start_gains.cwiseQuotient(variable_scale_);
   start_.assign(xs.data(), xs.data() + 8);
   const double h = options_.horizon_s / (options_.samples - 1);
-  double worst_decay = std::numeric_limits<double>::infinity(), worst_peak = 0.0;
   for (const FormulationMember& m : members_) {
     // Throws where the start's closed loop has no eigendecomposition.
     const ModalAnalysis a = AnalyzeModes(m.plant.A(), m.plant.ClosedLoopB(start_gains));
@@ -135,30 +134,39 @@ GainFormulation::GainFormulation(std::vector<FormulationMember> members, const F
                               ? options_.torque_limit_factor
                               : (w_max * h < 2.0 ? std::cos(0.5 * w_max * h) : 0.5) * options_.torque_limit_factor;
     torque_margin_.push_back(margin);
+  }
+  if (options_.kind == FormulationKind::kMinNorm) {
+    const Vector8d d = start_gains - options_.reference_gains;
+    const double f = 0.5 * d.dot(options_.weights.cwiseProduct(d));
+    objective_scale_ = f > 0.0 ? 1.0 / f : 1.0;
+  } else {
+    start_.push_back(TightSlack(start_gains));
+  }
+}
+
+double GainFormulation::TightSlack(const Vector8d& gains) const {
+  double worst_decay = std::numeric_limits<double>::infinity(), worst_peak = 0.0;
+  for (size_t k = 0; k < members_.size(); ++k) {
+    const FormulationMember& m = members_[k];
     if (m.weight == 0.0) continue;  // a constraint member: not in the objective
+    // Throws where the closed loop has no eigendecomposition.
+    const ModalAnalysis a = AnalyzeModes(m.plant.A(), m.plant.ClosedLoopB(gains));
     worst_decay = std::min(worst_decay, (-a.eigenvalues.real()).minCoeff() / m.weight);
     if (options_.kind == FormulationKind::kMinPeakTorque) {
       FormulationOptions o = options_;
       o.initial_deviation = m.initial_deviation;
-      worst_peak = std::max(worst_peak, m.weight * PeakTorque(m.plant, start_gains, o) / (options_.max_torque_Nm * margin));
+      worst_peak = std::max(worst_peak, m.weight * PeakTorque(m.plant, gains, o) / (options_.max_torque_Nm * torque_margin_[k]));
     }
   }
-  switch (options_.kind) {
-    case FormulationKind::kMinNorm: {
-      const Vector8d d = start_gains - options_.reference_gains;
-      const double f = 0.5 * d.dot(options_.weights.cwiseProduct(d));
-      objective_scale_ = f > 0.0 ? 1.0 / f : 1.0;
-      break;
-    }
-    case FormulationKind::kMaxDecay:
-      start_.push_back(worst_decay);
-      break;
-    case FormulationKind::kMinPeakTorque:
-      // s > 0 (its logarithm is taken); a start that needs no torque at all
-      // (z0 = 0) starts at the lower bound.
-      start_.push_back(std::max(1e-6, worst_peak));
-      break;
-  }
+  // min_peak_torque: s > 0 (its logarithm is taken); gains that need no
+  // torque at all (z0 = 0) are at the lower bound.
+  return options_.kind == FormulationKind::kMaxDecay ? worst_decay : std::max(1e-6, worst_peak);
+}
+
+std::vector<double> GainFormulation::WithTightSlack(const double* x) const {
+  std::vector<double> out(x, x + num_variables());
+  if (has_slack_) out[8] = TightSlack(Gains(x));
+  return out;
 }
 
 std::vector<double> GainFormulation::LowerBounds() const {

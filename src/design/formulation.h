@@ -189,6 +189,11 @@ class GainFormulation {
   /// The scaled start: x for the start gains, s where the constraints are
   /// just met.
   const std::vector<double>& StartingPoint() const { return start_; }
+  /// x with the epigraph variable s set where the rows are just met by the
+  /// gains of x (the slowest weighted decay for max_decay, the largest
+  /// weighted peak for min_peak_torque, as at the start); x itself for
+  /// min_norm. Throws where the closed loop has no eigendecomposition.
+  std::vector<double> WithTightSlack(const double* x) const;
   std::vector<double> LowerBounds() const;
   std::vector<double> UpperBounds() const;
   Vector8d Gains(const double* x) const;
@@ -205,6 +210,7 @@ class GainFormulation {
 
  private:
   void Evaluate(const double* x, bool gradient, FormulationWorkspace* w) const;
+  double TightSlack(const Vector8d& gains) const;
 
   std::vector<FormulationMember> members_;
   FormulationOptions options_;

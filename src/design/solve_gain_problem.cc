@@ -22,12 +22,9 @@ std::string DesignSolverList() {
   return list;
 }
 
-// One solver run on the formulation from x0.
-OptimizationResult SolveOnce(const NlpSolver& solver, const GainFormulation& f, const std::vector<double>& x0,
-                             const SolverOptions& options) {
+// The formulation as an NlpProblem; `workspace` keeps its last evaluation.
+NlpProblem GainProblem(const GainFormulation& f, FormulationWorkspace& workspace) {
   const int n = f.num_variables(), m = f.num_constraints();
-  if (static_cast<int>(x0.size()) != n) throw std::invalid_argument("SolveGainProblem: x0 has the wrong size");
-  FormulationWorkspace workspace;
   NlpProblem problem;
   problem.variables = n;
   problem.lower = f.LowerBounds();
@@ -39,6 +36,16 @@ OptimizationResult SolveOnce(const NlpSolver& solver, const GainFormulation& f, 
   };
   // Where the closed loop has no eigendecomposition (GainFormulation::Constraints).
   problem.last_point_invalid = [&workspace] { return workspace.failed; };
+  return problem;
+}
+
+// One solver run on the formulation from x0.
+OptimizationResult SolveOnce(const NlpSolver& solver, const GainFormulation& f, const std::vector<double>& x0,
+                             const SolverOptions& options) {
+  const int n = f.num_variables();
+  if (static_cast<int>(x0.size()) != n) throw std::invalid_argument("SolveGainProblem: x0 has the wrong size");
+  FormulationWorkspace workspace;
+  const NlpProblem problem = GainProblem(f, workspace);
   NlpOptions o;
   o.xtol_rel = options.relative_tolerance;
   o.ftol_rel = options.relative_tolerance;
@@ -117,6 +124,25 @@ OptimizationResult SolveGainProblem(const GainFormulation& f, const SolverOption
     total.x = next.x;
     total.objective = next.objective;
     if (!moved) break;  // the restart stayed where the last run ended
+  }
+  // The engine's own word on where the last run ended: at the gains where
+  // the solver ended, with the epigraph variable where their rows are just
+  // met (the check is on the gains; how far the solver's s lagged is
+  // reported beside it).
+  bool finite = true;
+  for (double v : total.x) finite = finite && std::isfinite(v);
+  if (finite) {
+    FormulationWorkspace workspace;
+    try {
+      const std::vector<double> tight = f.WithTightSlack(total.x.data());
+      total.kkt = CheckKkt(GainProblem(f, workspace), tight, options.kkt);
+      if (f.num_variables() == 9) total.slack_lag = std::abs(tight[8] - total.x[8]);
+    } catch (const std::invalid_argument&) {
+      throw;
+    } catch (const std::exception&) {
+      total.kkt = KktReport{};  // the closed loop cannot be evaluated there
+    }
+    total.evaluations += workspace.evaluations;
   }
   return total;
 }

@@ -11,6 +11,7 @@
 #include "core/enum_names.h"
 #include "core/run_control.h"
 #include "design/formulation.h"
+#include "design/kkt_check.h"
 #include "design/nlp_solver.h"
 
 namespace antenna {
@@ -26,6 +27,9 @@ struct SolverOptions {
   /// ended, with a fresh quasi-Newton state, at most this many times; the
   /// ending is the last run's. 0: no restart.
   int max_restarts = 3;
+  /// The first-order check at the end (design/kkt_check.h): a start whose
+  /// end satisfies it is converged whatever the solver's flag.
+  KktOptions kkt;
   /// Set by the design job, not from YAML: progress and the time limit
   /// (NLopt is stopped when it passes). Null: neither.
   const RunControl* control = nullptr;
@@ -48,6 +52,14 @@ struct OptimizationResult {
   int iterations = 0;      ///< solver iterations (NLopt: objective calls)
   int evaluations = 0;     ///< closed-loop evaluations
   int restarts = 0;
+  /// The engine's first-order check at the gains of x with the epigraph
+  /// variable s where their rows are just met (GainFormulation::
+  /// WithTightSlack); not evaluated when x is not finite or the closed loop
+  /// cannot be evaluated there.
+  KktReport kkt;
+  /// |s - s_tight| at x: how far the solver's epigraph variable lagged the
+  /// value its gains allow (1/s or units of u_max; 0 for min_norm).
+  double slack_lag = 0.0;
 };
 
 /// The traits of a design.solver name (SolverOptions::algorithm); throws
@@ -57,7 +69,8 @@ SolverTraits SolverTraitsOf(const std::string& algorithm);
 std::string SolverDisplayName(const std::string& algorithm);
 
 /// Solves `f` from f.StartingPoint() with options.algorithm, restarting
-/// after solver errors (SolverOptions::max_restarts). Throws
+/// after solver errors (SolverOptions::max_restarts), then checks the
+/// first-order conditions where it ended (OptimizationResult::kkt). Throws
 /// std::invalid_argument for invalid options.
 OptimizationResult SolveGainProblem(const GainFormulation& f, const SolverOptions& options);
 

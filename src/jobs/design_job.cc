@@ -217,7 +217,13 @@ DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& membe
       for (size_t i = 0; i < x0.size(); ++i) {
         if (std::abs(opt.x[i] - x0[i]) > 1e-12 * std::max(1.0, std::abs(x0[i]))) moved = true;
       }
-      st->termination = opt.ending == SolverEnding::kBudgetExhausted ? DesignTermination::kBudgetExhausted
+      // Converged: the engine's first-order check holds where the solver
+      // ended (whatever its flag: a start at an optimum, a rounding limit
+      // at one), or the solver converged after it moved.
+      st->kkt = opt.kkt;
+      st->slack_lag = opt.slack_lag;
+      st->termination = opt.kkt.satisfied                             ? DesignTermination::kConverged
+                        : opt.ending == SolverEnding::kBudgetExhausted ? DesignTermination::kBudgetExhausted
                         : opt.ending == SolverEnding::kFailed        ? DesignTermination::kSolverFailed
                         : !moved                                     ? DesignTermination::kNoProgress
                                                                      : DesignTermination::kConverged;

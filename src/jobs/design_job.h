@@ -116,6 +116,10 @@ struct DesignStart {
   double constraint_violation = 0.0;  ///< as the re-check computes it
   int iterations = 0, evaluations = 0;
   double wall_time_s = 0.0;
+  /// The engine's first-order check where the solver ended (scaled
+  /// variables, design/kkt_check.h).
+  KktReport kkt;
+  double slack_lag = 0.0;  ///< OptimizationResult::slack_lag
 };
 
 struct DesignJobResult {

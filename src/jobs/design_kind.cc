@@ -282,6 +282,16 @@ json Summary(const DesignJobResult& r) {
                   {"wall_time_s", st.wall_time_s},
                   {"initial_gains", VectorJson(st.initial_gains)}};
       if (st.gains.allFinite()) row["gains"] = VectorJson(st.gains);
+      if (st.kkt.evaluated) {
+        row["kkt"] = {{"satisfied", st.kkt.satisfied},
+                      {"stationarity", st.kkt.stationarity},
+                      {"max_violation", st.kkt.max_violation},
+                      {"largest_row", st.kkt.largest_row},
+                      {"active_rows", st.kkt.active_rows},
+                      {"active_bounds", st.kkt.active_bounds},
+                      {"largest_multiplier", st.kkt.largest_multiplier},
+                      {"slack_lag", st.slack_lag}};
+      }
       if (!st.message.empty()) row["message"] = st.message;
       // A start that ended at an unstable closed loop has an unbounded
       // torque: its objective or violation is absent, never a number.
