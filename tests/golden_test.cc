@@ -57,5 +57,38 @@ TEST(Golden, TolerancesSeeAChangedCoefficientOrDefault) {
   EXPECT_GT(worst(steps), 1e-7);
 }
 
+// The engine's first-order check (design/kkt_check.h): a start at a KKT
+// point that the multi-start reached is converged again when the design
+// starts there, even when the solver stops on its budget at once (one
+// evaluation: MAXEVAL_REACHED, formerly budget_exhausted).
+// consistent/min-peak-torque-10pct: its best start is a KKT point
+// (design/gain-design.md).
+TEST(DesignKkt, AStartAtAKktPointEndsConverged) {
+  Problem p = LoadProblem(kSource + "/problems/consistent/min-peak-torque-10pct.yaml", {"plots=false"});
+  const nlohmann::json first = RunProblem(p).summary;
+  const nlohmann::json* at_kkt = nullptr;
+  for (const nlohmann::json& st : first["starts"])
+    if (st.contains("kkt") && st["kkt"]["satisfied"].get<bool>() && st["constraint_violation"].get<double>() <= 1e-6)
+      at_kkt = &st;
+  ASSERT_NE(at_kkt, nullptr) << "no start of the multi-start ended at a KKT point";
+  EXPECT_LE((*at_kkt)["kkt"]["stationarity"].get<double>(), 1e-4);
+  EXPECT_GT((*at_kkt)["kkt"]["active_rows"].get<int>(), 0);
+  DesignJobInput& in = std::get<DesignJobInput>(p.input);
+  in.initial_gains = Vector8d((*at_kkt)["gains"].get<std::vector<double>>().data());
+  in.starts = 1;
+  in.solver.max_evaluations = 1;
+  const nlohmann::json again = RunProblem(p).summary;
+  ASSERT_EQ(again["starts"].size(), 1u);
+  const nlohmann::json& st = again["starts"][0];
+  EXPECT_EQ(st["solver_termination"], "MAXEVAL_REACHED");
+  EXPECT_TRUE(st["kkt"]["satisfied"].get<bool>()) << st["solver_termination"];
+  EXPECT_EQ(st["termination"], "converged") << st["solver_termination"];
+  EXPECT_TRUE(again["success"].get<bool>()) << again["message"];
+  // The same optimum: 1e-6 relative, above the solver's tolerance (1e-8)
+  // on a peak found on the fine grid.
+  const double objective = (*at_kkt)["objective"].get<double>();
+  EXPECT_NEAR(again["objective"].get<double>(), objective, 1e-6 * objective);
+}
+
 }  // namespace
 }  // namespace antenna
