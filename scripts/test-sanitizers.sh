@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The test suite with AddressSanitizer and UndefinedBehaviorSanitizer
-# (build-asan/). Two modes:
+# (build-asan/, clang: GCC 12 spends 4 to 9 times as long on one
+# translation unit at -O1 -g under the sanitizers, its variable tracking;
+# torque_peaks.cc took 418 s with g++ and 45 s with clang++ here). Two modes:
 #   scripts/test-sanitizers.sh          the full suite, Debug (-O0): tens of minutes
 #   scripts/test-sanitizers.sh --fast   the fast tests at -O1 (what .ci/run runs):
 #                                       all but the long design/simulation tests
@@ -18,7 +20,8 @@ if [[ "$MODE" == "--fast" ]]; then
   # CLI and the kernels.
   FILTER=(-E "KillTest\\.|Benchmark|Reproduce\\.ConsistentProblemsRun|RobustDesign\\.CommittedProblemsRun|FeModesJob\\.SlewResponsesRun|Mpi\\.")
 fi
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DANTENNA_SANITIZE=ON "${FLAGS[@]}" > build-asan.log 2>&1 \
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ -DANTENNA_SANITIZE=ON "${FLAGS[@]}" \
+  > build-asan.log 2>&1 \
   || { cat build-asan.log; exit 1; }
 cmake --build build-asan -j"$(nproc)" >> build-asan.log 2>&1 || { tail -50 build-asan.log; exit 1; }
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1

@@ -293,6 +293,13 @@ DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& membe
   return result;
 }
 
+SolverOptions SolverOptionsFor(const DesignJobInput& in) {
+  SolverOptions solver = in.solver;
+  solver.control = in.control;
+  if (in.control) solver.max_time_s = std::min(solver.max_time_s, std::max(1e-3, in.control->RemainingS()));
+  return solver;
+}
+
 DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in) {
   std::string error;
   if (!in.IsValid(&error)) throw std::invalid_argument(error);
@@ -353,9 +360,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
       }
       start_gains = r.eigop.gains;
     }
-    SolverOptions solver = in.solver;
-    solver.control = in.control;
-    if (in.control) solver.max_time_s = std::min(solver.max_time_s, std::max(1e-3, in.control->RemainingS()));
+    const SolverOptions solver = SolverOptionsFor(in);
     // The starts (design/multi_start.h): the start gains, the EIGOP family,
     // seeded random perturbations.
     const std::vector<StartPoint> points = MultiStartPoints(plant, start_gains, in.eigop, in.starts, in.seed);

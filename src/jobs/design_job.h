@@ -188,6 +188,11 @@ struct DesignStartsResult {
   bool found = false;
 };
 
+/// The design's solver options for a run under `in.control`: the solver
+/// reports to it and its own time cap (`max_time_s`) is cut to the time
+/// the job has left (at least 1 ms).
+SolverOptions SolverOptionsFor(const DesignJobInput& in);
+
 /// Solves the formulation from every point on `members` (one member: the
 /// nominal design; several: the robust formulations), on a thread pool of
 /// `threads` (0: all cores; Ipopt runs one start at a time). Each start is

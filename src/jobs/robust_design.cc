@@ -433,9 +433,7 @@ bool RobustDesigner::DesignFromStarts() {
     }
     start_gains_ = r_.eigop.gains;
   }
-  solver_ = in_.solver;
-  solver_.control = in_.control;
-  if (in_.control) solver_.max_time_s = std::min(solver_.max_time_s, std::max(1e-3, in_.control->RemainingS()));
+  solver_ = SolverOptionsFor(in_);
   points_ = MultiStartPoints(nominal_plant_, start_gains_, in_.eigop, in_.starts, in_.seed);
   // A robust design also starts from the best collocated PD (in place of
   // the last random start, or added to a single start).
