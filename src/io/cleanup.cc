@@ -12,6 +12,19 @@
 
 namespace antenna {
 
+void RemoveOutputTree(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(path, ec)) {
+    if (entry.path().filename() == kOutputMarker) continue;
+    std::error_code ignored;
+    fs::remove_all(entry.path(), ignored);
+  }
+  std::error_code ignored;
+  fs::remove(fs::path(path) / kOutputMarker, ignored);
+  fs::remove_all(path, ignored);
+}
+
 bool CleanupRegistry::MakeDirectory(const std::string& path) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (stopped_) return false;
@@ -51,10 +64,7 @@ void CleanupRegistry::CleanUpAndExit(int signal_number) {
       if (i == 99) ::kill(pid, SIGKILL);
     }
   }
-  for (const std::string& path : paths_) {
-    std::error_code ignored;
-    std::filesystem::remove_all(path, ignored);
-  }
+  for (const std::string& path : paths_) RemoveOutputTree(path);
   const char* name = signal_number == SIGINT ? "SIGINT" : signal_number == SIGTERM ? "SIGTERM" : "SIGHUP";
   std::fprintf(stderr, "antenna: stopped by %s; no partial output was left\n", name);
   std::fflush(stderr);

@@ -16,6 +16,18 @@
 
 namespace antenna {
 
+/// The marker file that makes a folder a job's output (its content: one
+/// JSON object naming the tool and the version that wrote it;
+/// io/output_folder.h).
+inline constexpr const char* kOutputMarker = ".antenna-output";
+
+/// Removes the folder `path` and what it holds, its kOutputMarker last: a
+/// removal cut short (SIGKILL) leaves a folder that still carries the
+/// marker, so the next claim of that output recognises it as a dead
+/// staging folder and removes it (a folder that lost its marker first
+/// would be kept forever as not the tool's own). No error is reported.
+void RemoveOutputTree(const std::string& path);
+
 class CleanupRegistry {
  public:
   /// Creates the folder and registers it, atomically with respect to a

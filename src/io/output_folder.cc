@@ -258,14 +258,13 @@ OutputFolder::OutputFolder(const std::string& dir, CleanupRegistry* cleanup, con
   const std::string prefix = "." + base_ + ".staging-";
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(parent_, ec)) {
-    if (IsDeadStaging(entry, prefix)) fs::remove_all(entry.path(), ec);
+    if (IsDeadStaging(entry, prefix)) RemoveOutputTree(entry.path().string());
   }
 }
 
 OutputFolder::~OutputFolder() {
   if (!staging_.empty() && !committed_) {
-    std::error_code ignored;
-    fs::remove_all(staging_, ignored);
+    RemoveOutputTree(staging_);
     cleanup_->RemovePath(staging_);
   }
   if (lock_fd_ >= 0) {
@@ -281,7 +280,7 @@ const std::string& OutputFolder::staging() {
   if (staging_.empty()) {
     const std::string path = (fs::path(parent_) / ("." + base_ + ".staging-" + std::to_string(::getpid()))).string();
     std::error_code ec;
-    if (IsDirectory(path)) fs::remove_all(path, ec);  // our own pid's: a leftover of a pid reused
+    if (IsDirectory(path)) RemoveOutputTree(path);  // our own pid's: a leftover of a pid reused
     if (!cleanup_->MakeDirectory(path)) {
       throw std::runtime_error(cleanup_->stopped() ? "stopped by a signal" : Errno("cannot create " + path));
     }
@@ -323,9 +322,9 @@ void OutputFolder::Commit() {
     }
     committed_ = true;
   }
-  // `from` now holds the previous folder, if there was one.
-  std::error_code ignored;
-  fs::remove_all(from, ignored);
+  // `from` now holds the previous folder, if there was one (its marker
+  // goes last: see RemoveOutputTree).
+  RemoveOutputTree(from);
   cleanup_->RemovePath(from);
   SyncDirectory(parent_);
 }

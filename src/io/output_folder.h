@@ -43,10 +43,6 @@ class OutputFolderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The marker file that makes a folder a job's output (its content: one
-/// JSON object naming the tool and the version that wrote it).
-inline constexpr const char* kOutputMarker = ".antenna-output";
-
 /// True if `path` is a folder that carries kOutputMarker and holds no
 /// folder (a job's output is flat): one that a new job may replace whole.
 bool IsJobOutputFolder(const std::string& path);
