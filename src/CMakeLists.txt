@@ -25,6 +25,15 @@ add_library(antenna_core STATIC
   design/closed_loop_response.cc
   design/torque_peaks.cc
   design/formulation.cc
+  design/formulation_registry.cc
+  design/member_measures.cc
+  design/objectives/min_norm.cc
+  design/objectives/max_decay.cc
+  design/objectives/min_peak_torque.cc
+  design/constraints/decay.cc
+  design/constraints/damping.cc
+  design/constraints/windows.cc
+  design/constraints/torque.cc
   design/recheck.cc
   design/multi_start.cc
   robust/uncertainty.cc

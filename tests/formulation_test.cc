@@ -2,6 +2,7 @@
 // exact gradient, and the optimization formulations' Jacobians.
 
 #include "design/formulation.h"
+#include "design/formulation_registry.h"
 
 #include <gtest/gtest.h>
 
@@ -84,10 +85,9 @@ TEST(GainFormulation, ConstraintJacobiansEqualCentralDifferences) {
   for (const Vector8d& start : {ReportGains(), Coalescence().At(0.05)})
   for (TorqueConstraint torque :
        {TorqueConstraint::kLocalReduction, TorqueConstraint::kSampled, TorqueConstraint::kAggregated}) {
-    for (FormulationKind kind :
-         {FormulationKind::kMinNorm, FormulationKind::kMaxDecay, FormulationKind::kMinPeakTorque}) {
+    for (const std::string& kind : ObjectiveNames()) {
       FormulationOptions o;
-      o.kind = kind;
+      o.objective = kind;
       o.torque_constraint = torque;
       o.omega_min_rad_s = {0.1, 0.3, 1.0, 9.0};  // windows active, so their rows are checked
       o.omega_max_rad_s = {1.0, 1.0, 2.0, 11.0};
@@ -115,10 +115,10 @@ TEST(GainFormulation, ConstraintJacobiansEqualCentralDifferences) {
           // central difference is accurate to about h^2 times the third
           // derivative plus rounding 1e-16 / h.
           EXPECT_NEAR(jac[static_cast<size_t>(i) * n + j], (cp[i] - cm[i]) / (2 * h), 1e-5)
-              << ToString(kind) << " " << kTorqueConstraintNames.Name(torque) << " row " << i << " variable " << j;
+              << kind << " " << kTorqueConstraintNames.Name(torque) << " row " << i << " variable " << j;
         }
         const double fd = (f.Objective(xp.data(), nullptr) - f.Objective(xm.data(), nullptr)) / (2 * h);
-        EXPECT_NEAR(grad[j], fd, 1e-6 * std::max(1.0, std::abs(fd))) << ToString(kind);
+        EXPECT_NEAR(grad[j], fd, 1e-6 * std::max(1.0, std::abs(fd))) << kind;
       }
     }
   }
@@ -129,7 +129,7 @@ TEST(GainFormulation, ConstraintJacobiansEqualCentralDifferences) {
 // at an unstable closed loop on the consistent model).
 TEST(GainFormulation, DecayRowsHoldEveryEigenvalueBelowMinusSigmaMin) {
   FormulationOptions o;
-  o.kind = FormulationKind::kMinNorm;
+  o.objective = "min_norm";
   o.samples = 41;
   o.horizon_s = 20.0;
   o.initial_deviation = Tau2();
@@ -156,7 +156,7 @@ TEST(GainFormulation, DecayRowsHoldEveryEigenvalueBelowMinusSigmaMin) {
 // largest row is positive exactly when the spectral abscissa exceeds -sigma.
 TEST(GainFormulation, DecayRowsAreFeasibleExactlyWhenEveryEigenvalueIs) {
   FormulationOptions o;
-  o.kind = FormulationKind::kMinNorm;
+  o.objective = "min_norm";
   o.samples = 41;
   o.horizon_s = 20.0;
   o.min_decay_rate_per_s = 0.01;
@@ -190,7 +190,7 @@ TEST(GainFormulation, DecayRowsAreFeasibleExactlyWhenEveryEigenvalueIs) {
 // same on both sides of t*.
 TEST(GainFormulation, DecayRowsAreSmoothWhereAPairTurnsReal) {
   FormulationOptions o;
-  o.kind = FormulationKind::kMinNorm;
+  o.objective = "min_norm";
   o.samples = 41;
   o.horizon_s = 20.0;
   const Coalescence path;
@@ -245,6 +245,57 @@ TEST(GainFormulation, NonFiniteStartIsRefused) {
   Vector8d g = ReportGains();
   g(2) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(GainFormulation(Plant(), o, g), std::invalid_argument);
+}
+
+// The registry: every objective's blocks are registered, an epigraph block
+// is one of them and can be one, and the keys each method reads follow from
+// its units (the table design/inputs.md documents per method).
+TEST(FormulationRegistry, EveryObjectiveComposesRegisteredBlocksAndDeclaresItsKeys) {
+  for (const std::string& name : ObjectiveNames()) {
+    const DesignObjective& o = ObjectiveNamed(name);
+    EXPECT_EQ(name, o.name());
+    const std::vector<std::string> blocks = o.blocks();
+    ASSERT_FALSE(blocks.empty()) << name;
+    for (const std::string& b : blocks) EXPECT_NO_THROW(ConstraintBlockNamed(b)) << name << ": " << b;
+    if (o.epigraph_block()) {
+      EXPECT_NE(std::find(blocks.begin(), blocks.end(), o.epigraph_block()), blocks.end()) << name;
+      EXPECT_TRUE(ConstraintBlockNamed(o.epigraph_block()).can_be_epigraph()) << name;
+      EXPECT_LT(o.slack_lower(), o.slack_upper()) << name;
+    }
+    EXPECT_NE(std::find(DesignMethodNames().begin(), DesignMethodNames().end(), name), DesignMethodNames().end());
+  }
+  const std::vector<std::string> torque = {"max_torque_Nm", "horizon_s",  "samples",
+                                           "torque_constraint", "max_peaks", "aggregation_rho"};
+  const auto with_torque = [&](std::vector<std::string> keys) {
+    keys.insert(keys.end(), torque.begin(), torque.end());
+    return keys;
+  };
+  EXPECT_EQ(FormulationKeys(ObjectiveNamed("min_norm")),
+            with_torque({"gain_bound", "reference_gains", "weights", "min_decay_rate_per_s", "min_damping_ratio",
+                         "omega_windows_rad_s"}));
+  // max_decay's s replaces sigma_min: min_decay_rate_per_s is not read.
+  EXPECT_EQ(FormulationKeys(ObjectiveNamed("max_decay")), with_torque({"gain_bound"}));
+  EXPECT_EQ(FormulationKeys(ObjectiveNamed("min_peak_torque")),
+            with_torque({"gain_bound", "min_decay_rate_per_s", "min_damping_ratio", "omega_windows_rad_s"}));
+  EXPECT_TRUE(HoldsAsConstraint(ObjectiveNamed("max_decay"), "torque"));
+  EXPECT_FALSE(HoldsAsConstraint(ObjectiveNamed("max_decay"), "decay"));
+  EXPECT_FALSE(HoldsAsConstraint(ObjectiveNamed("max_decay"), "damping"));
+  EXPECT_FALSE(HoldsAsConstraint(ObjectiveNamed("min_peak_torque"), "torque"));
+}
+
+TEST(FormulationRegistry, AnUnknownNameIsAnErrorThatListsTheRegisteredOnes) {
+  try {
+    ObjectiveNamed("eigop");
+    ADD_FAILURE() << "eigop is not an optimization";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "design.method: 'eigop' is not an optimization method (min_norm, max_decay, min_peak_torque)");
+  }
+  EXPECT_THROW(ConstraintBlockNamed("margins"), std::invalid_argument);
+  FormulationOptions o;
+  o.objective = "max_decy";
+  std::string error;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_EQ(error.rfind("method: 'max_decy' is not an optimization method", 0), 0u) << error;
 }
 
 DesignJobInput ReportDesign(const std::string& method, const std::string& solver) {

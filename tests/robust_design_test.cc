@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "design/formulation.h"
+#include "design/formulation_registry.h"
 #include "drivers/merge.h"
 #include "drivers/run_job.h"
 #include "io/output_folder.h"
@@ -58,9 +59,9 @@ TEST(RobustFormulation, JacobiansOfAMemberSetEqualCentralDifferences) {
   std::vector<FormulationMember> members{{Scaled(1, 1, 1), Tau2(), 1.0, 0.0},
                                          {Scaled(0.9, 1.1, 0.95), 0.8 * Tau2(), 0.5, 0.0},
                                          {Scaled(1.1, 0.9, 1.05), 1.2 * Tau2(), 0.0, 0.002}};
-  for (FormulationKind kind : {FormulationKind::kMinNorm, FormulationKind::kMaxDecay, FormulationKind::kMinPeakTorque}) {
+  for (const std::string& kind : ObjectiveNames()) {
     FormulationOptions o;
-    o.kind = kind;
+    o.objective = kind;
     o.samples = 41;
     o.horizon_s = 20.0;
     const GainFormulation f(members, o, g);
@@ -85,7 +86,7 @@ TEST(RobustFormulation, JacobiansOfAMemberSetEqualCentralDifferences) {
         // product rows have derivatives up to 70 in the scaled variables.
         const double d = jac[static_cast<size_t>(i) * n + j];
         EXPECT_NEAR(d, (cp[i] - cm[i]) / (2 * h), 1e-5 * std::max(1.0, std::abs(d)))
-            << ToString(kind) << " row " << i << " variable " << j;
+            << kind << " row " << i << " variable " << j;
       }
     }
   }
@@ -97,7 +98,7 @@ TEST(RobustFormulation, JacobiansOfAMemberSetEqualCentralDifferences) {
 TEST(RobustFormulation, ASetIsTheStackOfItsMembers) {
   const Vector8d g = ConsistentEigop();
   FormulationOptions o;
-  o.kind = FormulationKind::kMaxDecay;
+  o.objective = "max_decay";
   o.samples = 41;
   o.horizon_s = 20.0;
   o.initial_deviation = Tau2();
@@ -130,7 +131,7 @@ TEST(RobustFormulation, ASetIsTheStackOfItsMembers) {
 TEST(RobustFormulation, RecheckTakesTheWorstMember) {
   const Vector8d g = ConsistentEigop();
   FormulationOptions o;
-  o.kind = FormulationKind::kMaxDecay;
+  o.objective = "max_decay";
   o.max_torque_Nm = 1e4;
   const DesignPlant a = Scaled(1, 1, 1), b = Scaled(0.85, 1.15, 0.9);
   const double da = AnalyzeClosedLoop(a, g).slowest_decay_rate_per_s;

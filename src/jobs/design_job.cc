@@ -14,10 +14,20 @@
 #include "jobs/modes_job.h"
 
 #include "design/closed_loop_response.h"
+#include "design/formulation_registry.h"
 #include "design/multi_start.h"
 #include "jobs/maneuver_job.h"
 
 namespace antenna {
+
+const std::vector<std::string>& DesignMethodNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = {"eigop"};
+    for (const std::string& objective : ObjectiveNames()) n.push_back(objective);
+    return n;
+  }();
+  return names;
+}
 
 bool DesignJobInput::IsValid(std::string* error) const {
   auto fail = [error](const std::string& what) {
@@ -133,7 +143,7 @@ void VerifyDesign(const AntennaModel& model, const DesignJobInput& in, const For
                         ToString(traj.termination) + ": " + traj.message);
     }
   }
-  if (formulation && formulation->kind != FormulationKind::kMinPeakTorque &&
+  if (formulation && HoldsAsConstraint(ObjectiveNamed(formulation->objective), "torque") &&
       r->linear.peak_torque_Nm > formulation->max_torque_Nm * (1.0 + 1e-6)) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "the linear closed loop needs %.4g Nm over %.4g s, above max_torque_Nm = %.4g",
@@ -229,7 +239,7 @@ DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& membe
                                                                      : DesignTermination::kConverged;
       if (control && control->TimeUp()) st->termination = DesignTermination::kTimeLimit;
       if (st->termination != DesignTermination::kConverged) break;
-      if (f.kind == FormulationKind::kMinPeakTorque || attempt == kRefinements) break;
+      if (!HoldsAsConstraint(ObjectiveNamed(f.objective), "torque") || attempt == kRefinements) break;
       const double peak = fine_peak(st->gains, f);
       // Inside the limit, or so far outside (an unstable iterate) that no
       // lowered limit helps: the re-check reports it.
@@ -268,7 +278,7 @@ DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& membe
   // kept with its termination: the best objective among the feasible ones
   // (re-check violation <= 1e-6), else the least violation. If no start
   // could be evaluated, best_start = -1.
-  const bool maximize = formulation.kind == FormulationKind::kMaxDecay;
+  const bool maximize = ObjectiveNamed(formulation.objective).sense() == ObjectiveSense::kMaximize;
   const auto better = [&](const DesignStart& a, const DesignStart& b) {  // a strictly better than b
     const bool fa = a.constraint_violation <= 1e-6, fb = b.constraint_violation <= 1e-6;
     if (fa != fb) return fa;
@@ -311,7 +321,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
     r.closed_loop = AnalyzeClosedLoop(plant, r.gains_report);
     AddLoopMargins(plant, &r);
     FormulationOptions f = in.formulation;
-    f.kind = FormulationKindOf(in.method);
+    f.objective = ObjectiveNamed(in.method).name();
     VerifyDesign(model, in, &f, &r);
     r.success = r.termination == DesignTermination::kConverged;
     return r;
@@ -332,7 +342,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
   std::optional<FormulationOptions> formulation;
   if (in.method != "eigop") {
     formulation = in.formulation;
-    formulation->kind = FormulationKindOf(in.method);
+    formulation->objective = ObjectiveNamed(in.method).name();
     for (int i = 0; i < 8; ++i) formulation->initial_deviation(i) = (*z0)[i];
   }
   if (in.method == "eigop") {
@@ -390,7 +400,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
     r.gains_report = best.gains;
     r.has_gains = true;
     r.termination = best.termination;
-    r.message = ToString(formulation->kind) + std::string(" by ") + r.solver + ": " + best.solver_termination;
+    r.message = formulation->objective + std::string(" by ") + r.solver + ": " + best.solver_termination;
     if (!best.message.empty()) r.message += "; " + best.message;
     if (!solved.found) {
       r.message += best.constraint_violation <= 1e-6

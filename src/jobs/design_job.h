@@ -49,11 +49,9 @@ inline constexpr EnumNames<DesignTermination, 8> kDesignTerminationNames{{{
 }}};
 inline const char* ToString(DesignTermination t) { return kDesignTerminationNames.Name(t); }
 
-/// The design methods (problem file: design.method).
-inline const std::vector<std::string>& DesignMethodNames() {
-  static const std::vector<std::string> names = {"eigop", "min_norm", "max_decay", "min_peak_torque"};
-  return names;
-}
+/// The design methods (problem file: design.method): eigop, then the
+/// registered objectives (design/formulation_registry.h).
+const std::vector<std::string>& DesignMethodNames();
 
 struct DesignVerificationInput {
   State initial_deviation{};  ///< post-maneuver state, th3 - alpha

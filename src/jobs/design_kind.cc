@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "design/formulation_registry.h"
 #include "io/json_format.h"
 #include "io/problem.h"
 #include "io/problem_reading.h"
@@ -17,42 +18,40 @@ using nlohmann::json;
 
 // Which design methods read each key of `design:` (method and
 // pitch_angle_deg are read by all). A key of another method is an error,
-// never silently applied.
+// never silently applied. The optimization methods' keys are those of the
+// solver and the starts, and those their objective and its blocks declare
+// (FormulationKeys).
 struct KeyUse {
-  const char* key;
+  std::string key;
   std::vector<std::string> methods;
 };
-const std::vector<KeyUse>& DesignKeys() {
-  static const std::vector<KeyUse> keys = {
+std::vector<KeyUse> MakeDesignKeys() {
+  std::vector<KeyUse> keys = {
       {"modes", {"eigop"}},
       {"damping_ratio", {"eigop"}},
       {"target_frequencies", {"eigop"}},
       {"homotopy_steps", {"eigop"}},
       {"max_inner_iterations", {"eigop"}},
       {"tolerance", {"eigop"}},
-      {"weights", {"eigop", "min_norm"}},
-      {"initial_gains", {"eigop", "min_norm", "max_decay", "min_peak_torque"}},
-      {"eigop_start", {"min_norm", "max_decay", "min_peak_torque"}},
-      {"solver", {"min_norm", "max_decay", "min_peak_torque"}},
-      {"solver_tolerance", {"min_norm", "max_decay", "min_peak_torque"}},
-      {"max_evaluations", {"min_norm", "max_decay", "min_peak_torque"}},
-      {"max_restarts", {"min_norm", "max_decay", "min_peak_torque"}},
-      {"max_time_s", {"min_norm", "max_decay", "min_peak_torque"}},
-      {"max_torque_Nm", {"min_norm", "max_decay", "min_peak_torque"}},
-      {"horizon_s", {"min_norm", "max_decay", "min_peak_torque"}},
-      {"samples", {"min_norm", "max_decay", "min_peak_torque"}},
-      {"gain_bound", {"min_norm", "max_decay", "min_peak_torque"}},
-      {"torque_constraint", {"min_norm", "max_decay", "min_peak_torque"}},
-      {"starts", {"min_norm", "max_decay", "min_peak_torque"}},
-      {"seed", {"min_norm", "max_decay", "min_peak_torque"}},
-      {"threads", {"min_norm", "max_decay", "min_peak_torque"}},
-      {"max_peaks", {"min_norm", "max_decay", "min_peak_torque"}},
-      {"aggregation_rho", {"min_norm", "max_decay", "min_peak_torque"}},
-      {"min_damping_ratio", {"min_norm", "min_peak_torque"}},
-      {"min_decay_rate_per_s", {"min_norm", "min_peak_torque"}},
-      {"omega_windows_rad_s", {"min_norm", "min_peak_torque"}},
-      {"reference_gains", {"min_norm"}},
+      {"weights", {"eigop"}},
+      {"initial_gains", {"eigop"}},
   };
+  const auto use = [&keys](const std::string& key, const std::string& method) {
+    auto it = std::find_if(keys.begin(), keys.end(), [&](const KeyUse& u) { return u.key == key; });
+    if (it == keys.end()) it = keys.insert(keys.end(), KeyUse{key, {}});
+    it->methods.push_back(method);
+  };
+  for (const std::string& method : ObjectiveNames()) {
+    for (const char* key : {"initial_gains", "eigop_start", "solver", "solver_tolerance", "max_evaluations",
+                            "max_restarts", "max_time_s", "starts", "seed", "threads"}) {
+      use(key, method);
+    }
+    for (const std::string& key : FormulationKeys(ObjectiveNamed(method))) use(key, method);
+  }
+  return keys;
+}
+const std::vector<KeyUse>& DesignKeys() {
+  static const std::vector<KeyUse> keys = MakeDesignKeys();
   return keys;
 }
 
@@ -306,7 +305,7 @@ json Summary(const DesignJobResult& r) {
     if (r.has_gains) {
       j["objective"] = r.objective;
       j["objective_at_start"] = r.objective_at_start;
-      j["objective_unit"] = r.method == "max_decay" ? "1/s" : r.method == "min_peak_torque" ? "Nm" : "report units^2";
+      j["objective_unit"] = ObjectiveNamed(r.method).unit();
     }
   }
   if (!r.has_gains) return j;  // no design: nothing else to say

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "core/parallel_for.h"
+#include "design/formulation_registry.h"
 #include "design/multi_start.h"
 #include "design/nlp_solver.h"
 #include "jobs/design_job.h"
@@ -160,19 +161,15 @@ MemberEvaluation Evaluate(const PreparedMember& pm, const Vector8d& g, const For
     e.shortfall = std::min(s, kUnbounded);
     return e;
   }
-  if (f.kind == FormulationKind::kMaxDecay) {
-    s = std::max(s, (J - decay / weight) / std::max(std::abs(J), 1e-3));
-  } else {
-    s = std::max(s, (f.min_decay_rate_per_s - decay) / std::max(f.min_decay_rate_per_s, 1e-3));
-    s = std::max(s, (f.min_damping_ratio - e.least_damping_ratio) / f.min_damping_ratio);
+  // The objective's shortfall against J, then each block the formulation
+  // holds as a constraint, relative to its bound.
+  const MemberMeasures measures{e.closed_loop, e.peak_torque_Nm};
+  const DesignObjective& objective = ObjectiveNamed(f.objective);
+  s = std::max(s, objective.RelativeShortfall(J, measures, weight));
+  for (const std::string& name : objective.blocks()) {
+    if (HoldsAsConstraint(objective, name)) s = std::max(s, ConstraintBlockNamed(name).RelativeShortfall(measures, f));
   }
-  if (!std::isfinite(e.peak_torque_Nm)) {
-    s = kUnbounded;
-  } else if (f.kind == FormulationKind::kMinPeakTorque) {
-    s = std::max(s, (weight * e.peak_torque_Nm - J) / std::max(J, 1e-9));
-  } else {
-    s = std::max(s, (e.peak_torque_Nm - f.max_torque_Nm) / f.max_torque_Nm);
-  }
+  if (!std::isfinite(e.peak_torque_Nm)) s = kUnbounded;
   e.shortfall = std::min(s, kUnbounded);
   return e;
 }
@@ -263,7 +260,7 @@ std::optional<StartPoint> CollocatedStart(const std::vector<FormulationMember>& 
     } catch (const std::exception&) {
     }
   });
-  const bool maximize = f.kind == FormulationKind::kMaxDecay;
+  const bool maximize = ObjectiveNamed(f.objective).sense() == ObjectiveSense::kMaximize;
   int best = -1;
   for (int k = 0; k < static_cast<int>(grid.size()); ++k) {
     if (!ok[k]) continue;
@@ -390,7 +387,7 @@ bool RobustDesigner::BuildSet() {
   }
   r_.initial_deviation = *z0_;
   formulation_ = WithState(in_.formulation, *z0_);
-  formulation_.kind = FormulationKindOf(in_.method);
+  formulation_.objective = ObjectiveNamed(in_.method).name();
   RobustDesignResult& rr = *r_.robust;
   if (o_.uncertainty) {
     for (const UncertainParameter& p : o_.uncertainty->parameters) rr.uncertain_keys.push_back(p.key);
@@ -587,7 +584,7 @@ bool RobustDesigner::TakeDesign() {
   r_.gains_report = best.gains;
   r_.has_gains = true;
   r_.termination = best.termination;
-  r_.message = "robust " + std::string(ToString(formulation_.kind)) + " on " + std::to_string(rr.members.size()) +
+  r_.message = "robust " + formulation_.objective + " on " + std::to_string(rr.members.size()) +
                " models by " + r_.solver + ": " + best.solver_termination;
   if (!best.message.empty()) r_.message += "; " + best.message;
   if (r_.termination == DesignTermination::kConverged && r_.constraint_violation > 1e-6) {

@@ -136,9 +136,13 @@ struct MemberEvaluation {
   ///                                                   decay floor and u_max only)
   ///            (sigma_min - decay) / max(sigma_min, 1e-3)    (the others)
   ///   damping  (beta_min - beta) / beta_min                  (min_norm, min_peak_torque)
+  ///   windows  (omega_min - omega) / omega_min, (omega - omega_max) / omega_max
+  ///                                                          (min_norm, min_peak_torque)
   ///   torque   (peak - u_max) / u_max                        (min_norm, max_decay)
   ///            (w peak - J) / J                              (min_peak_torque)
-  /// An unevaluated or unstable member with an unbounded torque counts 1e3.
+  /// Each is its unit's RelativeShortfall (design/objective.h,
+  /// design/constraint_block.h). An unevaluated or unstable member with an
+  /// unbounded torque counts 1e3.
   double shortfall = 0.0;
 };
 

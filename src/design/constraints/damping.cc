@@ -1,0 +1,60 @@
+// damping: beta_min - beta_k <= 0 on the four oscillatory modes (by
+// frequency; a mode that no longer oscillates counts as beta = 1), sorted
+// by value. Not on constraint members.
+
+#include <algorithm>
+#include <complex>
+#include <memory>
+#include <utility>
+
+#include "design/formulation_registry.h"
+#include "linear/eigen_analysis.h"
+
+namespace antenna {
+namespace {
+
+constexpr int kModes = 4;
+
+class DampingBlock final : public ConstraintBlock {
+ public:
+  const char* name() const override { return "damping"; }
+  std::vector<std::string> keys() const override { return {"min_damping_ratio"}; }
+  bool on_constraint_members() const override { return false; }
+  int Rows(const FormulationOptions&) const override { return kModes; }
+
+  bool Evaluate(const BlockInput& in, double* c, double* jac) const override {
+    const int n = in.num_variables;
+    std::vector<BlockRow> rows;
+    for (int k = 0; k < kModes; ++k) {
+      BlockRow r = MakeBlockRow(in.options.min_damping_ratio - 1.0, n);
+      if (k < static_cast<int>(in.oscillatory.size())) {
+        const std::complex<double> l = in.eigen.analysis.eigenvalues(in.oscillatory[k]);
+        r.value = in.options.min_damping_ratio - DampingRatio(l);
+        const Eigen::Matrix<double, 1, 8> db = DampingRatioGradient(l, in.eigen.gradients.row(in.oscillatory[k]));
+        for (int j = 0; j < 8; ++j) r.gradient(j) = -db(j) * in.variable_scale(j);
+      }
+      rows.push_back(std::move(r));
+    }
+    WriteSortedRows(std::move(rows), n, c, jac);
+    return true;
+  }
+
+  double Violation(const MemberMeasures& m, const FormulationOptions& options,
+                   const FormulationMember&) const override {
+    double v = -1.0;
+    for (double beta : m.closed_loop.damping_ratios) v = std::max(v, options.min_damping_ratio - beta);
+    return v;
+  }
+
+  double RelativeShortfall(const MemberMeasures& m, const FormulationOptions& options) const override {
+    double least = 1.0;
+    for (double beta : m.closed_loop.damping_ratios) least = std::min(least, beta);
+    return (options.min_damping_ratio - least) / options.min_damping_ratio;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ConstraintBlock> MakeDampingBlock() { return std::make_unique<DampingBlock>(); }
+
+}  // namespace antenna

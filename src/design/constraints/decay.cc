@@ -1,0 +1,104 @@
+// decay: Re lambda_k + sigma <= 0 on all eight closed-loop eigenvalues, as
+// the coefficients of one quadratic factor per pair y_i, y_j of the shifted
+// eigenvalues y = lambda + sigma (a conjugate pair, or two real eigenvalues
+// adjacent in value): 4 rows Re(y_i + y_j)/2 <= 0 and 4 rows
+// -Re(y_i y_j) <= 0, which hold together exactly when both roots have
+// Re y <= 0 (Hurwitz for the quadratic), and are smooth where a pair
+// coalesces and turns real (where Re lambda itself has a square-root branch
+// point); a conjugate pair no longer gives two equal rows. Each kind of row
+// is sorted by value.
+//
+// sigma: sigma_min (min_decay_rate_per_s); w s as max_decay's epigraph; a
+// constraint member's own sigma.
+
+#include <algorithm>
+#include <complex>
+#include <memory>
+#include <utility>
+
+#include "design/formulation_registry.h"
+
+namespace antenna {
+namespace {
+
+constexpr int kEigenvalues = 8;
+
+class DecayBlock final : public ConstraintBlock {
+ public:
+  const char* name() const override { return "decay"; }
+  std::vector<std::string> keys() const override { return {"min_decay_rate_per_s"}; }
+  std::vector<std::string> bound_keys() const override { return {"min_decay_rate_per_s"}; }
+  bool can_be_epigraph() const override { return true; }
+  int Rows(const FormulationOptions&) const override { return kEigenvalues; }
+
+  bool Evaluate(const BlockInput& in, double* c, double* jac) const override {
+    const FormulationMember& member = in.member;
+    const double sigma = member.weight == 0.0 ? member.constraint_decay_rate_per_s
+                         : in.slack           ? member.weight * *in.slack
+                                              : in.options.min_decay_rate_per_s;
+    const Eigen::VectorXcd& l = in.eigen.analysis.eigenvalues;
+    if (l.size() != kEigenvalues) return false;
+    std::vector<std::pair<int, int>> pairs;
+    std::vector<int> reals;
+    for (int k = 0; k < kEigenvalues; ++k) {
+      if (l(k).imag() > 0.0) {
+        int partner = -1;
+        for (int j = 0; j < kEigenvalues; ++j) {
+          if (l(j).imag() < 0.0 &&
+              (partner < 0 || std::abs(l(j) - std::conj(l(k))) < std::abs(l(partner) - std::conj(l(k))))) {
+            partner = j;
+          }
+        }
+        pairs.emplace_back(k, partner);
+      } else if (l(k).imag() == 0.0) {
+        reals.push_back(k);
+      }
+    }
+    std::sort(reals.begin(), reals.end(), [&](int i, int j) { return l(i).real() > l(j).real(); });
+    for (size_t r = 0; r + 1 < reals.size(); r += 2) pairs.emplace_back(reals[r], reals[r + 1]);
+    // A complex eigenvalue without its conjugate (cannot happen for a real
+    // matrix) would leave the factor undefined.
+    if (static_cast<int>(pairs.size()) * 2 != kEigenvalues ||
+        std::any_of(pairs.begin(), pairs.end(), [](const std::pair<int, int>& p) { return p.second < 0; })) {
+      return false;
+    }
+    const int n = in.num_variables;
+    std::vector<BlockRow> mean_rows, product_rows;
+    for (const auto& [i, j] : pairs) {
+      const std::complex<double> yi = l(i) + sigma, yj = l(j) + sigma;
+      BlockRow a = MakeBlockRow(0.5 * (yi + yj).real(), n);
+      BlockRow b = MakeBlockRow(-(yi * yj).real(), n);
+      for (int q = 0; q < 8; ++q) {
+        const std::complex<double> di = in.eigen.gradients(i, q), dj = in.eigen.gradients(j, q);
+        a.gradient(q) = 0.5 * (di + dj).real() * in.variable_scale(q);
+        b.gradient(q) = -(yj * di + yi * dj).real() * in.variable_scale(q);
+      }
+      if (in.slack) {  // d sigma / ds = w
+        a.gradient(8) = member.weight;
+        b.gradient(8) = -member.weight * (yi + yj).real();
+      }
+      mean_rows.push_back(std::move(a));
+      product_rows.push_back(std::move(b));
+    }
+    const int written = WriteSortedRows(std::move(mean_rows), n, c, jac);
+    WriteSortedRows(std::move(product_rows), n, c + written, jac ? jac + static_cast<size_t>(written) * n : nullptr);
+    return true;
+  }
+
+  double Violation(const MemberMeasures& m, const FormulationOptions& options,
+                   const FormulationMember& member) const override {
+    const double sigma = member.weight == 0.0 ? member.constraint_decay_rate_per_s : options.min_decay_rate_per_s;
+    return sigma - m.closed_loop.slowest_decay_rate_per_s;
+  }
+
+  double RelativeShortfall(const MemberMeasures& m, const FormulationOptions& options) const override {
+    return (options.min_decay_rate_per_s - m.closed_loop.slowest_decay_rate_per_s) /
+           std::max(options.min_decay_rate_per_s, 1e-3);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ConstraintBlock> MakeDecayBlock() { return std::make_unique<DecayBlock>(); }
+
+}  // namespace antenna

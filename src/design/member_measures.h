@@ -1,0 +1,49 @@
+#ifndef ANTENNA_DESIGN_MEMBER_MEASURES_H_
+#define ANTENNA_DESIGN_MEMBER_MEASURES_H_
+
+// Closed-loop measures of one gain vector on one plant, recomputed from
+// scratch (never taken from a solver): what the re-check (design/recheck.h)
+// and the robust check give to each objective and constraint block.
+
+#include <complex>
+#include <vector>
+
+#include "design/closed_loop.h"
+#include "design/formulation_options.h"
+
+namespace antenna {
+
+/// Closed-loop figures of merit of one gain vector.
+struct ClosedLoopReport {
+  std::vector<std::complex<double>> eigenvalues;  ///< all 8, sorted
+  std::vector<double> omega_rad_s;     ///< the 4 modes, ascending
+  std::vector<double> damping_ratios;  ///< the 4 modes (1 for a real mode)
+  double slowest_decay_rate_per_s = 0.0;  ///< min over all eigenvalues of -Re
+  bool stable = false;
+};
+
+/// Throws std::runtime_error where the closed loop has no eigendecomposition.
+ClosedLoopReport AnalyzeClosedLoop(const DesignPlant& plant, const Vector8d& gains);
+
+/// max |u(t)| [Nm] of the linear closed loop from f.initial_deviation on
+/// a uniform grid 10 times finer than f.samples over [0, f.horizon_s]; not
+/// finite if the closed loop is unstable enough to overflow.
+double FinePeakTorque(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f);
+
+/// max |u(t)| [Nm] on the formulation's own grid: the largest local-reduction
+/// peak (local_reduction, aggregated) or the largest sample (sampled).
+double ConstraintGridPeakTorque(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f);
+
+/// What the re-check knows of one member at one gain vector.
+struct MemberMeasures {
+  ClosedLoopReport closed_loop;
+  double fine_peak_torque_Nm = 0.0;  ///< FinePeakTorque from the member's own state
+};
+
+/// The closed loop, then the fine-grid peak from `f.initial_deviation`.
+/// Throws where the closed loop has no eigendecomposition.
+MemberMeasures MeasureMember(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f);
+
+}  // namespace antenna
+
+#endif  // ANTENNA_DESIGN_MEMBER_MEASURES_H_

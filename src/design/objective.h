@@ -1,0 +1,77 @@
+#ifndef ANTENNA_DESIGN_OBJECTIVE_H_
+#define ANTENNA_DESIGN_OBJECTIVE_H_
+
+// The objective of a gain formulation (design/formulation.h): a unit that
+// names its method (design.method), declares its keys, its unit and its
+// sense, lists the constraint blocks of its formulation (in row order), and
+// evaluates f(x) with its gradient and its value in natural units for the
+// re-check. An epigraph objective (max s, min s) names the block whose bound
+// its variable s is (decay for max_decay, torque for min_peak_torque): that
+// block then reads s on every member in the objective. An objective is
+// stateless; the registry (design/formulation_registry.h) holds one of each.
+// Adding one: its own file under design/objectives/ and one registry line.
+
+#include <string>
+#include <vector>
+
+#include "design/closed_loop.h"
+#include "design/formulation_options.h"
+#include "design/member_measures.h"
+
+namespace antenna {
+
+enum class ObjectiveSense { kMinimize, kMaximize };
+
+/// What an objective sees at one point.
+struct ObjectiveInput {
+  const FormulationOptions& options;
+  const Vector8d& variable_scale;  ///< c: g = c .* x
+  double scale;                    ///< ScaleAt of the start
+  int num_variables;
+};
+
+class DesignObjective {
+ public:
+  virtual ~DesignObjective() = default;
+  /// Its registry name: the design method (design.method).
+  virtual const char* name() const = 0;
+  /// The unit of its natural value (the summary's objective_unit).
+  virtual const char* unit() const = 0;
+  /// The sense of its natural value (and of the start ranking).
+  virtual ObjectiveSense sense() const = 0;
+  /// The constraint blocks of its formulation by registry name, in row order.
+  virtual std::vector<std::string> blocks() const = 0;
+  /// The problem-file keys (in `design:`) the objective itself reads.
+  virtual std::vector<std::string> keys() const { return {}; }
+  /// The block whose bound is the epigraph variable s, or null: the
+  /// variables are the gains only.
+  virtual const char* epigraph_block() const { return nullptr; }
+  /// The box of s (epigraph objectives).
+  virtual double slack_lower() const { return 0.0; }
+  virtual double slack_upper() const { return 0.0; }
+  /// The factor that makes the solver's f O(1) at the start; 1 by default.
+  virtual double ScaleAt(const FormulationOptions&, const Vector8d& /*start_gains*/) const { return 1.0; }
+  /// f(x) in the solver's variables (minimized), its gradient if not null.
+  virtual double Value(const ObjectiveInput& in, const double* x, double* grad) const = 0;
+  /// s where the rows of `gains` are just met on the members in the
+  /// objective (epigraph objectives; torque_margin per member). Throws where
+  /// a closed loop has no eigendecomposition.
+  virtual double TightSlack(const std::vector<FormulationMember>& /*members*/,
+                            const std::vector<double>& /*torque_margin*/, const FormulationOptions& /*options*/,
+                            const Vector8d& /*gains*/) const {
+    return 0.0;
+  }
+  /// The natural value of `gains` over the members (the re-check), from
+  /// each member's measures; the member that sets it in *worst_member
+  /// (left alone when none does).
+  virtual double Recheck(const std::vector<FormulationMember>& members, const std::vector<MemberMeasures>& measures,
+                         const FormulationOptions& options, const Vector8d& gains, int* worst_member) const = 0;
+  /// The robust check: how far a member in the objective (weight > 0) falls
+  /// short of the design's worst case J (dimensionless, > 0: short); a
+  /// very negative number where the objective asks nothing of one member.
+  virtual double RelativeShortfall(double J, const MemberMeasures& m, double weight) const = 0;
+};
+
+}  // namespace antenna
+
+#endif  // ANTENNA_DESIGN_OBJECTIVE_H_
