@@ -30,6 +30,7 @@ add_library(antenna_core STATIC
   design/objectives/min_norm.cc
   design/objectives/max_decay.cc
   design/objectives/min_peak_torque.cc
+  design/objectives/max_damping.cc
   design/constraints/decay.cc
   design/constraints/damping.cc
   design/constraints/windows.cc

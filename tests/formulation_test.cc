@@ -277,6 +277,9 @@ TEST(FormulationRegistry, EveryObjectiveComposesRegisteredBlocksAndDeclaresItsKe
   EXPECT_EQ(FormulationKeys(ObjectiveNamed("max_decay")), with_torque({"gain_bound"}));
   EXPECT_EQ(FormulationKeys(ObjectiveNamed("min_peak_torque")),
             with_torque({"gain_bound", "min_decay_rate_per_s", "min_damping_ratio", "omega_windows_rad_s"}));
+  // max_damping's s replaces beta_min: min_damping_ratio is not read.
+  EXPECT_EQ(FormulationKeys(ObjectiveNamed("max_damping")),
+            with_torque({"gain_bound", "min_decay_rate_per_s", "omega_windows_rad_s"}));
   EXPECT_TRUE(HoldsAsConstraint(ObjectiveNamed("max_decay"), "torque"));
   EXPECT_FALSE(HoldsAsConstraint(ObjectiveNamed("max_decay"), "decay"));
   EXPECT_FALSE(HoldsAsConstraint(ObjectiveNamed("max_decay"), "damping"));
@@ -288,7 +291,7 @@ TEST(FormulationRegistry, AnUnknownNameIsAnErrorThatListsTheRegisteredOnes) {
     ObjectiveNamed("eigop");
     ADD_FAILURE() << "eigop is not an optimization";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "design.method: 'eigop' is not an optimization method (min_norm, max_decay, min_peak_torque)");
+    EXPECT_STREQ(e.what(), "design.method: 'eigop' is not an optimization method (min_norm, max_decay, min_peak_torque, max_damping)");
   }
   EXPECT_THROW(ConstraintBlockNamed("margins"), std::invalid_argument);
   FormulationOptions o;
@@ -320,6 +323,27 @@ TEST(DesignJob, MinPeakTorqueBeatsTheReportDesignAndMeetsItsConstraints) {
   EXPECT_NEAR(r.objective, r.linear.peak_torque_Nm, 1e-3 * r.objective);  // fine grid vs integrator output
   // Start 0 is the report's design (the EIGOP 10 % start).
   EXPECT_GT(r.starts.at(0).objective_at_start, 29.0);
+}
+
+// max_damping (the objective added as design/architecture.md's example):
+// the report's EIGOP 10 % design is feasible here (29.3 Nm from this
+// state), so the best least damping ratio inside 30 Nm is at least 0.1;
+// measured 0.172 (design/gain-design.md).
+TEST(DesignJob, MaxDampingRaisesTheLeastDampingRatioInsideThirtyNewtonMetres) {
+  const AntennaModel model(SystemParameters{}, ModelVariant::kReport1992);
+  const DesignJobResult r = RunDesignJob(model, ReportDesign("max_damping", "LD_SLSQP"));
+  ASSERT_TRUE(r.success) << r.message;
+  ASSERT_TRUE(r.has_gains && r.verified);
+  EXPECT_LT(r.constraint_violation, 1e-6);
+  // The objective is the least damping ratio of the closed loop (the
+  // summary's modal analysis, an independent route from the re-check's).
+  const double least = *std::min_element(r.closed_loop.damping_ratios.begin(), r.closed_loop.damping_ratios.end());
+  EXPECT_NEAR(r.objective, least, 1e-12);
+  EXPECT_GT(r.objective, 0.15);
+  EXPECT_GE(r.closed_loop.slowest_decay_rate_per_s, 0.01 - 1e-6);  // sigma_min still holds
+  // The integrator's linear response against the re-check's fine grid:
+  // inside u_max to the re-check's 1e-6 and its sampling.
+  EXPECT_LE(r.linear.peak_torque_Nm, 30.0 * (1.0 + 1e-4));
 }
 
 // A solver that stops on its budget is not converged, whatever its iterate.

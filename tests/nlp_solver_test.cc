@@ -37,6 +37,20 @@ NlpProblem Projection() {
   return p;
 }
 
+// max -(x - 2)^2 on [0, 1]: the upper bound x = 1, f = -1.
+NlpProblem BoundedParabola() {
+  NlpProblem p;
+  p.variables = 1;
+  p.lower = {0.0};
+  p.upper = {1.0};
+  p.maximize = true;
+  p.objective = [](const double* x, double* g) {
+    if (g) g[0] = -2.0 * (x[0] - 2.0);
+    return -(x[0] - 2.0) * (x[0] - 2.0);
+  };
+  return p;
+}
+
 NlpOptions Tight() {
   NlpOptions o;
   o.xtol_rel = 1e-10;
@@ -70,16 +84,7 @@ TEST(NlpSolver, EverySolverWithInequalitiesFindsTheProjection) {
 }
 
 TEST(NlpSolver, MaximizeAndBoundsOnlyWithBobyqaAndIpopt) {
-  // max -(x - 2)^2 on [0, 1]: the bound x = 1, f = -1.
-  NlpProblem p;
-  p.variables = 1;
-  p.lower = {0.0};
-  p.upper = {1.0};
-  p.maximize = true;
-  p.objective = [](const double* x, double* g) {
-    if (g) g[0] = -2.0 * (x[0] - 2.0);
-    return -(x[0] - 2.0) * (x[0] - 2.0);
-  };
+  const NlpProblem p = BoundedParabola();  // the bound x = 1, f = -1
   for (const char* name : {"LN_BOBYQA", "ipopt", "LD_SLSQP"}) {
     NlpOptions o = Tight();
     o.initial_step = {0.1};
@@ -188,17 +193,8 @@ TEST(KktCheck, MultipliersOfTheProjection) {
 }
 
 TEST(KktCheck, ABoundOpposesTheGradientAndAMaximizationIsAMinimizationOfMinusF) {
-  // max -(x - 2)^2 on [0, 1] at x = 1: d(-f)/dx = -2, opposed by the upper
-  // bound with nu = 2.
-  NlpProblem p;
-  p.variables = 1;
-  p.lower = {0.0};
-  p.upper = {1.0};
-  p.maximize = true;
-  p.objective = [](const double* x, double* g) {
-    if (g) g[0] = -2.0 * (x[0] - 2.0);
-    return -(x[0] - 2.0) * (x[0] - 2.0);
-  };
+  // At x = 1: d(-f)/dx = -2, opposed by the upper bound with nu = 2.
+  const NlpProblem p = BoundedParabola();
   const KktReport at = CheckKkt(p, {1.0});
   EXPECT_TRUE(at.satisfied);
   EXPECT_EQ(at.active_bounds, 1);

@@ -12,6 +12,7 @@ std::vector<std::unique_ptr<DesignObjective>> MakeObjectives() {
   units.push_back(MakeMinNormObjective());
   units.push_back(MakeMaxDecayObjective());
   units.push_back(MakeMinPeakTorqueObjective());
+  units.push_back(MakeMaxDampingObjective());
   return units;
 }
 

@@ -43,6 +43,7 @@ bool HoldsAsConstraint(const DesignObjective& objective, const std::string& bloc
 std::unique_ptr<DesignObjective> MakeMinNormObjective();
 std::unique_ptr<DesignObjective> MakeMaxDecayObjective();
 std::unique_ptr<DesignObjective> MakeMinPeakTorqueObjective();
+std::unique_ptr<DesignObjective> MakeMaxDampingObjective();
 std::unique_ptr<ConstraintBlock> MakeDecayBlock();
 std::unique_ptr<ConstraintBlock> MakeDampingBlock();
 std::unique_ptr<ConstraintBlock> MakeWindowsBlock();

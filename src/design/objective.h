@@ -72,6 +72,20 @@ class DesignObjective {
   virtual double RelativeShortfall(double J, const MemberMeasures& m, double weight) const = 0;
 };
 
+/// An epigraph objective (max s or min s, by its sense): f = -s or s in the
+/// solver's variables, s the last one.
+class EpigraphObjective : public DesignObjective {
+ public:
+  double Value(const ObjectiveInput& in, const double* x, double* grad) const override {
+    const double sign = sense() == ObjectiveSense::kMaximize ? -1.0 : 1.0;
+    if (grad) {
+      for (int j = 0; j < in.num_variables; ++j) grad[j] = 0.0;
+      grad[in.num_variables - 1] = sign;
+    }
+    return sign * x[in.num_variables - 1];
+  }
+};
+
 }  // namespace antenna
 
 #endif  // ANTENNA_DESIGN_OBJECTIVE_H_

@@ -1,6 +1,7 @@
 // damping: beta_min - beta_k <= 0 on the four oscillatory modes (by
 // frequency; a mode that no longer oscillates counts as beta = 1), sorted
-// by value. Not on constraint members.
+// by value. Not on constraint members. As max_damping's epigraph the bound
+// is w s.
 
 #include <algorithm>
 #include <complex>
@@ -19,20 +20,24 @@ class DampingBlock final : public ConstraintBlock {
  public:
   const char* name() const override { return "damping"; }
   std::vector<std::string> keys() const override { return {"min_damping_ratio"}; }
+  std::vector<std::string> bound_keys() const override { return {"min_damping_ratio"}; }
   bool on_constraint_members() const override { return false; }
+  bool can_be_epigraph() const override { return true; }
   int Rows(const FormulationOptions&) const override { return kModes; }
 
   bool Evaluate(const BlockInput& in, double* c, double* jac) const override {
     const int n = in.num_variables;
+    const double beta_min = in.slack ? in.member.weight * *in.slack : in.options.min_damping_ratio;
     std::vector<BlockRow> rows;
     for (int k = 0; k < kModes; ++k) {
-      BlockRow r = MakeBlockRow(in.options.min_damping_ratio - 1.0, n);
+      BlockRow r = MakeBlockRow(beta_min - 1.0, n);
       if (k < static_cast<int>(in.oscillatory.size())) {
         const std::complex<double> l = in.eigen.analysis.eigenvalues(in.oscillatory[k]);
-        r.value = in.options.min_damping_ratio - DampingRatio(l);
+        r.value = beta_min - DampingRatio(l);
         const Eigen::Matrix<double, 1, 8> db = DampingRatioGradient(l, in.eigen.gradients.row(in.oscillatory[k]));
         for (int j = 0; j < 8; ++j) r.gradient(j) = -db(j) * in.variable_scale(j);
       }
+      if (in.slack) r.gradient(8) = in.member.weight;  // d beta_min / ds = w
       rows.push_back(std::move(r));
     }
     WriteSortedRows(std::move(rows), n, c, jac);

@@ -13,7 +13,7 @@
 namespace antenna {
 namespace {
 
-class MaxDecayObjective final : public DesignObjective {
+class MaxDecayObjective final : public EpigraphObjective {
  public:
   const char* name() const override { return "max_decay"; }
   const char* unit() const override { return "1/s"; }
@@ -22,14 +22,6 @@ class MaxDecayObjective final : public DesignObjective {
   const char* epigraph_block() const override { return "decay"; }
   double slack_lower() const override { return -10.0; }  // 1/s
   double slack_upper() const override { return 10.0; }
-
-  double Value(const ObjectiveInput& in, const double* x, double* grad) const override {
-    if (grad) {  // maximize s = minimize -s
-      std::fill(grad, grad + in.num_variables, 0.0);
-      grad[8] = -1.0;
-    }
-    return -x[8];
-  }
 
   // The slowest weighted decay.
   double TightSlack(const std::vector<FormulationMember>& members, const std::vector<double>&,

@@ -13,7 +13,7 @@
 namespace antenna {
 namespace {
 
-class MinPeakTorqueObjective final : public DesignObjective {
+class MinPeakTorqueObjective final : public EpigraphObjective {
  public:
   const char* name() const override { return "min_peak_torque"; }
   const char* unit() const override { return "Nm"; }
@@ -24,14 +24,6 @@ class MinPeakTorqueObjective final : public DesignObjective {
   // at all (z0 = 0) are at the lower bound.
   double slack_lower() const override { return 1e-6; }
   double slack_upper() const override { return 1e3; }
-
-  double Value(const ObjectiveInput& in, const double* x, double* grad) const override {
-    if (grad) {  // minimize s (in units of u_max)
-      std::fill(grad, grad + in.num_variables, 0.0);
-      grad[8] = 1.0;
-    }
-    return x[8];
-  }
 
   // The largest weighted peak on the formulation's grid, against the
   // member's torque margin.
