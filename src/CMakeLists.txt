@@ -86,27 +86,28 @@ target_include_directories(antenna_fe PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_compile_options(antenna_fe PRIVATE -Wall -Wextra)
 
 # Problem files in, summaries out: the only code that touches files.
-# (and each job kind's reader, summary, tables and plots: jobs/*_kind.cc);
-# drivers/ run problems and write folders.
+# io/ reads YAML, writes JSON, folders and plots; kinds/ are the job kinds
+# (each kind's reader, summary, tables and plots) and their registry with
+# LoadProblem (kinds/problem.h); drivers/ run problems and write folders.
 add_library(antenna_io STATIC
   io/yaml_reader.cc
-  io/problem.cc
-  io/problem_reading.cc
   io/json_format.cc
   io/output_files.cc
   io/output_folder.cc
   io/cleanup.cc
   io/plots.cc
-  jobs/kind_support.cc
-  jobs/identify_kind.cc
-  jobs/modes_kind.cc
-  jobs/maneuver_kind.cc
-  jobs/response_kind.cc
-  jobs/design_kind.cc
-  jobs/montecarlo_kind.cc
-  jobs/fe_modes_kind.cc
-  jobs/slew_kind.cc
-  jobs/slew_design_kind.cc
+  kinds/problem.cc
+  kinds/problem_reading.cc
+  kinds/kind_support.cc
+  kinds/identify_kind.cc
+  kinds/modes_kind.cc
+  kinds/maneuver_kind.cc
+  kinds/response_kind.cc
+  kinds/design_kind.cc
+  kinds/montecarlo_kind.cc
+  kinds/fe_modes_kind.cc
+  kinds/slew_kind.cc
+  kinds/slew_design_kind.cc
   drivers/run_job.cc
   drivers/reproduce.cc
   drivers/compare_designs.cc

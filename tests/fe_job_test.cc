@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "drivers/run_job.h"
-#include "io/problem.h"
+#include "kinds/problem.h"
 #include "jobs/fe_modes_job.h"
 
 namespace antenna {

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "io/problem.h"
+#include "kinds/problem.h"
 #include "drivers/run_job.h"
 
 namespace antenna {

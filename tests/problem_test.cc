@@ -1,6 +1,6 @@
 // Problem files: strict loading, one-line errors naming file, line and key.
 
-#include "io/problem.h"
+#include "kinds/problem.h"
 
 #include <gtest/gtest.h>
 

@@ -18,7 +18,7 @@
 #include "drivers/merge.h"
 #include "drivers/run_job.h"
 #include "io/output_folder.h"
-#include "io/problem.h"
+#include "kinds/problem.h"
 #include "io/yaml_reader.h"
 #include "jobs/design_job.h"
 #include "jobs/montecarlo_job.h"

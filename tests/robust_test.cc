@@ -14,7 +14,7 @@
 #include <Eigen/LU>
 
 #include "drivers/run_job.h"
-#include "io/problem.h"
+#include "kinds/problem.h"
 #include "io/yaml_reader.h"
 #include "jobs/montecarlo_job.h"
 #include "robust/loop_margins.h"

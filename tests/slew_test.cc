@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "io/problem.h"
+#include "kinds/problem.h"
 #include "jobs/slew_design_job.h"
 #include "jobs/slew_job.h"
 #include "sim/input_shaping.h"

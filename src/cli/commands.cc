@@ -15,7 +15,7 @@
 #include "io/output_files.h"
 #include "io/output_folder.h"
 #include "io/plots.h"
-#include "io/problem.h"
+#include "kinds/problem.h"
 #include "io/yaml_reader.h"
 #include "drivers/benchmark.h"
 #include "drivers/compare_designs.h"

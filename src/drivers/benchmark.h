@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/output_files.h"
-#include "io/problem.h"
+#include "kinds/problem.h"
 
 namespace antenna {
 

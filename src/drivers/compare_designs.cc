@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "io/problem.h"
+#include "kinds/problem.h"
 #include "io/yaml_reader.h"
 #include "drivers/run_job.h"
 

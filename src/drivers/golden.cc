@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "io/problem.h"
+#include "kinds/problem.h"
 #include "io/yaml_reader.h"
 #include "drivers/run_job.h"
 

@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/problem.h"
+#include "kinds/problem.h"
 #include "io/yaml_reader.h"
-#include "jobs/montecarlo_kind.h"
+#include "kinds/montecarlo_kind.h"
 
 namespace antenna {
 namespace {

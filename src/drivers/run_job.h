@@ -14,7 +14,7 @@
 #include "io/output_files.h"
 #include "io/output_folder.h"
 #include "io/plots.h"
-#include "io/problem.h"
+#include "kinds/problem.h"
 
 namespace antenna {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "io/problem.h"
+#include "kinds/problem.h"
 #include "io/yaml_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

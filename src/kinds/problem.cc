@@ -1,4 +1,4 @@
-#include "io/problem.h"
+#include "kinds/problem.h"
 
 #include <algorithm>
 #include <cctype>

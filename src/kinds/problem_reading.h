@@ -1,5 +1,5 @@
-#ifndef ANTENNA_IO_PROBLEM_READING_H_
-#define ANTENNA_IO_PROBLEM_READING_H_
+#ifndef ANTENNA_KINDS_PROBLEM_READING_H_
+#define ANTENNA_KINDS_PROBLEM_READING_H_
 
 // Readers shared by several job kinds' Read functions. They read and check
 // types only; ranges are the structs' IsValid (called by each kind).
@@ -23,4 +23,4 @@ double ReadAngleDeg(YamlMap& m, const std::string& key, double fallback_deg);
 
 }  // namespace antenna
 
-#endif  // ANTENNA_IO_PROBLEM_READING_H_
+#endif  // ANTENNA_KINDS_PROBLEM_READING_H_

@@ -1,4 +1,4 @@
-#include "jobs/montecarlo_kind.h"
+#include "kinds/montecarlo_kind.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <thread>
 
 #include "io/json_format.h"
-#include "io/problem.h"
-#include "io/problem_reading.h"
-#include "jobs/kind_support.h"
+#include "kinds/problem.h"
+#include "kinds/problem_reading.h"
+#include "kinds/kind_support.h"
 
 namespace antenna {
 namespace {

@@ -1,14 +1,14 @@
-#include "jobs/slew_design_kind.h"
+#include "kinds/slew_design_kind.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "io/json_format.h"
-#include "io/problem.h"
-#include "io/problem_reading.h"
-#include "jobs/kind_support.h"
-#include "jobs/slew_kind.h"
+#include "kinds/problem.h"
+#include "kinds/problem_reading.h"
+#include "kinds/kind_support.h"
+#include "kinds/slew_kind.h"
 
 namespace antenna {
 

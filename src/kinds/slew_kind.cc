@@ -1,12 +1,12 @@
-#include "jobs/slew_kind.h"
+#include "kinds/slew_kind.h"
 
 #include <cmath>
 #include <sstream>
 
 #include "io/json_format.h"
-#include "io/problem.h"
-#include "io/problem_reading.h"
-#include "jobs/kind_support.h"
+#include "kinds/problem.h"
+#include "kinds/problem_reading.h"
+#include "kinds/kind_support.h"
 
 namespace antenna {
 namespace {

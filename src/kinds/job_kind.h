@@ -1,5 +1,5 @@
-#ifndef ANTENNA_JOBS_JOB_KIND_H_
-#define ANTENNA_JOBS_JOB_KIND_H_
+#ifndef ANTENNA_KINDS_JOB_KIND_H_
+#define ANTENNA_KINDS_JOB_KIND_H_
 
 // What every job kind brings (design/architecture.md, "Adding a job kind"):
 //
@@ -11,7 +11,7 @@
 //     static JobOutcome Run(const Problem&, const Input&, const RunControl&);
 //   };
 //
-// and one entry in the JobKinds list of io/problem.h. Read only reads and
+// and one entry in the JobKinds list of kinds/problem.h. Read only reads and
 // validates; Run calls the pure job, then turns its result into the summary,
 // the tables and the plot specs. Nothing here touches a file.
 
@@ -60,4 +60,4 @@ class JobInputError : public std::runtime_error {
 
 }  // namespace antenna
 
-#endif  // ANTENNA_JOBS_JOB_KIND_H_
+#endif  // ANTENNA_KINDS_JOB_KIND_H_

@@ -1,13 +1,13 @@
-#ifndef ANTENNA_JOBS_MONTECARLO_KIND_H_
-#define ANTENNA_JOBS_MONTECARLO_KIND_H_
+#ifndef ANTENNA_KINDS_MONTECARLO_KIND_H_
+#define ANTENNA_KINDS_MONTECARLO_KIND_H_
 
 // Job kind "montecarlo": its problem-file reader, its summary and tables,
 // its plots (the pure job is jobs/montecarlo_job.h; the contract is
-// jobs/job_kind.h).
+// kinds/job_kind.h).
 
 #include <cstdint>
 
-#include "jobs/job_kind.h"
+#include "kinds/job_kind.h"
 #include "jobs/montecarlo_job.h"
 
 namespace antenna {
@@ -42,4 +42,4 @@ UncertaintySpec ReadUncertainty(YamlMap& top);
 
 }  // namespace antenna
 
-#endif  // ANTENNA_JOBS_MONTECARLO_KIND_H_
+#endif  // ANTENNA_KINDS_MONTECARLO_KIND_H_

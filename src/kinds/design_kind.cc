@@ -1,4 +1,4 @@
-#include "jobs/design_kind.h"
+#include "kinds/design_kind.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,10 +6,10 @@
 
 #include "design/formulation_registry.h"
 #include "io/json_format.h"
-#include "io/problem.h"
-#include "io/problem_reading.h"
-#include "jobs/kind_support.h"
-#include "jobs/montecarlo_kind.h"
+#include "kinds/problem.h"
+#include "kinds/problem_reading.h"
+#include "kinds/kind_support.h"
+#include "kinds/montecarlo_kind.h"
 
 namespace antenna {
 namespace {

@@ -1,9 +1,9 @@
-#include "jobs/identify_kind.h"
+#include "kinds/identify_kind.h"
 
 #include <sstream>
 
 #include "io/json_format.h"
-#include "io/problem.h"
+#include "kinds/problem.h"
 #include "io/yaml_reader.h"
 
 namespace antenna {

@@ -1,5 +1,5 @@
-#ifndef ANTENNA_IO_PROBLEM_H_
-#define ANTENNA_IO_PROBLEM_H_
+#ifndef ANTENNA_KINDS_PROBLEM_H_
+#define ANTENNA_KINDS_PROBLEM_H_
 
 // Problem files: one job per YAML file (README, design/inputs.md). A Problem
 // is the fields every job has plus the job's own input, a std::variant over
@@ -12,15 +12,15 @@
 #include <variant>
 #include <vector>
 
-#include "jobs/design_kind.h"
-#include "jobs/fe_modes_kind.h"
-#include "jobs/identify_kind.h"
-#include "jobs/maneuver_kind.h"
-#include "jobs/modes_kind.h"
-#include "jobs/montecarlo_kind.h"
-#include "jobs/response_kind.h"
-#include "jobs/slew_design_kind.h"
-#include "jobs/slew_kind.h"
+#include "kinds/design_kind.h"
+#include "kinds/fe_modes_kind.h"
+#include "kinds/identify_kind.h"
+#include "kinds/maneuver_kind.h"
+#include "kinds/modes_kind.h"
+#include "kinds/montecarlo_kind.h"
+#include "kinds/response_kind.h"
+#include "kinds/slew_design_kind.h"
+#include "kinds/slew_kind.h"
 #include "model/parameters.h"
 
 namespace antenna {
@@ -123,4 +123,4 @@ bool ParsePrinted(const std::string& printed, double* value, double* last_digit_
 
 }  // namespace antenna
 
-#endif  // ANTENNA_IO_PROBLEM_H_
+#endif  // ANTENNA_KINDS_PROBLEM_H_

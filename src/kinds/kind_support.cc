@@ -1,4 +1,4 @@
-#include "jobs/kind_support.h"
+#include "kinds/kind_support.h"
 
 #include <cmath>
 #include <cstdio>
@@ -8,7 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "io/json_format.h"
-#include "jobs/job_kind.h"
+#include "kinds/job_kind.h"
 #include "linear/linearization.h"
 
 namespace antenna {

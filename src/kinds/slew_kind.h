@@ -1,10 +1,10 @@
-#ifndef ANTENNA_JOBS_SLEW_KIND_H_
-#define ANTENNA_JOBS_SLEW_KIND_H_
+#ifndef ANTENNA_KINDS_SLEW_KIND_H_
+#define ANTENNA_KINDS_SLEW_KIND_H_
 
 // Job kind "slew": its problem-file reader, its summary and tables, its plots
-// (the pure job is jobs/slew_job.h; the contract is jobs/job_kind.h).
+// (the pure job is jobs/slew_job.h; the contract is kinds/job_kind.h).
 
-#include "jobs/job_kind.h"
+#include "kinds/job_kind.h"
 #include "jobs/slew_job.h"
 
 namespace antenna {
@@ -41,4 +41,4 @@ struct SlewKind {
 
 }  // namespace antenna
 
-#endif  // ANTENNA_JOBS_SLEW_KIND_H_
+#endif  // ANTENNA_KINDS_SLEW_KIND_H_

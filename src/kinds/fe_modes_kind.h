@@ -1,11 +1,11 @@
-#ifndef ANTENNA_JOBS_FE_MODES_KIND_H_
-#define ANTENNA_JOBS_FE_MODES_KIND_H_
+#ifndef ANTENNA_KINDS_FE_MODES_KIND_H_
+#define ANTENNA_KINDS_FE_MODES_KIND_H_
 
 // Job kind "fe_modes": its problem-file reader, its summary and tables, its
-// plots (the pure job is jobs/fe_modes_job.h; the contract is jobs/job_kind.h).
+// plots (the pure job is jobs/fe_modes_job.h; the contract is kinds/job_kind.h).
 
 #include "jobs/fe_modes_job.h"
-#include "jobs/job_kind.h"
+#include "kinds/job_kind.h"
 
 namespace antenna {
 
@@ -19,4 +19,4 @@ struct FeModesKind {
 
 }  // namespace antenna
 
-#endif  // ANTENNA_JOBS_FE_MODES_KIND_H_
+#endif  // ANTENNA_KINDS_FE_MODES_KIND_H_

@@ -1,11 +1,11 @@
-#ifndef ANTENNA_JOBS_SLEW_DESIGN_KIND_H_
-#define ANTENNA_JOBS_SLEW_DESIGN_KIND_H_
+#ifndef ANTENNA_KINDS_SLEW_DESIGN_KIND_H_
+#define ANTENNA_KINDS_SLEW_DESIGN_KIND_H_
 
 // Job kind "slew_design": its problem-file reader, its summary and tables,
 // its plots (the pure job is jobs/slew_design_job.h; the contract is
-// jobs/job_kind.h).
+// kinds/job_kind.h).
 
-#include "jobs/job_kind.h"
+#include "kinds/job_kind.h"
 #include "jobs/slew_design_job.h"
 
 namespace antenna {
@@ -20,4 +20,4 @@ struct SlewDesignKind {
 
 }  // namespace antenna
 
-#endif  // ANTENNA_JOBS_SLEW_DESIGN_KIND_H_
+#endif  // ANTENNA_KINDS_SLEW_DESIGN_KIND_H_

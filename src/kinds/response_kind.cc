@@ -1,11 +1,11 @@
-#include "jobs/response_kind.h"
+#include "kinds/response_kind.h"
 
 #include <sstream>
 
 #include "io/json_format.h"
-#include "io/problem.h"
-#include "io/problem_reading.h"
-#include "jobs/kind_support.h"
+#include "kinds/problem.h"
+#include "kinds/problem_reading.h"
+#include "kinds/kind_support.h"
 
 namespace antenna {
 namespace {

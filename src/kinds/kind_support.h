@@ -1,5 +1,5 @@
-#ifndef ANTENNA_JOBS_KIND_SUPPORT_H_
-#define ANTENNA_JOBS_KIND_SUPPORT_H_
+#ifndef ANTENNA_KINDS_KIND_SUPPORT_H_
+#define ANTENNA_KINDS_KIND_SUPPORT_H_
 
 // What the job kinds' Run functions share.
 
@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/problem.h"
+#include "kinds/problem.h"
 #include "robust/loop_margins.h"
 #include "model/antenna_model.h"
 
@@ -34,4 +34,4 @@ std::vector<PlotSpec> LoopPlots(const std::string& csv);
 
 }  // namespace antenna
 
-#endif  // ANTENNA_JOBS_KIND_SUPPORT_H_
+#endif  // ANTENNA_KINDS_KIND_SUPPORT_H_

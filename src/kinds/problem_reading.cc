@@ -1,4 +1,4 @@
-#include "io/problem_reading.h"
+#include "kinds/problem_reading.h"
 
 #include <numbers>
 #include <vector>
