@@ -24,6 +24,7 @@ add_library(antenna_core STATIC
   design/eigop.cc
   design/closed_loop_response.cc
   design/torque_peaks.cc
+  design/controller.cc
   design/formulation.cc
   design/formulation_registry.cc
   design/member_measures.cc

@@ -311,6 +311,7 @@ json Summary(const DesignJobResult& r) {
   if (!r.has_gains) return j;  // no design: nothing else to say
   j["gains"]["report_units"] = VectorJson(r.gains_report);
   j["gains"]["si"] = VectorJson(r.gains_si);
+  j["controller"] = StateFeedbackJson(r.gains_si);
   // The post-maneuver state (th3 - alpha) the design and its verification start from.
   j["post_maneuver_state"] = StateJson(r.initial_deviation);
   json eig = json::array();

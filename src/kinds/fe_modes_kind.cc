@@ -95,6 +95,7 @@ json Summary(const FeModesJobInput& in, const FeModesJobResult& r) {
     row["gains"] = {{"units_given", kGainUnitNames.Name(c.controller.units)},
                     {"report_units", VectorJson(c.gains_report)},
                     {"si", VectorJson(c.gains_si)}};
+    row["controller"] = StateFeedbackJson(c.gains_si);
     row["four_dof"] = {{"eigenvalues", ComplexList(c.four_dof_eigenvalues, 8)},
                        {"damping_ratios", DampingRatios(c.four_dof_eigenvalues, 0, 8)},
                        {"max_real_part_per_s", MaxReal(c.four_dof_eigenvalues, 0, 8)}};

@@ -101,4 +101,27 @@ std::vector<PlotSpec> LoopPlots(const std::string& csv) {
   return {magnitude, phase, nyquist};
 }
 
+namespace {
+nlohmann::json RowsJson(const Eigen::MatrixXd& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+}  // namespace
+
+nlohmann::json ControllerJson(const std::string& structure, const StateSpaceSystem& k) {
+  std::string error;
+  if (!k.IsValid(&error)) throw std::logic_error(error);  // no invented or non-finite value is written
+  return {{"structure", structure}, {"states", k.states}, {"inputs", k.inputs}, {"outputs", k.outputs},
+          {"A", RowsJson(k.a)},     {"B", RowsJson(k.b)},   {"C", RowsJson(k.c)},   {"D", RowsJson(k.d)}};
+}
+
+nlohmann::json StateFeedbackJson(const Vector8d& gains_si) {
+  return ControllerJson("state_feedback", StateFeedbackController(gains_si));
+}
+
 }  // namespace antenna

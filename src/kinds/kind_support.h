@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "kinds/problem.h"
+#include "design/controller.h"
 #include "robust/loop_margins.h"
 #include "model/antenna_model.h"
 
@@ -26,6 +27,13 @@ void SetIntegrationEnding(const IntegrationResult& integration, const std::strin
 /// The loop margins as JSON: a margin without its crossover is absent
 /// (python-control reports inf there; JSON has no infinity).
 nlohmann::json LoopMarginsJson(const LoopMargins& m);
+
+/// A controller as its state-space system (design/controller.h): structure,
+/// states, inputs, outputs, and A, B, C, D as arrays of rows (an empty
+/// matrix of r rows is r empty rows), SI units; MATLAB's ss(A, B, C, D).
+nlohmann::json ControllerJson(const std::string& structure, const StateSpaceSystem& k);
+/// The state feedback u = -k^T z of SI gains as ControllerJson.
+nlohmann::json StateFeedbackJson(const Vector8d& gains_si);
 
 /// omega, |L| [dB], phase [deg], Re L, Im L: the Bode and Nyquist table.
 std::string LoopResponseCsv(const std::vector<LoopFrequencyPoint>& points);

@@ -285,6 +285,7 @@ JobOutcome MonteCarloOutcome(const Problem& problem, const MonteCarloJobInput& i
   j["gains"]["units_given"] = kGainUnitNames.Name(input.gain_units);
   j["gains"]["report_units"] = VectorJson(r.gains_report);
   j["gains"]["si"] = VectorJson(r.gains_si);
+  j["controller"] = StateFeedbackJson(r.gains_si);
   json params = json::array();
   for (const UncertainParameter& p : input.uncertainty.parameters) {
     const ModelParameterField* f = FindModelParameter(p.key);

@@ -108,6 +108,7 @@ JobOutcome ResponseKind::Run(const Problem& problem, const Input& input, const R
     out.summary["gains"]["units_given"] = kGainUnitNames.Name(in.gain_units);
     out.summary["gains"]["report_units"] = VectorJson(si / model.normalization_kgm2());
     out.summary["gains"]["si"] = VectorJson(si);
+    out.summary["controller"] = StateFeedbackJson(si);
   }
   const ResponseJobResult r = RunResponseJob(model, in);
   out.summary.update(Summary(r, in.integrator));

@@ -134,6 +134,7 @@ JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const
     out.summary["gains"] = {{"units_given", kGainUnitNames.Name(chosen.units)},
                             {"report_units", VectorJson(chosen.gains_si / model.normalization_kgm2())},
                             {"si", VectorJson(chosen.gains_si)}};
+    out.summary["controller"] = StateFeedbackJson(chosen.gains_si);
   }
   out.summary["design"] = design;
   char why[200];

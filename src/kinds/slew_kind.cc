@@ -194,6 +194,7 @@ void ResolveSlewGains(const AntennaModel& model, SlewJobInput* in, nlohmann::jso
   (*summary)["gains"] = {{"units_given", kGainUnitNames.Name(in->gain_units)},
                          {"report_units", VectorJson(si / model.normalization_kgm2())},
                          {"si", VectorJson(si)}};
+  (*summary)["controller"] = StateFeedbackJson(si);
 }
 
 nlohmann::json SlewSummary(const SlewJobInput& in, const SlewJobResult& r) { return Summary(in, r); }
