@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(kernels_benchmark kernels_benchmark.cc)
-target_link_libraries(kernels_benchmark PRIVATE antenna_io antenna_solvers benchmark::benchmark)
+target_link_libraries(kernels_benchmark PRIVATE antenna_io antenna_solvers antenna_fe benchmark::benchmark)
 
 add_executable(fe_scale_benchmark fe_scale_benchmark.cc)
 target_link_libraries(fe_scale_benchmark PRIVATE antenna_fe benchmark::benchmark)

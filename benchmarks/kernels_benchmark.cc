@@ -4,6 +4,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include "fe/fe_maneuver.h"
+#include "sim/torque_profile.h"
+
 #include "design/closed_loop.h"
 #include "design/eigop.h"
 #include "design/formulation.h"
@@ -131,7 +134,7 @@ BENCHMARK(BM_TorquePeaksWithGradient)->Arg(1)->Arg(10)->Arg(20)->Arg(40)->ArgNam
 
 FormulationOptions Formulation(int kind) {
   FormulationOptions f;
-  f.kind = kind == 0 ? FormulationKind::kMinNorm : kind == 1 ? FormulationKind::kMaxDecay : FormulationKind::kMinPeakTorque;
+  f.objective = kind == 0 ? "min_norm" : kind == 1 ? "max_decay" : "min_peak_torque";
   f.initial_deviation = Tau2();
   return f;
 }
@@ -169,6 +172,28 @@ void BM_GradientSolverStart(benchmark::State& state) {
   state.counters["evaluations"] = evaluations;
 }
 BENCHMARK(BM_GradientSolverStart)->Arg(0)->Arg(1)->Arg(2)->ArgName("kind")->Unit(benchmark::kMillisecond);
+
+// The slew on the FE mast (fe/fe_maneuver.h) as the fe_modes job runs it:
+// 200 elements, 8 beam modes, the 30 Nm bang-bang to 90 deg, on the shared
+// integrator (DOP853, rtol 1e-10, atol 1e-12). The target: <= 0.3 s.
+void BM_FeSlew(benchmark::State& state) {
+  const SystemParameters p;
+  BeamMesh mesh;
+  mesh.elements = 200;
+  const AntennaModel model(p, ModelVariant::kConsistent);
+  const TorqueProfile profile = BangBangProfile(30.0, model.RigidAntennaInertia(), std::numbers::pi / 2);
+  FeManeuverOptions options;
+  options.beam_modes = static_cast<int>(state.range(0));
+  FeManeuverResult r;
+  for (auto _ : state) {
+    r = SimulateFeManeuver(p, mesh, profile, std::numbers::pi / 2, options);
+    benchmark::DoNotOptimize(r.q.data());
+  }
+  state.counters["rhs_evaluations"] = static_cast<double>(r.stats.rhs_evaluations);
+  state.counters["steps"] = static_cast<double>(r.stats.steps);
+  state.counters["completed"] = r.completed() ? 1 : 0;
+}
+BENCHMARK(BM_FeSlew)->Arg(8)->ArgName("beam_modes")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace antenna

@@ -144,7 +144,7 @@ TEST(Dop853, SolvesTheHarmonicOscillatorAtTheMethodsOrder) {
   x[0] = 1.0;
   x[1] = 0.5;
   double worst = 0.0;
-  const long steps = IntegrateSegmentDop853(
+  const long steps = IntegrateSegmentDop853<State>(
       system, x, times.begin(), times.end(), 1e-3, 1e-12, 1e-14, 100000,
       [&](const State& s, double t) {
         worst = std::max(worst, std::abs(s[0] - std::cos(w * t)));
@@ -161,7 +161,7 @@ TEST(Dop853, SolvesTheHarmonicOscillatorAtTheMethodsOrder) {
     const int n = static_cast<int>(std::lround(2.0 / h));
     for (int i = 0; i < n; ++i) {
       const std::vector<double> one = {i * h, (i + 1) * h};
-      const long taken = IntegrateSegmentDop853(system, y, one.begin(), one.end(), h, 1.0, 1.0, 10,
+      const long taken = IntegrateSegmentDop853<State>(system, y, one.begin(), one.end(), h, 1.0, 1.0, 10,
                                                 [](const State&, double) {});
       EXPECT_EQ(taken, 1);
     }
@@ -170,6 +170,81 @@ TEST(Dop853, SolvesTheHarmonicOscillatorAtTheMethodsOrder) {
   const double e1 = error_with_step(0.2), e2 = error_with_step(0.1);
   EXPECT_GT(std::log2(e1 / e2), 7.0);
   EXPECT_LT(std::log2(e1 / e2), 9.5);
+}
+
+// The integrator on a state of any size: the same 8-state system as a
+// fixed-size State and as a DynamicState gives the same numbers, bit for
+// bit (one DOP853, one CVODE code, instantiated twice), and a 20-state chain
+// of oscillators x_k'' = -w_k^2 x_k (the FE slew's size) meets its closed
+// form with every method, the breakpoints and the terminations included.
+TEST(Integrator, AnyStateSizeTakesTheSamePathAsTheFixedOne) {
+  const OdeSystem fixed = [](const State& x, State& dx, double t) {
+    for (int k = 0; k < 4; ++k) {
+      dx[k] = x[4 + k];
+      dx[4 + k] = -(k + 1.0) * x[k] - 0.01 * x[4 + k] + (t < 1.0 ? 0.3 : -0.2);
+    }
+  };
+  const DynamicOdeSystem dynamic = [&](const DynamicState& x, DynamicState& dx, double t) {
+    State xs, ds;
+    std::copy(x.begin(), x.end(), xs.begin());
+    fixed(xs, ds, t);
+    std::copy(ds.begin(), ds.end(), dx.begin());
+  };
+  const std::vector<double> breaks = {0.0, 1.0, 3.0};
+  const std::vector<double> times = OutputTimes(0.0, 3.0, 31, breaks);
+  State x0{};
+  x0[0] = 0.1;
+  x0[6] = -0.2;
+  for (IntegratorMethod method : {IntegratorMethod::kDop853, IntegratorMethod::kCvodeAdams,
+                                  IntegratorMethod::kDopri5, IntegratorMethod::kBulirschStoerDense}) {
+    IntegratorOptions o;
+    o.method = method;
+    o.relative_tolerance = 1e-10;
+    o.absolute_tolerance = 1e-12;
+    const IntegrationResult a = Integrate(fixed, x0, times, breaks, o);
+    const DynamicIntegrationResult b = Integrate(dynamic, DynamicState(x0.begin(), x0.end()), times, breaks, o);
+    ASSERT_TRUE(a.completed() && b.completed()) << ToString(method);
+    ASSERT_EQ(a.x.size(), b.x.size());
+    EXPECT_EQ(a.stats.rhs_evaluations, b.stats.rhs_evaluations) << ToString(method);
+    for (size_t i = 0; i < a.x.size(); ++i) {
+      for (int j = 0; j < 8; ++j) ASSERT_EQ(a.x[i][j], b.x[i][j]) << ToString(method) << " t " << a.t[i];
+    }
+  }
+  // 10 oscillators (20 states), w_k = k + 1, from x_k = 1: x_k = cos(w_k t).
+  const int m = 10;
+  const DynamicOdeSystem chain = [m](const DynamicState& x, DynamicState& dx, double) {
+    for (int k = 0; k < m; ++k) {
+      dx[k] = x[m + k];
+      dx[m + k] = -(k + 1.0) * (k + 1.0) * x[k];
+    }
+  };
+  DynamicState y0(2 * m, 0.0);
+  std::fill(y0.begin(), y0.begin() + m, 1.0);
+  const std::vector<double> grid = OutputTimes(0.0, 2.0, 21, {1.0});
+  for (IntegratorMethod method : {IntegratorMethod::kDop853, IntegratorMethod::kCvodeAdams,
+                                  IntegratorMethod::kFehlberg78, IntegratorMethod::kBulirschStoer}) {
+    IntegratorOptions o;
+    o.method = method;
+    o.relative_tolerance = 1e-11;
+    o.absolute_tolerance = 1e-13;
+    const DynamicIntegrationResult r = Integrate(chain, y0, grid, {1.0}, o);
+    ASSERT_TRUE(r.completed()) << ToString(method) << ": " << r.message;
+    double worst = 0.0;
+    for (size_t i = 0; i < r.t.size(); ++i) {
+      ASSERT_EQ(r.x[i].size(), static_cast<size_t>(2 * m));
+      for (int k = 0; k < m; ++k) worst = std::max(worst, std::abs(r.x[i][k] - std::cos((k + 1.0) * r.t[i])));
+    }
+    // rtol 1e-11 per step over ~1e3 steps of the fastest (w = 10)
+    // oscillator: 1e-7 holds for every method here (CVODE's Adams is the
+    // loosest).
+    EXPECT_LT(worst, 1e-7) << ToString(method);
+  }
+  // A cap on the steps is a typed ending with the outputs before it.
+  IntegratorOptions capped;
+  capped.max_steps = 3;
+  const DynamicIntegrationResult stopped = Integrate(chain, y0, OutputTimes(0.0, 50.0, 2, {}), {}, capped);
+  EXPECT_EQ(stopped.termination, IntegrationTermination::kMaxSteps);
+  EXPECT_THROW(Integrate(chain, DynamicState{}, grid, {}, IntegratorOptions{}), std::invalid_argument);
 }
 
 // The maneuver of the speed target (0 -> tau2 + 70 s, rtol 1e-10, atol 1e-12,

@@ -226,10 +226,32 @@ TEST(FeManeuver, MotorWorkEqualsTheEnergyAndTheSlewEndsNearThePitch) {
   FeManeuverOptions options;
   options.beam_modes = 4;
   const FeManeuverResult r = SimulateFeManeuver(p, mesh, profile, std::numbers::pi / 2, options);
-  ASSERT_TRUE(r.completed);
+  ASSERT_TRUE(r.completed()) << r.message;
   EXPECT_LT(r.energy_balance_error, 1e-9);
   EXPECT_NEAR(r.gimbal_angle_rad, std::numbers::pi / 2, 1e-4);
   EXPECT_GT(std::abs(r.top_slope_rad), 1e-6);  // the mast does move
+}
+
+// The FE slew runs on the 4-DOF maneuver's integrator: its time limit is a
+// typed ending (the state where it stopped), not an exception.
+TEST(FeManeuver, TheTimeLimitIsATypedEnding) {
+  const SystemParameters p;
+  BeamMesh mesh;
+  mesh.elements = 20;
+  const AntennaModel model(p, ModelVariant::kConsistent);
+  const TorqueProfile profile = BangBangProfile(30.0, model.RigidAntennaInertia(), std::numbers::pi / 2);
+  RunControl control;
+  control.set_time_limit_s(1e-9);
+  FeManeuverOptions options;
+  options.beam_modes = 4;
+  options.integrator.control = &control;
+  const FeManeuverResult r = SimulateFeManeuver(p, mesh, profile, std::numbers::pi / 2, options);
+  EXPECT_EQ(r.termination, IntegrationTermination::kTimeLimit);
+  EXPECT_FALSE(r.completed());
+  options.integrator.control = nullptr;
+  options.integrator.max_steps = 5;  // steps between two switches
+  EXPECT_EQ(SimulateFeManeuver(p, mesh, profile, std::numbers::pi / 2, options).termination,
+            IntegrationTermination::kMaxSteps);
 }
 
 TEST(FeManeuver, UnclippedResponseEqualsTheMatrixExponential) {

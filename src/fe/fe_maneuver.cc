@@ -19,7 +19,6 @@ namespace {
 namespace odeint = boost::numeric::odeint;
 using StateVector = std::vector<double>;
 
-struct EvaluationCap {};
 
 // The maneuver model of fe_maneuver.h.
 class ManeuverModel {
@@ -110,11 +109,7 @@ bool FeManeuverOptions::IsValid(std::string* error) const {
   };
   if (beam_modes < 1 || beam_modes > kMaxManeuverBeamModes)
     return fail("maneuver_beam_modes: must be between 1 and " + std::to_string(kMaxManeuverBeamModes));
-  if (!(relative_tolerance >= 1e-15 && relative_tolerance < 1.0)) return fail("rtol: must be in [1e-15, 1)");
-  if (!(absolute_tolerance > 0.0 && absolute_tolerance < 1.0)) return fail("atol: must be in (0, 1)");
-  if (max_rhs_evaluations < 1 || max_rhs_evaluations > 1000000000L)
-    return fail("max_rhs_evaluations: must be between 1 and 1e9");
-  return true;
+  return integrator.IsValid(error);
 }
 
 FeManeuverResult SimulateFeManeuver(const SystemParameters& p, const BeamMesh& mesh, const TorqueProfile& profile,
@@ -123,6 +118,7 @@ FeManeuverResult SimulateFeManeuver(const SystemParameters& p, const BeamMesh& m
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
   if (!mesh.IsValid(&error)) throw std::invalid_argument("fe: " + error);
   if (!profile.IsValid(&error)) throw std::invalid_argument(error);
+  if (profile.torques_Nm.empty()) throw std::invalid_argument("the FE slew needs a torque profile");
   if (options.beam_modes >= mesh.coordinates())
     throw std::invalid_argument("maneuver_beam_modes: the mesh has only " + std::to_string(mesh.coordinates()) +
                                 " coordinates");
@@ -132,43 +128,37 @@ FeManeuverResult SimulateFeManeuver(const SystemParameters& p, const BeamMesh& m
   out.end_time_s = profile.end_time_s();
   out.final_pitch_rad = final_pitch_rad;
 
-  double torque = 0.0;
-  long evaluations = 0;
   Eigen::MatrixXd mass(n, n);
   Eigen::VectorXd h(n);
-  auto rhs = [&](const StateVector& y, StateVector& dy, double) {
-    if (++evaluations > options.max_rhs_evaluations) throw EvaluationCap{};
-    if (options.control && evaluations % 256 == 0 && options.control->TimeUp()) throw TimeLimitReached{};
+  // The motor's torque by the profile (the 4-DOF simulation's convention,
+  // sim/simulation.h: each switch time starts its segment).
+  const DynamicOdeSystem rhs = [&](const DynamicState& y, DynamicState& dy, double t) {
     const Eigen::Map<const Eigen::VectorXd> pos(y.data(), n), vel(y.data() + n, n);
     model.Terms(pos, vel, &mass, &h);
     Eigen::VectorXd force = -h - model.Restoring(pos, vel);
-    force(n - 2) += torque;  // the motor's virtual work u d(th3)
+    force(n - 2) += profile.TorqueAt(t);  // the motor's virtual work u d(th3)
     Eigen::Map<Eigen::VectorXd>(dy.data(), n) = vel;
     Eigen::Map<Eigen::VectorXd>(dy.data() + n, n) = mass.ldlt().solve(force);
   };
-  StateVector y(2 * n, 0.0);
-  auto stepper = odeint::make_controlled<odeint::runge_kutta_dopri5<StateVector>>(options.absolute_tolerance,
-                                                                                   options.relative_tolerance);
+  // The outputs are the switch times: the energy balance is checked at each.
+  const std::vector<double>& switches = profile.switch_times_s;
+  const DynamicIntegrationResult run =
+      Integrate(rhs, DynamicState(2 * n, 0.0), switches, switches, options.integrator);
+  out.termination = run.termination;
+  out.message = run.message;
+  out.stats = run.stats;
+  if (run.x.empty()) return out;
   const bool dissipative = p.gimbal.damping_Nms_per_rad != 0.0;
   double work = 0.0, worst = 0.0, largest = 0.0;
-  try {
-    for (size_t k = 0; k < profile.torques_Nm.size(); ++k) {
-      torque = profile.torques_Nm[k];
-      const double gimbal_before = y[n - 2];
-      odeint::integrate_adaptive(stepper, rhs, y, profile.switch_times_s[k], profile.switch_times_s[k + 1],
-                                 1e-3);
-      work += torque * (y[n - 2] - gimbal_before);
-      const Eigen::Map<const Eigen::VectorXd> pos(y.data(), n), vel(y.data() + n, n);
-      const double energy = model.Energy(pos, vel);
-      largest = std::max(largest, std::abs(energy));
-      worst = std::max(worst, std::abs(energy - work));
-    }
-    out.completed = true;
-  } catch (const EvaluationCap&) {
-    out.completed = false;
+  for (size_t k = 0; k + 1 < run.x.size(); ++k) {
+    work += profile.torques_Nm[k] * (run.x[k + 1][n - 2] - run.x[k][n - 2]);
+    const Eigen::Map<const Eigen::VectorXd> pos(run.x[k + 1].data(), n), vel(run.x[k + 1].data() + n, n);
+    const double energy = model.Energy(pos, vel);
+    largest = std::max(largest, std::abs(energy));
+    worst = std::max(worst, std::abs(energy - work));
   }
-  out.rhs_evaluations = std::min(evaluations, options.max_rhs_evaluations);
   out.energy_balance_error = !dissipative && largest > 0.0 ? worst / largest : 0.0;
+  const DynamicState& y = run.x.back();
   const Eigen::Map<const Eigen::VectorXd> pos(y.data(), n), vel(y.data() + n, n);
   // FeSystem's coordinates: the beam's 2n, then th3 - alpha and th4.
   const int r = model.beam_modes(), beam = mesh.coordinates();

@@ -26,6 +26,7 @@
 #include "design/closed_loop.h"
 #include "fe/fe_analysis.h"
 #include "fe/fe_system.h"
+#include "sim/integrator.h"
 #include "sim/torque_profile.h"
 
 namespace antenna {
@@ -33,20 +34,29 @@ namespace antenna {
 /// Bound on the beam modes of the maneuver model.
 inline constexpr int kMaxManeuverBeamModes = 200;
 
+/// The integrator of the FE slew: the 4-DOF maneuver's (sim/integrator.h),
+/// DOP853 at rtol 1e-10, atol 1e-12 (the state's angles are O(1) rad, the
+/// beam's modal coordinates O(1e-3)); the time limit through its control.
+inline IntegratorOptions FeManeuverIntegrator() {
+  IntegratorOptions o;
+  o.relative_tolerance = 1e-10;
+  o.absolute_tolerance = 1e-12;
+  return o;
+}
+
 struct FeManeuverOptions {
   int beam_modes = 20;               ///< r, 1..kMaxManeuverBeamModes
-  double relative_tolerance = 1e-10;  ///< Odeint dopri5 error control
-  double absolute_tolerance = 1e-12;
-  long max_rhs_evaluations = 50000000;
-  /// The time limit, checked every 256 right-hand sides (throws
-  /// TimeLimitReached); null: none.
-  const RunControl* control = nullptr;
+  IntegratorOptions integrator = FeManeuverIntegrator();
   bool IsValid(std::string* error) const;
 };
 
 struct FeManeuverResult {
-  bool completed = false;            ///< false: max_rhs_evaluations reached
-  long rhs_evaluations = 0;
+  /// How the integration ended (time_limit, max_steps, diverged: the state
+  /// at the last output reached, or none).
+  IntegrationTermination termination = IntegrationTermination::kFailed;
+  std::string message;
+  IntegrationStats stats;
+  bool completed() const { return termination == IntegrationTermination::kCompleted; }
   double end_time_s = 0.0;           ///< the profile's last switch (tau2)
   Eigen::VectorXd q, qd;             ///< at the end, in FeSystem coordinates at the final pitch
   double final_pitch_rad = 0.0;      ///< the pitch the deviations are taken from

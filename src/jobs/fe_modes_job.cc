@@ -74,10 +74,11 @@ void Responses(const SystemParameters& p, const FeModesJobInput& in, const Anten
       BangBangProfile(opt.saturation_Nm, consistent.RigidAntennaInertia(), in.pitch_angle_rad);
   FeManeuverOptions mo;
   mo.beam_modes = opt.maneuver_beam_modes;
-  mo.control = in.control;
+  mo.integrator.control = in.control;
   FeSlew slew;
   slew.maneuver = SimulateFeManeuver(p, s.mesh, profile, in.pitch_angle_rad, mo);
-  if (!slew.maneuver.completed) throw std::runtime_error("the FE slew reached its evaluation cap");
+  if (slew.maneuver.termination == IntegrationTermination::kTimeLimit) throw TimeLimitReached{};
+  if (!slew.maneuver.completed()) throw std::runtime_error("the FE slew: " + slew.maneuver.message);
   const Eigen::MatrixXd phi = r->modes.vectors.leftCols(opt.modes);
   auto project = [&](const Eigen::VectorXd& q, Eigen::VectorXd* eta, double* residual) {
     *eta = phi.transpose() * (s.mass * q);

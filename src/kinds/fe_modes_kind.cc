@@ -123,7 +123,9 @@ json Summary(const FeModesJobInput& in, const FeModesJobResult& r) {
   if (r.slew) {
     const FeManeuverResult& m = r.slew->maneuver;
     j["slew"] = {{"end_time_s", m.end_time_s},
-                 {"rhs_evaluations", m.rhs_evaluations},
+                 {"rhs_evaluations", m.stats.rhs_evaluations},
+                 {"steps", m.stats.steps},
+                 {"integrator", ToString(FeManeuverIntegrator().method)},
                  {"energy_balance_error", m.energy_balance_error},
                  {"gimbal_angle_rad", m.gimbal_angle_rad},
                  {"top_slope_rad", m.top_slope_rad},

@@ -9,46 +9,64 @@
 namespace antenna {
 namespace {
 
-constexpr int kN = 8;            // state size
 constexpr double kSafety = 0.9;  // dop853.f's FAC
 constexpr double kMinFactor = 0.2;
 constexpr double kMaxFactor = 10.0;
 
-using Stages = std::array<State, dop853::kExtendedStages>;
+template <class S>
+using Stages = std::array<S, dop853::kExtendedStages>;
+
+// A state of x's size, zero: State{} or a vector of x.size() zeros.
+inline State ZeroLike(const State&) { return State{}; }
+inline DynamicState ZeroLike(const DynamicState& x) { return DynamicState(x.size(), 0.0); }
+
+// The state size: a constant for State (the loops unroll), x.size() else.
+inline constexpr int SizeOf(const State&) { return 8; }
+inline int SizeOf(const DynamicState& x) { return static_cast<int>(x.size()); }
 
 // y + h sum_{j < s} a_j K_j, the zero coefficients of the tableau skipped;
-// the inner loop runs over the state's components (vectorized).
-inline void StageState(const State& y, const Stages& k, const double* a, int s, double h, State* out) {
-  State sum{};
+// the inner loop runs over the state's components (vectorized). `out`
+// accumulates the sum first (no temporary: no allocation for a vector).
+template <class S>
+inline void StageState(const S& y, const Stages<S>& k, const double* a, int s, double h, S* out) {
+  const int n = SizeOf(y);
+  for (int i = 0; i < n; ++i) (*out)[i] = 0.0;
   for (int j = 0; j < s; ++j) {
     if (a[j] == 0.0) continue;
     const double aj = a[j];
-    for (int i = 0; i < kN; ++i) sum[i] += aj * k[j][i];
+    for (int i = 0; i < n; ++i) (*out)[i] += aj * k[j][i];
   }
-  for (int i = 0; i < kN; ++i) (*out)[i] = y[i] + h * sum[i];
+  for (int i = 0; i < n; ++i) (*out)[i] = y[i] + h * (*out)[i];
 }
 
 }  // namespace
 
-long IntegrateSegmentDop853(const OdeSystem& system, State& x,
+template <class S>
+long IntegrateSegmentDop853(const BasicOdeSystem<S>& system, S& x,
                             std::vector<double>::const_iterator begin,
                             std::vector<double>::const_iterator end, double initial_step,
                             double rtol, double atol, int max_steps,
-                            const std::function<void(const State&, double)>& observer) {
+                            const std::function<void(const S&, double)>& observer) {
   using namespace dop853;
+  const int kN = SizeOf(x);
   const double t_end = *(end - 1);
   double t = *begin;
   observer(x, t);
   auto next_output = begin + 1;
   if (next_output == end) return 0;
 
-  Stages k;
+  // Every buffer once, of x's size.
+  const S zero = ZeroLike(x);
+  Stages<S> k;
+  k.fill(zero);
+  S y_new = zero, tmp = zero, err5 = zero, err3 = zero, f_old = zero, out = zero;
+  std::array<S, 7> f;
+  f.fill(zero);
   system(x, k[0], t);
   double h = std::min(initial_step, t_end - t);
   bool last_rejected = false;
   long accepted = 0;
   int steps_since_output = 0;
-  State y_new, tmp;
   while (next_output != end) {
     if (++steps_since_output > max_steps) throw Dop853NoProgress{t, false};
     // As dop853.f: a step that would leave less than 1 % of itself before
@@ -66,7 +84,7 @@ long IntegrateSegmentDop853(const OdeSystem& system, State& x,
     StageState(x, k, kA[kStages], kStages, h, &y_new);  // row 12 of A is B
     system(y_new, k[kStages], t + h);
     // Error estimate (dop853.f).
-    State err5{}, err3{};
+    for (int i = 0; i < kN; ++i) err5[i] = err3[i] = 0.0;
     for (int j = 0; j < kStages; ++j) {
       const double w5 = kE5[j], w3 = kA[kStages][j] - kE3Minus[j];
       for (int i = 0; i < kN; ++i) {
@@ -91,7 +109,7 @@ long IntegrateSegmentDop853(const OdeSystem& system, State& x,
     // Accepted: report the output times in (t, t + h].
     const double t_new = last ? t_end : t + h;
     bool extended = false;
-    State f_old = k[0];
+    f_old = k[0];
     while (next_output != end && *next_output <= t_new) {
       if (*next_output == t_new) {
         observer(y_new, t_new);
@@ -105,7 +123,6 @@ long IntegrateSegmentDop853(const OdeSystem& system, State& x,
           extended = true;
         }
         // F_0..F_6 (dop853.f's CONT), then Horner in theta and 1 - theta.
-        std::array<State, 7> f;
         for (int i = 0; i < kN; ++i) {
           const double dy = y_new[i] - x[i];
           f[0][i] = dy;
@@ -118,7 +135,6 @@ long IntegrateSegmentDop853(const OdeSystem& system, State& x,
           }
         }
         const double theta = (*next_output - t) / h, theta1 = 1.0 - theta;
-        State out;
         for (int i = 0; i < kN; ++i) {
           double v = 0.0;
           for (int r = 6; r >= 0; --r) {
@@ -143,5 +159,13 @@ long IntegrateSegmentDop853(const OdeSystem& system, State& x,
   }
   return accepted;
 }
+
+template long IntegrateSegmentDop853<State>(const OdeSystem&, State&, std::vector<double>::const_iterator,
+                                            std::vector<double>::const_iterator, double, double, double, int,
+                                            const std::function<void(const State&, double)>&);
+template long IntegrateSegmentDop853<DynamicState>(const DynamicOdeSystem&, DynamicState&,
+                                                   std::vector<double>::const_iterator,
+                                                   std::vector<double>::const_iterator, double, double, double,
+                                                   int, const std::function<void(const DynamicState&, double)>&);
 
 }  // namespace antenna

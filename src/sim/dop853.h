@@ -36,11 +36,13 @@ struct Dop853NoProgress {
 /// included); the last output time is stepped onto exactly. Returns the
 /// number of accepted steps; `rhs_evaluations` (if not null) is increased by
 /// the evaluations made.
-long IntegrateSegmentDop853(const OdeSystem& system, State& x,
+/// S is State or DynamicState (instantiated in dop853.cc).
+template <class S>
+long IntegrateSegmentDop853(const BasicOdeSystem<S>& system, S& x,
                             std::vector<double>::const_iterator begin,
                             std::vector<double>::const_iterator end, double initial_step,
                             double relative_tolerance, double absolute_tolerance, int max_steps,
-                            const std::function<void(const State&, double)>& observer);
+                            const std::function<void(const S&, double)>& observer);
 
 }  // namespace antenna
 

@@ -53,11 +53,12 @@ struct Diverged {
 
 // Records the outputs; the first time of a segment after the first is the
 // previous segment's last and is skipped.
+template <class S>
 struct Recorder {
-  IntegrationResult* out;
+  BasicIntegrationResult<S>* out;
   bool skip_first;
   bool first = true;
-  void operator()(const State& state, double t) {
+  void operator()(const S& state, double t) {
     for (double v : state) {
       if (!(std::abs(v) <= kDivergenceBound)) throw Diverged{t};
     }
@@ -71,23 +72,21 @@ struct Recorder {
   }
 };
 
-template <class Stepper>
-size_t IntegrateSegment(Stepper stepper, const OdeSystem& counted, State& x,
+template <class Stepper, class S>
+size_t IntegrateSegment(Stepper stepper, const BasicOdeSystem<S>& counted, S& x,
                         std::vector<double>::const_iterator begin,
                         std::vector<double>::const_iterator end, double dt, int max_steps,
-                        IntegrationResult* out, bool skip_first) {
-  Recorder observer{out, skip_first};
+                        BasicIntegrationResult<S>* out, bool skip_first) {
+  Recorder<S> observer{out, skip_first};
   return odeint::integrate_times(stepper, counted, x, begin, end, dt, std::ref(observer),
                                  odeint::max_step_checker(max_steps));
 }
 
-}  // namespace
-
-IntegrationResult Integrate(const OdeSystem& system, const State& x0,
-                            const std::vector<double>& times,
-                            const std::vector<double>& breakpoints,
-                            const IntegratorOptions& options) {
-  IntegrationResult out;
+template <class S>
+BasicIntegrationResult<S> IntegrateAnySize(const BasicOdeSystem<S>& system, const S& x0,
+                                           const std::vector<double>& times, const std::vector<double>& breakpoints,
+                                           const IntegratorOptions& options) {
+  BasicIntegrationResult<S> out;
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
   if (times.size() < 2) throw std::invalid_argument("Integrate: need at least two output times");
@@ -95,7 +94,7 @@ IntegrationResult Integrate(const OdeSystem& system, const State& x0,
   const RunControl* control = options.control;
   const double t_first = times.front(), span_all = times.back() - times.front();
   const RunControl::Clock::time_point started = RunControl::Clock::now();
-  const OdeSystem counted = [&](const State& x, State& dxdt, double t) {
+  const BasicOdeSystem<S> counted = [&](const S& x, S& dxdt, double t) {
     if (control && (++rhs & 1023) == 0) {
       if (control->TimeUp()) throw TimeLimitReached{};
       control->Report("integrating", t - t_first, span_all, "s", started);
@@ -111,7 +110,7 @@ IntegrationResult Integrate(const OdeSystem& system, const State& x0,
   std::sort(ends.begin(), ends.end());
   ends.push_back(times.back());
 
-  State x = x0;
+  S x = x0;
   auto seg_begin = times.begin();
   const double atol = options.absolute_tolerance, rtol = options.relative_tolerance;
   try {
@@ -126,34 +125,34 @@ IntegrationResult Integrate(const OdeSystem& system, const State& x0,
       switch (options.method) {
         case IntegratorMethod::kDopri5:
           steps = IntegrateSegment(
-              odeint::make_dense_output(atol, rtol, odeint::runge_kutta_dopri5<State>()), counted,
+              odeint::make_dense_output(atol, rtol, odeint::runge_kutta_dopri5<S>()), counted,
               x, seg_begin, seg_end, dt, options.max_steps, &out, skip_first);
           break;
         case IntegratorMethod::kFehlberg78:
           steps = IntegrateSegment(
-              odeint::make_controlled(atol, rtol, odeint::runge_kutta_fehlberg78<State>()),
+              odeint::make_controlled(atol, rtol, odeint::runge_kutta_fehlberg78<S>()),
               counted, x, seg_begin, seg_end, dt, options.max_steps, &out, skip_first);
           break;
         case IntegratorMethod::kBulirschStoer:
           // Few output times: cheaper than the dense variant, which spends a
           // third of its instructions in boost::math factorials (callgrind,
           // design/performance.md).
-          steps = IntegrateSegment(odeint::bulirsch_stoer<State>(atol, rtol), counted, x,
+          steps = IntegrateSegment(odeint::bulirsch_stoer<S>(atol, rtol), counted, x,
                                    seg_begin, seg_end, dt, options.max_steps, &out, skip_first);
           break;
         case IntegratorMethod::kBulirschStoerDense:
-          steps = IntegrateSegment(odeint::bulirsch_stoer_dense_out<State>(atol, rtol), counted, x,
+          steps = IntegrateSegment(odeint::bulirsch_stoer_dense_out<S>(atol, rtol), counted, x,
                                    seg_begin, seg_end, dt, options.max_steps, &out, skip_first);
           break;
         case IntegratorMethod::kDop853: {
-          Recorder observer{&out, skip_first};
-          steps = static_cast<size_t>(IntegrateSegmentDop853(
+          Recorder<S> observer{&out, skip_first};
+          steps = static_cast<size_t>(IntegrateSegmentDop853<S>(
               counted, x, seg_begin, seg_end, dt, rtol, atol, options.max_steps, std::ref(observer)));
           break;
         }
         case IntegratorMethod::kCvodeAdams: {
-          Recorder observer{&out, skip_first};
-          steps = static_cast<size_t>(IntegrateSegmentCvodeAdams(
+          Recorder<S> observer{&out, skip_first};
+          steps = static_cast<size_t>(IntegrateSegmentCvodeAdams<S>(
               counted, x, seg_begin, seg_end, dt, rtol, atol, options.max_steps, std::ref(observer)));
           break;
         }
@@ -194,6 +193,20 @@ IntegrationResult Integrate(const OdeSystem& system, const State& x0,
   }
   out.stats.rhs_evaluations = rhs;
   return out;
+}
+
+}  // namespace
+
+IntegrationResult Integrate(const OdeSystem& system, const State& x0, const std::vector<double>& times,
+                            const std::vector<double>& breakpoints, const IntegratorOptions& options) {
+  return IntegrateAnySize<State>(system, x0, times, breakpoints, options);
+}
+
+DynamicIntegrationResult Integrate(const DynamicOdeSystem& system, const DynamicState& x0,
+                                   const std::vector<double>& times, const std::vector<double>& breakpoints,
+                                   const IntegratorOptions& options) {
+  if (x0.empty()) throw std::invalid_argument("Integrate: the state is empty");
+  return IntegrateAnySize<DynamicState>(system, x0, times, breakpoints, options);
 }
 
 }  // namespace antenna

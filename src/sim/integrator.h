@@ -1,10 +1,13 @@
 #ifndef ANTENNA_SIM_INTEGRATOR_H_
 #define ANTENNA_SIM_INTEGRATOR_H_
 
-// Integration of x' = f(x, t) for the 8-state model: DOP853 with its dense
-// output (sim/dop853.h, the default), Boost.Odeint's steppers, or SUNDIALS
-// CVODE Adams (sim/sundials_integrator.h), restarting at every breakpoint
-// so that no step crosses a discontinuity of f.
+// Integration of x' = f(x, t) for a state of any size: the 4-DOF model's 8
+// states (a fixed-size std::array, the fast path) or any other system's
+// (DynamicState: the FE mast's slew). DOP853 with its dense output
+// (sim/dop853.h, the default), Boost.Odeint's steppers, or SUNDIALS CVODE
+// Adams (sim/sundials_integrator.h), restarting at every breakpoint so that
+// no step crosses a discontinuity of f; the same options, terminations and
+// time limit for every size.
 
 #include <array>
 #include <functional>
@@ -18,6 +21,8 @@ namespace antenna {
 
 /// The state (th1..th4, th1'..th4') [rad, rad/s].
 using State = std::array<double, 8>;
+/// A state of any size.
+using DynamicState = std::vector<double>;
 
 enum class IntegratorMethod {
   kDopri5,          ///< runge_kutta_dopri5 with dense output (order 5(4))
@@ -86,16 +91,22 @@ inline const char* ToString(IntegrationTermination t) { return kIntegrationTermi
 /// no motion of this structure.
 inline constexpr double kDivergenceBound = 1e6;
 
-struct IntegrationResult {
+template <class S>
+struct BasicIntegrationResult {
   std::vector<double> t;
-  std::vector<State> x;
+  std::vector<S> x;
   IntegrationStats stats;
   IntegrationTermination termination = IntegrationTermination::kCompleted;
   std::string message;  ///< why it stopped, if not completed
   bool completed() const { return termination == IntegrationTermination::kCompleted; }
 };
+using IntegrationResult = BasicIntegrationResult<State>;
+using DynamicIntegrationResult = BasicIntegrationResult<DynamicState>;
 
-using OdeSystem = std::function<void(const State& x, State& dxdt, double t)>;
+template <class S>
+using BasicOdeSystem = std::function<void(const S& x, S& dxdt, double t)>;
+using OdeSystem = BasicOdeSystem<State>;
+using DynamicOdeSystem = BasicOdeSystem<DynamicState>;
 
 /// The output grid: `points` uniform times on [t0, t_end] plus every
 /// breakpoint inside, sorted and without duplicates.
@@ -109,6 +120,11 @@ IntegrationResult Integrate(const OdeSystem& system, const State& x0,
                             const std::vector<double>& output_times,
                             const std::vector<double>& breakpoints,
                             const IntegratorOptions& options);
+/// The same for a state of any size (x0's; at least 1).
+DynamicIntegrationResult Integrate(const DynamicOdeSystem& system, const DynamicState& x0,
+                                   const std::vector<double>& output_times,
+                                   const std::vector<double>& breakpoints,
+                                   const IntegratorOptions& options);
 
 }  // namespace antenna
 

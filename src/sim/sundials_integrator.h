@@ -22,11 +22,13 @@ struct SundialsTooMuchWork {
 /// output time (the first included); returns the number of steps. Errors:
 /// std::runtime_error (solver failure), SundialsTooMuchWork, or whatever the
 /// system threw.
-long IntegrateSegmentCvodeAdams(const OdeSystem& system, State& x,
+/// S is State or DynamicState (instantiated in sundials_integrator.cc).
+template <class S>
+long IntegrateSegmentCvodeAdams(const BasicOdeSystem<S>& system, S& x,
                                std::vector<double>::const_iterator begin,
                                std::vector<double>::const_iterator end, double initial_step,
                                double relative_tolerance, double absolute_tolerance, int max_steps,
-                               const std::function<void(const State&, double)>& observer);
+                               const std::function<void(const S&, double)>& observer);
 
 }  // namespace antenna
 
