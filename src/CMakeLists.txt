@@ -36,6 +36,7 @@ add_library(antenna_core STATIC
   design/constraints/damping.cc
   design/constraints/windows.cc
   design/constraints/torque.cc
+  design/constraints/bandwidth.cc
   design/recheck.cc
   design/multi_start.cc
   robust/uncertainty.cc

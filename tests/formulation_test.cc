@@ -90,6 +90,9 @@ TEST(GainFormulation, ConstraintJacobiansEqualCentralDifferences) {
       o.objective = kind;
       o.torque_constraint = torque;
       o.omega_min_rad_s = {0.1, 0.3, 1.0, 9.0};  // windows active, so their rows are checked
+      // The bandwidth block added, active at the fastest mode (|lambda| 9.9).
+      o.constraints = {"bandwidth"};
+      o.max_natural_frequency_rad_s = 9.5;
       o.omega_max_rad_s = {1.0, 1.0, 2.0, 11.0};
       o.samples = 41;
       o.horizon_s = 20.0;
@@ -271,15 +274,19 @@ TEST(FormulationRegistry, EveryObjectiveComposesRegisteredBlocksAndDeclaresItsKe
     return keys;
   };
   EXPECT_EQ(FormulationKeys(ObjectiveNamed("min_norm")),
-            with_torque({"gain_bound", "reference_gains", "weights", "min_decay_rate_per_s", "min_damping_ratio",
+            with_torque({"gain_bound", "constraints", "reference_gains", "weights", "min_decay_rate_per_s", "min_damping_ratio",
                          "omega_windows_rad_s"}));
   // max_decay's s replaces sigma_min: min_decay_rate_per_s is not read.
-  EXPECT_EQ(FormulationKeys(ObjectiveNamed("max_decay")), with_torque({"gain_bound"}));
+  EXPECT_EQ(FormulationKeys(ObjectiveNamed("max_decay")), with_torque({"gain_bound", "constraints"}));
+  // An added block brings its keys.
+  std::vector<std::string> with_bandwidth = with_torque({"gain_bound", "constraints"});
+  with_bandwidth.push_back("max_natural_frequency_rad_s");
+  EXPECT_EQ(FormulationKeys(ObjectiveNamed("max_decay"), {"bandwidth"}), with_bandwidth);
   EXPECT_EQ(FormulationKeys(ObjectiveNamed("min_peak_torque")),
-            with_torque({"gain_bound", "min_decay_rate_per_s", "min_damping_ratio", "omega_windows_rad_s"}));
+            with_torque({"gain_bound", "constraints", "min_decay_rate_per_s", "min_damping_ratio", "omega_windows_rad_s"}));
   // max_damping's s replaces beta_min: min_damping_ratio is not read.
   EXPECT_EQ(FormulationKeys(ObjectiveNamed("max_damping")),
-            with_torque({"gain_bound", "min_decay_rate_per_s", "omega_windows_rad_s"}));
+            with_torque({"gain_bound", "constraints", "min_decay_rate_per_s", "omega_windows_rad_s"}));
   EXPECT_TRUE(HoldsAsConstraint(ObjectiveNamed("max_decay"), "torque"));
   EXPECT_FALSE(HoldsAsConstraint(ObjectiveNamed("max_decay"), "decay"));
   EXPECT_FALSE(HoldsAsConstraint(ObjectiveNamed("max_decay"), "damping"));
@@ -343,6 +350,25 @@ TEST(DesignJob, MaxDampingRaisesTheLeastDampingRatioInsideThirtyNewtonMetres) {
   EXPECT_GE(r.closed_loop.slowest_decay_rate_per_s, 0.01 - 1e-6);  // sigma_min still holds
   // The integrator's linear response against the re-check's fine grid:
   // inside u_max to the re-check's 1e-6 and its sampling.
+  EXPECT_LE(r.linear.peak_torque_Nm, 30.0 * (1.0 + 1e-4));
+}
+
+// The bandwidth block (the block added as design/architecture.md's
+// example): every closed-loop eigenvalue inside omega_max, checked on the
+// design's own modal analysis. The report's design has |lambda| = 9.87 rad/s
+// (the fastest mode); 10.5 asks the design to keep it there.
+TEST(DesignJob, BandwidthHoldsEveryClosedLoopEigenvalueInsideOmegaMax) {
+  const AntennaModel model(SystemParameters{}, ModelVariant::kReport1992);
+  DesignJobInput in = ReportDesign("max_decay", "LD_SLSQP");
+  in.formulation.objective = "max_decay";
+  in.formulation.constraints = {"bandwidth"};
+  in.formulation.max_natural_frequency_rad_s = 10.5;
+  const DesignJobResult r = RunDesignJob(model, in);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_LT(r.constraint_violation, 1e-6);
+  double largest = 0.0;
+  for (const std::complex<double>& l : r.closed_loop.eigenvalues) largest = std::max(largest, std::abs(l));
+  EXPECT_LE(largest, 10.5 * (1.0 + 1e-6));
   EXPECT_LE(r.linear.peak_torque_Nm, 30.0 * (1.0 + 1e-4));
 }
 

@@ -162,6 +162,19 @@ TEST_F(JobLayer, FilesFoldersAndEncodingsAreBadInput) {
 TEST_F(JobLayer, AcceptedButWrongInputsAreNowErrors) {
   ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.homotopy_steps=20",
                  "design.homotopy_steps: not used by method max_decay (a key of: eigop)");
+  // An added block's key without the block, the block twice or one the
+  // objective has: errors at the key, never silently applied or ignored.
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.max_natural_frequency_rad_s=11",
+                 "design.max_natural_frequency_rad_s: not used by method max_decay (a key of the bandwidth "
+                 "constraint block: add it with design.constraints: [bandwidth])");
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.constraints=[bandwidth,bandwidth] "
+                 "--set design.max_natural_frequency_rad_s=11",
+                 "design.constraints: bandwidth is listed twice");
+  ExpectBadInput("run " + kReport + "/min-peak-torque-10pct.yaml --set design.constraints=[damping]",
+                 "design.constraints: damping is already a block of min_peak_torque");
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.constraints=[bandwidth]",
+                 "design.max_natural_frequency_rad_s: must be in (0, 1e4] rad/s with the bandwidth block");
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.constraints=[margins]", "design.constraints");
   ExpectBadInput("run " + kReport + "/eigop-10pct.yaml --set design.modes=[1,1,2,3]",
                  "design.modes: mode 1 is listed twice");
   ExpectBadInput("run " + Problem("kind: response\n"), "response: missing required key");

@@ -38,6 +38,27 @@ bool FormulationOptions::IsValid(std::string* error) const {
   if (!(torque_limit_factor > 0.0 && torque_limit_factor <= 1.0)) return fail("torque_limit_factor: must be in (0, 1]");
   if (max_peaks < 1 || max_peaks > 1000) return fail("max_peaks: must be between 1 and 1000");
   if (!(aggregation_rho >= 1.0 && aggregation_rho <= 1e6)) return fail("aggregation_rho: must be in [1, 1e6]");
+  const std::vector<std::string> own = ObjectiveNamed(objective).blocks();
+  const std::vector<std::string> known = ConstraintBlockNames();
+  for (size_t i = 0; i < constraints.size(); ++i) {
+    const std::string& b = constraints[i];
+    if (std::find(known.begin(), known.end(), b) == known.end()) {
+      std::string list;
+      for (const std::string& n : known) list += (list.empty() ? "" : ", ") + n;
+      return fail("constraints: '" + b + "' is not a constraint block (" + list + ")");
+    }
+    if (std::find(own.begin(), own.end(), b) != own.end()) {
+      return fail("constraints: " + b + " is already a block of " + objective);
+    }
+    if (std::find(constraints.begin(), constraints.begin() + static_cast<std::ptrdiff_t>(i), b) !=
+        constraints.begin() + static_cast<std::ptrdiff_t>(i)) {
+      return fail("constraints: " + b + " is listed twice");
+    }
+  }
+  const bool bandwidth = std::find(constraints.begin(), constraints.end(), "bandwidth") != constraints.end();
+  if (bandwidth && !(max_natural_frequency_rad_s > 0.0 && max_natural_frequency_rad_s <= 1e4)) {
+    return fail("max_natural_frequency_rad_s: must be in (0, 1e4] rad/s with the bandwidth block");
+  }
   return true;
 }
 
@@ -65,7 +86,7 @@ GainFormulation::GainFormulation(std::vector<FormulationMember> members, const F
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
   objective_ = &ObjectiveNamed(options_.objective);
   const std::string epigraph = objective_->epigraph_block() ? objective_->epigraph_block() : "";
-  for (const std::string& name : objective_->blocks()) {
+  for (const std::string& name : FormulationBlockNames(options_)) {
     const ConstraintBlock& block = ConstraintBlockNamed(name);
     if (name == epigraph) {
       if (!block.can_be_epigraph()) throw std::logic_error(name + ": this block's bound cannot be an epigraph variable");

@@ -10,6 +10,7 @@
 #include <array>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "core/enum_names.h"
 #include "design/closed_loop.h"
@@ -70,6 +71,12 @@ struct FormulationOptions {
   TorqueConstraint torque_constraint = TorqueConstraint::kLocalReduction;
   /// Local reduction: at most this many peak rows (the largest |u| first).
   int max_peaks = 40;
+  /// Blocks added to the objective's own (design.constraints), by registry
+  /// name, each once and none of the objective's: e.g. [bandwidth].
+  std::vector<std::string> constraints;
+  /// omega_max of the bandwidth block: |lambda_k| <= omega_max [rad/s]; in
+  /// (0, 1e4] when the block is used.
+  double max_natural_frequency_rad_s = kNoLimit;
   /// rho of the aggregated form (in units of 1 / log(|u| / u_max)): two
   /// equal peaks are held 100 log(2) / rho % below the limit (0.35 % at 200).
   double aggregation_rho = 200.0;

@@ -22,6 +22,7 @@ std::vector<std::unique_ptr<ConstraintBlock>> MakeBlocks() {
   units.push_back(MakeDampingBlock());
   units.push_back(MakeWindowsBlock());
   units.push_back(MakeTorqueBlock());
+  units.push_back(MakeBandwidthBlock());
   return units;
 }
 
@@ -75,14 +76,22 @@ std::vector<std::string> ConstraintBlockNames() {
   return names;
 }
 
-std::vector<std::string> FormulationKeys(const DesignObjective& objective) {
-  std::vector<std::string> keys = {"gain_bound"};
+std::vector<std::string> FormulationBlockNames(const FormulationOptions& options) {
+  std::vector<std::string> names = ObjectiveNamed(options.objective).blocks();
+  names.insert(names.end(), options.constraints.begin(), options.constraints.end());
+  return names;
+}
+
+std::vector<std::string> FormulationKeys(const DesignObjective& objective, const std::vector<std::string>& extra) {
+  std::vector<std::string> keys = {"gain_bound", "constraints"};
   const auto add = [&keys](const std::string& k) {
     if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
   };
   for (const std::string& k : objective.keys()) add(k);
   const std::string epigraph = objective.epigraph_block() ? objective.epigraph_block() : "";
-  for (const std::string& b : objective.blocks()) {
+  std::vector<std::string> blocks = objective.blocks();
+  blocks.insert(blocks.end(), extra.begin(), extra.end());
+  for (const std::string& b : blocks) {
     const ConstraintBlock& block = ConstraintBlockNamed(b);
     const std::vector<std::string> unread = b == epigraph ? block.bound_keys() : std::vector<std::string>{};
     for (const std::string& k : block.keys()) {

@@ -27,11 +27,16 @@ std::vector<std::string> ObjectiveNames();
 const ConstraintBlock& ConstraintBlockNamed(const std::string& name);
 std::vector<std::string> ConstraintBlockNames();
 
+/// The blocks of a formulation in row order: its objective's, then those the
+/// problem adds (FormulationOptions::constraints, design.constraints).
+std::vector<std::string> FormulationBlockNames(const FormulationOptions& options);
+
 /// The problem-file keys (in `design:`) that the formulation of `objective`
-/// reads: gain_bound (the search box), the objective's own keys and those of
-/// its blocks, without the bound keys of its epigraph block; each once, in
-/// that order.
-std::vector<std::string> FormulationKeys(const DesignObjective& objective);
+/// with the added blocks `extra` reads: gain_bound (the search box),
+/// constraints, the objective's own keys and those of its blocks, without the
+/// bound keys of its epigraph block; each once, in that order.
+std::vector<std::string> FormulationKeys(const DesignObjective& objective,
+                                         const std::vector<std::string>& extra = {});
 
 /// Whether the formulation of `objective` holds `block` as a constraint to
 /// its fixed bound: one of its blocks and not its epigraph (the torque block
@@ -48,6 +53,7 @@ std::unique_ptr<ConstraintBlock> MakeDecayBlock();
 std::unique_ptr<ConstraintBlock> MakeDampingBlock();
 std::unique_ptr<ConstraintBlock> MakeWindowsBlock();
 std::unique_ptr<ConstraintBlock> MakeTorqueBlock();
+std::unique_ptr<ConstraintBlock> MakeBandwidthBlock();
 
 }  // namespace antenna
 

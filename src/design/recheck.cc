@@ -12,7 +12,7 @@ double ConstraintViolation(const FormulationMember& member, const MemberMeasures
   const bool in_objective = member.weight > 0.0;
   const char* epigraph = objective.epigraph_block();
   double violation = 0.0;
-  for (const std::string& name : objective.blocks()) {
+  for (const std::string& name : FormulationBlockNames(f)) {
     const ConstraintBlock& block = ConstraintBlockNamed(name);
     if (!in_objective && !block.on_constraint_members()) continue;
     if (in_objective && epigraph && name == epigraph) continue;  // the objective, not a constraint

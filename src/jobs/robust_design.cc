@@ -166,8 +166,8 @@ MemberEvaluation Evaluate(const PreparedMember& pm, const Vector8d& g, const For
   const MemberMeasures measures{e.closed_loop, e.peak_torque_Nm};
   const DesignObjective& objective = ObjectiveNamed(f.objective);
   s = std::max(s, objective.RelativeShortfall(J, measures, weight));
-  for (const std::string& name : objective.blocks()) {
-    if (HoldsAsConstraint(objective, name)) s = std::max(s, ConstraintBlockNamed(name).RelativeShortfall(measures, f));
+  for (const std::string& name : FormulationBlockNames(f)) {
+    if (!objective.epigraph_block() || name != objective.epigraph_block()) s = std::max(s, ConstraintBlockNamed(name).RelativeShortfall(measures, f));
   }
   if (!std::isfinite(e.peak_torque_Nm)) s = kUnbounded;
   e.shortfall = std::min(s, kUnbounded);

@@ -55,12 +55,32 @@ const std::vector<KeyUse>& DesignKeys() {
   return keys;
 }
 
-void RejectKeysOfOtherMethods(const YamlMap& m, const std::string& method) {
+// A key of `design:` that `method` does not read is an error: a key of
+// another method names the methods that read it; a key of a constraint block
+// that the formulation does not have names that block (added by
+// design.constraints). `extra`: the blocks added by design.constraints.
+void RejectKeysOfOtherMethods(const YamlMap& m, const std::string& method, const std::vector<std::string>& extra) {
+  const DesignObjective* objective = FindObjective(method);
+  const std::vector<std::string> formulation =
+      objective ? FormulationKeys(*objective, extra) : std::vector<std::string>{};
+  // The table has each method's keys without added blocks; the added
+  // blocks' keys come from FormulationKeys.
+  const auto reads = [&](const KeyUse& use) {
+    return std::find(use.methods.begin(), use.methods.end(), method) != use.methods.end() ||
+           std::find(formulation.begin(), formulation.end(), use.key) != formulation.end();
+  };
   for (const KeyUse& use : DesignKeys()) {
-    if (!m.Has(use.key) || std::find(use.methods.begin(), use.methods.end(), method) != use.methods.end()) continue;
+    if (!m.Has(use.key) || reads(use)) continue;
     std::string list;
     for (const std::string& other : use.methods) list += (list.empty() ? "" : ", ") + other;
     m.Fail(use.key, "not used by method " + method + " (a key of: " + list + ")");
+  }
+  for (const std::string& name : ConstraintBlockNames()) {
+    for (const std::string& key : ConstraintBlockNamed(name).keys()) {
+      if (!m.Has(key) || std::find(formulation.begin(), formulation.end(), key) != formulation.end()) continue;
+      if (std::any_of(DesignKeys().begin(), DesignKeys().end(), [&](const KeyUse& u) { return u.key == key; })) continue;
+      m.Fail(key, "not used by method " + method + " (a key of the " + name + " constraint block: add it with design.constraints: [" + name + "])");
+    }
   }
 }
 
@@ -455,7 +475,9 @@ DesignKind::Input DesignKind::Read(YamlMap& top) {
   in.verification.integrator = ReadIntegrator(top);
   YamlMap m = top.Map("design");
   in.method = m.Choice("method", DesignMethodNames());
-  RejectKeysOfOtherMethods(m, in.method);
+  std::vector<std::string> extra;
+  if (in.method != "eigop" && m.Has("constraints")) extra = m.Choices("constraints", ConstraintBlockNames());
+  RejectKeysOfOtherMethods(m, in.method, extra);
   in.pitch_angle_rad = ReadAngleDeg(m, "pitch_angle_deg", 90.0);
   if (in.method == "eigop") {
     ReadEigop(m, &in.eigop);
@@ -486,6 +508,9 @@ DesignKind::Input DesignKind::Read(YamlMap& top) {
     }
     f.max_peaks = m.Integer("max_peaks", f.max_peaks);
     f.aggregation_rho = m.Number("aggregation_rho", f.aggregation_rho);
+    f.objective = in.method;  // the objective's blocks decide which blocks may be added
+    f.constraints = extra;
+    f.max_natural_frequency_rad_s = m.Number("max_natural_frequency_rad_s", f.max_natural_frequency_rad_s);
     in.starts = m.Integer("starts", in.starts);
     {
       in.seed = m.Seed("seed", static_cast<std::uint32_t>(in.seed));
