@@ -71,6 +71,7 @@ Eigen::MatrixXd ClosedLoopStateMatrix(const DesignPlant& plant, const StateSpace
   const Eigen::MatrixXd b0 = plant.system.FirstOrderB();
   Eigen::MatrixXd cl(8 + nk, 8 + nk);
   cl.topLeftCorner(8, 8) = a.solve(b0 + input * controller.d);
+  if (nk == 0) return cl;  // a static controller (Eigen's LU solve of an 8 x 0 block is undefined behaviour)
   cl.topRightCorner(8, nk) = a.solve(input * controller.c);
   cl.bottomLeftCorner(nk, 8) = controller.b;
   cl.bottomRightCorner(nk, nk) = controller.a;
