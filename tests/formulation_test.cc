@@ -355,20 +355,26 @@ TEST(DesignJob, MaxDampingRaisesTheLeastDampingRatioInsideThirtyNewtonMetres) {
 
 // The bandwidth block (the block added as design/architecture.md's
 // example): every closed-loop eigenvalue inside omega_max, checked on the
-// design's own modal analysis. The report's design has |lambda| = 9.87 rad/s
-// (the fastest mode); 10.5 asks the design to keep it there.
+// design's own modal analysis. 9.6 rad/s binds: the start (the report's
+// EIGOP design) and the design without the block (9.88, gain-design.md)
+// have their fastest mode above it, so the block must pull it in.
 TEST(DesignJob, BandwidthHoldsEveryClosedLoopEigenvalueInsideOmegaMax) {
   const AntennaModel model(SystemParameters{}, ModelVariant::kReport1992);
   DesignJobInput in = ReportDesign("max_decay", "LD_SLSQP");
   in.formulation.objective = "max_decay";
   in.formulation.constraints = {"bandwidth"};
-  in.formulation.max_natural_frequency_rad_s = 10.5;
+  in.formulation.max_natural_frequency_rad_s = 9.6;
   const DesignJobResult r = RunDesignJob(model, in);
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_LT(r.constraint_violation, 1e-6);
-  double largest = 0.0;
-  for (const std::complex<double>& l : r.closed_loop.eigenvalues) largest = std::max(largest, std::abs(l));
-  EXPECT_LE(largest, 10.5 * (1.0 + 1e-6));
+  const auto largest_of = [](const std::vector<std::complex<double>>& eigenvalues) {
+    double largest = 0.0;
+    for (const std::complex<double>& l : eigenvalues) largest = std::max(largest, std::abs(l));
+    return largest;
+  };
+  const DesignPlant plant{Linearize(model, in.pitch_angle_rad), model.normalization_kgm2()};
+  EXPECT_GT(largest_of(AnalyzeClosedLoop(plant, r.starts.at(0).initial_gains).eigenvalues), 9.6);
+  EXPECT_LE(largest_of(r.closed_loop.eigenvalues), 9.6 * (1.0 + 1e-6));
   EXPECT_LE(r.linear.peak_torque_Nm, 30.0 * (1.0 + 1e-4));
 }
 
