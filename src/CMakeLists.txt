@@ -25,6 +25,9 @@ add_library(antenna_core STATIC
   design/closed_loop_response.cc
   design/torque_peaks.cc
   design/controller.cc
+  design/controller_registry.cc
+  design/controllers/state_feedback.cc
+  design/controllers/measured_states.cc
   design/formulation.cc
   design/formulation_registry.cc
   design/member_measures.cc

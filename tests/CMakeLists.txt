@@ -10,6 +10,7 @@ add_executable(antenna_tests
   fe_model_test.cc
   errata_effects_test.cc
   controller_test.cc
+  controller_structure_test.cc
   formulation_test.cc
   golden_test.cc
   job_layer_test.cc

@@ -175,6 +175,26 @@ TEST_F(JobLayer, AcceptedButWrongInputsAreNowErrors) {
   ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.constraints=[bandwidth]",
                  "design.max_natural_frequency_rad_s: must be in (0, 1e4] rad/s with the bandwidth block");
   ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.constraints=[margins]", "design.constraints");
+  // The controller structure's keys: at the key, never silently dropped.
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.measured_states=[th1_rad]",
+                 "design.measured_states: a key of controller structure measured_states (set design.controller: "
+                 "measured_states)");
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.controller=measured_states",
+                 "design.measured_states: 1 to 8 of the design states are needed");
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.controller=measured_states "
+                 "--set design.measured_states=[th1_rad,th1_rad]",
+                 "design.measured_states: th1_rad is listed twice");
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.controller=measured_states "
+                 "--set design.measured_states=[th5_rad]",
+                 "design.measured_states: 'th5_rad' is not one of");
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.controller=output_feedback",
+                 "design.controller: 'output_feedback' is not one of");
+  ExpectBadInput("run " + kReport + "/eigop-10pct.yaml --set design.controller=measured_states",
+                 "design.controller: not used by method eigop");
+  // A given start on a state the structure does not measure.
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.controller=measured_states "
+                 "--set design.measured_states=[th1_rad,th1_rate_rad_s] --set design.initial_gains=[1,1,0,0,1,0,0,0]",
+                 "design.initial_gains: g2 must be 0: th2_rad is not measured by controller measured_states");
   ExpectBadInput("run " + kReport + "/eigop-10pct.yaml --set design.modes=[1,1,2,3]",
                  "design.modes: mode 1 is listed twice");
   ExpectBadInput("run " + Problem("kind: response\n"), "response: missing required key");

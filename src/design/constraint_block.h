@@ -25,15 +25,23 @@
 
 namespace antenna {
 
-/// What a block sees of one member at one point x = (g ./ c, s).
+/// The columns of a block's Jacobian: the 8 state gains g (report units),
+/// then the epigraph variable s (kSlackColumn; 0 where the block is not the
+/// epigraph). The formulation chains them to its own variables
+/// (design/formulation.h: the structure's parameters p with g = C_y^T p,
+/// scaled, and s), so that a block knows nothing of the controller
+/// structure or the scaling.
+inline constexpr int kBlockColumns = 9;
+inline constexpr int kSlackColumn = 8;
+using BlockGradient = Eigen::Matrix<double, 1, kBlockColumns>;
+
+/// What a block sees of one member at one point (g, s).
 struct BlockInput {
   const FormulationOptions& options;
   const FormulationMember& member;
   const ClosedLoopEigen& eigen;          ///< eigenvalues and d lambda / d g at the gains
   const std::vector<int>& oscillatory;   ///< OscillatoryByFrequency(eigen.analysis)
-  const Vector8d& gains;                 ///< report units
-  const Vector8d& variable_scale;        ///< c: g = c .* x
-  int num_variables;                     ///< 8, or 9 with the epigraph variable (index 8)
+  const Vector8d& gains;                 ///< g, report units
   /// s when this block is the objective's epigraph on this member (a member
   /// with a weight above 0): its bound is then a function of s. Else null.
   const double* slack;
@@ -42,17 +50,16 @@ struct BlockInput {
   bool gradient;                         ///< fill the Jacobian
 };
 
-/// A row and its gradient with respect to x (size num_variables).
+/// A row and its gradient with respect to (g, s) (fixed size: no heap).
 struct BlockRow {
   double value = 0.0;
-  Eigen::RowVectorXd gradient;
+  BlockGradient gradient = BlockGradient::Zero();
 };
-inline BlockRow MakeBlockRow(double value, int num_variables) {
-  return {value, Eigen::RowVectorXd::Zero(num_variables)};
-}
+inline BlockRow MakeBlockRow(double value) { return {value, BlockGradient::Zero()}; }
 /// Writes `rows` sorted by value, largest first (a stable sort), into c and
-/// jac (row-major, n columns) from row 0; returns the count written.
-int WriteSortedRows(std::vector<BlockRow> rows, int n, double* c, double* jac);
+/// jac (row-major, kBlockColumns columns) from row 0; returns the count
+/// written.
+int WriteSortedRows(std::vector<BlockRow> rows, double* c, double* jac);
 
 class ConstraintBlock {
  public:
@@ -72,8 +79,8 @@ class ConstraintBlock {
   /// Its row count per member (fixed for given options: unused rows are -1).
   virtual int Rows(const FormulationOptions& options) const = 0;
   /// Its Rows() rows at one member into c and, if in.gradient, their
-  /// gradients into jac (row-major Rows x num_variables, zeroed by the
-  /// caller). False where the rows cannot be evaluated (a non-finite value):
+  /// gradients in (g, s) into jac (row-major Rows x kBlockColumns, zeroed by
+  /// the caller). False where the rows cannot be evaluated (a non-finite value):
   /// the formulation then marks the point as failed.
   virtual bool Evaluate(const BlockInput& in, double* c, double* jac) const = 0;
   /// The re-check: the violation in the block's natural unit (Nm, 1/s,

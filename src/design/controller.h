@@ -9,7 +9,8 @@
 // and a controller structure: the map from its parameter vector p to
 // K(s; p), with the derivatives d(A_k, B_k, C_k, D_k)/dp_i. Today's state
 // feedback (section 5.3, (5.37)) is one structure: all 8 states measured,
-// no controller states, D_k = -m L^3 g^T with p = g in the report's units.
+// no controller states, D_k = -m L^3 g^T with p = g in the report's units;
+// measured states (a subset of the 8) another (StaticGainStructure).
 // Every design summary writes its controller this way
 // (kinds/kind_support.h: ControllerJson).
 
@@ -52,27 +53,56 @@ class ControllerStructure {
   virtual StateSpaceSystem Derivative(const Eigen::VectorXd& p, int i) const = 0;
 };
 
-/// u = -m L^3 g^T z, all 8 states measured (5.37); p = g [report units].
-class StateFeedbackStructure final : public ControllerStructure {
+/// A static controller of measured signals y = C_y z of the 8 design
+/// states: u = -m L^3 p^T y, p in the report's units, so that the state
+/// gains (5.37) are g = C_y^T p. The state feedback is C_y = I; a set of
+/// measured states is rows of I (the structures of
+/// design/controller_registry.h). The design engine optimises p
+/// (design/formulation.h: the variables are p, the rows' gradients in g are
+/// chained through C_y^T).
+class StaticGainStructure final : public ControllerStructure {
  public:
-  explicit StateFeedbackStructure(double normalization_kgm2) : normalization_kgm2_(normalization_kgm2) {}
-  const char* name() const override { return "state_feedback"; }
-  int num_parameters() const override { return 8; }
-  std::vector<std::string> parameter_names() const override;
+  /// `measurement` C_y (n_y x 8, 1 <= n_y <= 8) with one distinct name per
+  /// row, of full row rank, every entry finite; throws std::invalid_argument
+  /// naming what is wrong.
+  StaticGainStructure(std::string name, Eigen::MatrixXd measurement, std::vector<std::string> measurement_names,
+                      std::vector<std::string> parameter_names, double normalization_kgm2);
+  const char* name() const override { return name_.c_str(); }
+  int num_parameters() const override { return static_cast<int>(measurement_.rows()); }
+  std::vector<std::string> parameter_names() const override { return parameter_names_; }
   StateSpaceSystem Realize(const Eigen::VectorXd& p) const override;
   StateSpaceSystem Derivative(const Eigen::VectorXd& p, int i) const override;
 
+  /// C_y^T (8 x n_y): g = C_y^T p.
+  const Eigen::MatrixXd& gain_map() const { return gain_map_; }
+  /// g = C_y^T p [report units]; throws for p of the wrong size.
+  Vector8d Gains(const Eigen::VectorXd& p) const;
+  /// The p nearest to g in the least-squares sense (C_y^T p = g; for
+  /// measured states the gains on them). Parameters(Gains(p)) = p.
+  Eigen::VectorXd Parameters(const Vector8d& g) const;
+  /// Gains(Parameters(g)): g with what the structure cannot realise removed
+  /// (for measured states, the gains on the unmeasured ones set to 0).
+  Vector8d Project(const Vector8d& g) const { return Gains(Parameters(g)); }
+
  private:
+  std::string name_;
+  Eigen::MatrixXd measurement_, gain_map_;
+  std::vector<std::string> measurement_names_, parameter_names_;
   double normalization_kgm2_;
 };
+
+/// The state feedback u = -m L^3 g^T z, all 8 states measured (5.37),
+/// p = g = (g1 ... g8) [report units].
+StaticGainStructure StateFeedbackStructure(double normalization_kgm2);
 
 /// The state feedback of SI gains k (u = -k^T z) as a system.
 StateSpaceSystem StateFeedbackController(const Vector8d& gains_si);
 
 /// The closed loop of the plant's first-order form A z' = B0 z + [0; b] u
-/// with a controller measuring all 8 states (its inputs DesignStateNames(),
-/// one output, the torque): the state matrix of (z, x_k),
-///   [[A^-1 (B0 + [0; b] D_k), A^-1 [0; b] C_k], [B_k, A_k]].
+/// with a controller of some of the 8 states (its inputs named from
+/// DesignStateNames(), each once, in any order: y = S z; one output, the
+/// torque): the state matrix of (z, x_k),
+///   [[A^-1 (B0 + [0; b] D_k S), A^-1 [0; b] C_k], [B_k S, A_k]].
 /// Throws std::invalid_argument for a controller of other signals.
 Eigen::MatrixXd ClosedLoopStateMatrix(const DesignPlant& plant, const StateSpaceSystem& controller);
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "design/controller_registry.h"
 #include "design/formulation_registry.h"
 
 namespace antenna {
@@ -20,6 +21,7 @@ bool FormulationOptions::IsValid(std::string* error) const {
     for (const std::string& n : ObjectiveNames()) list += (list.empty() ? "" : ", ") + n;
     return fail("method: '" + objective + "' is not an optimization method (" + list + ")");
   }
+  if (!controller.IsValid(error)) return false;
   if (!(min_damping_ratio > 0.0 && min_damping_ratio < 1.0)) return fail("min_damping_ratio: must be in (0, 1)");
   if (!(min_decay_rate_per_s >= 0.0 && min_decay_rate_per_s <= 10.0)) return fail("min_decay_rate_per_s: must be in [0, 10] 1/s");
   if (!(max_torque_Nm > 0.0 && max_torque_Nm <= 1e4)) return fail("max_torque_Nm: must be in (0, 1e4] Nm");
@@ -62,7 +64,8 @@ bool FormulationOptions::IsValid(std::string* error) const {
   return true;
 }
 
-int WriteSortedRows(std::vector<BlockRow> rows, int n, double* c, double* jac) {
+int WriteSortedRows(std::vector<BlockRow> rows, double* c, double* jac) {
+  constexpr int n = kBlockColumns;
   std::stable_sort(rows.begin(), rows.end(), [](const BlockRow& p, const BlockRow& q) { return p.value > q.value; });
   int row = 0;
   for (const BlockRow& r : rows) {
@@ -81,7 +84,10 @@ GainFormulation::GainFormulation(const DesignPlant& plant, const FormulationOpti
 
 GainFormulation::GainFormulation(std::vector<FormulationMember> members, const FormulationOptions& options,
                                  const Vector8d& start_gains)
-    : members_(std::move(members)), options_(options) {
+    : members_(std::move(members)),
+      options_(options),
+      structure_(MakeControllerStructure(options.controller,
+                                         members_.empty() ? 1.0 : members_.front().plant.normalization_kgm2)) {
   std::string error;
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
   objective_ = &ObjectiveNamed(options_.objective);
@@ -114,22 +120,28 @@ GainFormulation::GainFormulation(std::vector<FormulationMember> members, const F
   for (const ConstraintBlock* b : blocks_) rows_per_member_ += b->Rows(options_);
   num_constraints_ = rows_per_member_ * static_cast<int>(members_.size());
 
-  const double largest = std::max(start_gains.cwiseAbs().maxCoeff(), 1e-12);
-  for (int i = 0; i < 8; ++i) variable_scale_(i) = std::max(std::abs(start_gains(i)), 1e-2 * largest);
-  const Vector8d xs = start_gains.cwiseQuotient(variable_scale_);
-  start_.assign(xs.data(), xs.data() + 8);
+  // The start on the structure: its parameters, and the gains they give.
+  const Eigen::VectorXd p0 = structure_.Parameters(start_gains);
+  start_gains_ = structure_.Gains(p0);
+  const int np = num_parameters();
+  const double largest = std::max(p0.cwiseAbs().maxCoeff(), 1e-12);
+  variable_scale_.resize(np);
+  for (int i = 0; i < np; ++i) variable_scale_(i) = std::max(std::abs(p0(i)), 1e-2 * largest);
+  chain_ = structure_.gain_map() * variable_scale_.asDiagonal();
+  const Eigen::VectorXd xs = p0.cwiseQuotient(variable_scale_);
+  start_.assign(xs.data(), xs.data() + np);
   const double h = options_.horizon_s / (options_.samples - 1);
   for (const FormulationMember& m : members_) {
     // Throws where the start's closed loop has no eigendecomposition.
-    const ModalAnalysis a = AnalyzeModes(m.plant.A(), m.plant.ClosedLoopB(start_gains));
+    const ModalAnalysis a = AnalyzeModes(m.plant.A(), m.plant.ClosedLoopB(start_gains_));
     const double w_max = a.eigenvalues.imag().cwiseAbs().maxCoeff();
     const double margin = options_.torque_constraint != TorqueConstraint::kSampled
                               ? options_.torque_limit_factor
                               : (w_max * h < 2.0 ? std::cos(0.5 * w_max * h) : 0.5) * options_.torque_limit_factor;
     torque_margin_.push_back(margin);
   }
-  objective_scale_ = objective_->ScaleAt(options_, start_gains);
-  if (has_slack_) start_.push_back(TightSlack(start_gains));
+  objective_scale_ = objective_->ScaleAt(options_, start_gains_);
+  if (has_slack_) start_.push_back(TightSlack(start_gains_));
 }
 
 double GainFormulation::TightSlack(const Vector8d& gains) const {
@@ -138,32 +150,49 @@ double GainFormulation::TightSlack(const Vector8d& gains) const {
 
 std::vector<double> GainFormulation::WithTightSlack(const double* x) const {
   std::vector<double> out(x, x + num_variables());
-  if (has_slack_) out[8] = TightSlack(Gains(x));
+  if (has_slack_) out[num_parameters()] = TightSlack(Gains(x));
   return out;
 }
 
 std::vector<double> GainFormulation::LowerBounds() const {
   std::vector<double> lb(num_variables());
   const double bound = options_.gain_bound * variable_scale_.maxCoeff();
-  for (int i = 0; i < 8; ++i) lb[i] = -bound / variable_scale_(i);
-  if (has_slack_) lb[8] = objective_->slack_lower();
+  for (int i = 0; i < num_parameters(); ++i) lb[i] = -bound / variable_scale_(i);
+  if (has_slack_) lb[num_parameters()] = objective_->slack_lower();
   return lb;
 }
 
 std::vector<double> GainFormulation::UpperBounds() const {
   std::vector<double> ub(num_variables());
   const double bound = options_.gain_bound * variable_scale_.maxCoeff();
-  for (int i = 0; i < 8; ++i) ub[i] = bound / variable_scale_(i);
-  if (has_slack_) ub[8] = objective_->slack_upper();
+  for (int i = 0; i < num_parameters(); ++i) ub[i] = bound / variable_scale_(i);
+  if (has_slack_) ub[num_parameters()] = objective_->slack_upper();
   return ub;
 }
 
-Vector8d GainFormulation::Gains(const double* x) const {
-  return variable_scale_.cwiseProduct(Eigen::Map<const Vector8d>(x));
+Eigen::VectorXd GainFormulation::Parameters(const double* x) const {
+  return variable_scale_.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(x, num_parameters()));
+}
+
+Vector8d GainFormulation::Gains(const double* x) const { return structure_.Gains(Parameters(x)); }
+
+void GainFormulation::Chain(const double* natural, double* out) const {
+  const int np = num_parameters();
+  for (int i = 0; i < np; ++i) {
+    double sum = 0.0;
+    for (int q = 0; q < 8; ++q) sum += natural[q] * chain_(q, i);
+    out[i] = sum;
+  }
+  if (has_slack_) out[np] = natural[kSlackColumn];
 }
 
 double GainFormulation::Objective(const double* x, double* grad) const {
-  return objective_->Value(ObjectiveInput{options_, variable_scale_, objective_scale_, num_variables()}, x, grad);
+  const ObjectiveInput in{options_, Gains(x), has_slack_ ? x[num_parameters()] : 0.0, objective_scale_};
+  if (!grad) return objective_->Value(in, nullptr);
+  double natural[kBlockColumns];
+  const double f = objective_->Value(in, natural);
+  Chain(natural, grad);
+  return f;
 }
 
 void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorkspace* w) const {
@@ -191,6 +220,7 @@ void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorksp
     std::fill(jac.begin(), jac.end(), 0.0);
     w->failed = true;
   };
+  std::vector<double> block_jac;  // one block's rows in (g, s)
   int row = 0;
   for (size_t mi = 0; mi < members_.size(); ++mi) {
     const FormulationMember& member = members_[mi];
@@ -213,9 +243,15 @@ void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorksp
         continue;
       }
       const bool epigraph = static_cast<int>(b) == epigraph_ && !constraint_member;
-      const BlockInput in{options_, member,          ce, oscillatory,       g, variable_scale_, n,
-                          epigraph ? &x[8] : nullptr, torque_margin_[mi], gradient};
-      if (!block.Evaluate(in, c.data() + row, jac.data() + static_cast<size_t>(row) * n)) return fail();
+      const BlockInput in{options_,           member,  ce, oscillatory, g, epigraph ? &x[num_parameters()] : nullptr,
+                          torque_margin_[mi], gradient};
+      block_jac.assign(static_cast<size_t>(rows) * kBlockColumns, 0.0);
+      if (!block.Evaluate(in, c.data() + row, gradient ? block_jac.data() : nullptr)) return fail();
+      if (gradient) {
+        for (int k = 0; k < rows; ++k) {
+          Chain(block_jac.data() + static_cast<size_t>(k) * kBlockColumns, jac.data() + static_cast<size_t>(row + k) * n);
+        }
+      }
       row += rows;
     }
   }

@@ -2,8 +2,11 @@
 #define ANTENNA_DESIGN_FORMULATION_H_
 
 // Gain design as a nonlinear program with motor-torque limits (the
-// formulations the report could not do). Variables x = g (report units,
-// 8) and, for the epigraph forms, s. All constraints are c(x) <= 0.
+// formulations the report could not do). Variables x: the parameters p of
+// the controller structure (design/controller_registry.h: the 8 gains of
+// the state feedback, or those of the measured states; g = C_y^T p, report
+// units), scaled, and, for the epigraph forms, s. All constraints are
+// c(x) <= 0.
 //
 // A formulation composes one objective (design/objective.h) and the
 // constraint blocks it lists (design/constraint_block.h), both found by name
@@ -30,15 +33,20 @@
 //
 // u(t) is the linear closed-loop torque from the post-maneuver state z0;
 // gradients are exact (closed_loop.h, closed_loop_response.h,
-// torque_peaks.h). The solver sees scaled variables: g_i = c_i x_i with
-// c_i = max(|g_start,i|, 1e-2 max_j |g_start,j|), fixed by the constructor;
-// s is in 1/s (decay) or in units of u_max (torque).
+// torque_peaks.h). The blocks and the objective give their gradients in
+// (g, s); the formulation chains them: d/dx_i = sum_q d/dg_q (C_y^T)_qi c_i.
+// The solver sees scaled variables: p_i = c_i x_i with
+// c_i = max(|p_start,i|, 1e-2 max_j |p_start,j|), fixed by the constructor
+// (p_start: the start gains projected onto the structure,
+// StaticGainStructure::Parameters); s is in 1/s (decay) or in units of
+// u_max (torque).
 
 #include <string>
 #include <vector>
 
 #include "design/closed_loop.h"
 #include "design/constraint_block.h"
+#include "design/controller.h"
 #include "design/formulation_options.h"
 #include "design/objective.h"
 
@@ -76,14 +84,21 @@ class GainFormulation {
   GainFormulation(std::vector<FormulationMember> members, const FormulationOptions& options,
                   const Vector8d& start_gains);
 
-  int num_variables() const { return has_slack_ ? 9 : 8; }
+  /// The structure's parameter count n_p, then s: n_p or n_p + 1.
+  int num_variables() const { return num_parameters() + (has_slack_ ? 1 : 0); }
+  int num_parameters() const { return structure_.num_parameters(); }
+  bool has_slack() const { return has_slack_; }
+  const StaticGainStructure& structure() const { return structure_; }
   int num_constraints() const { return num_constraints_; }
   int num_members() const { return static_cast<int>(members_.size()); }
   /// Member k's rows are [k rows_per_member(), (k + 1) rows_per_member()).
   int rows_per_member() const { return rows_per_member_; }
   /// The scaled start: x for the start gains, s where the constraints are
-  /// just met.
+  /// just met. The start gains are projected onto the structure first
+  /// (StartGains()).
   const std::vector<double>& StartingPoint() const { return start_; }
+  /// The start's gains: the given ones projected onto the structure.
+  const Vector8d& StartGains() const { return start_gains_; }
   /// x with the epigraph variable s set where the rows are just met by the
   /// gains of x (the slowest weighted decay for max_decay, the largest
   /// weighted peak for min_peak_torque, as at the start); x itself for
@@ -91,7 +106,10 @@ class GainFormulation {
   std::vector<double> WithTightSlack(const double* x) const;
   std::vector<double> LowerBounds() const;
   std::vector<double> UpperBounds() const;
+  /// g = C_y^T p of x (report units).
   Vector8d Gains(const double* x) const;
+  /// p of x (report units).
+  Eigen::VectorXd Parameters(const double* x) const;
 
   /// f(x) (size n); grad if not null: the objective's Value, scaled by its
   /// ScaleAt the start.
@@ -108,9 +126,12 @@ class GainFormulation {
  private:
   void Evaluate(const double* x, bool gradient, FormulationWorkspace* w) const;
   double TightSlack(const Vector8d& gains) const;
+  /// out (n) = the (g, s) gradient `natural` (kBlockColumns) chained to x.
+  void Chain(const double* natural, double* out) const;
 
   std::vector<FormulationMember> members_;
   FormulationOptions options_;
+  StaticGainStructure structure_;
   const DesignObjective* objective_ = nullptr;
   std::vector<const ConstraintBlock*> blocks_;
   int epigraph_ = -1;  ///< the index in blocks_ of the objective's epigraph block, or -1
@@ -118,7 +139,9 @@ class GainFormulation {
   bool has_slack_ = false;
   int num_constraints_ = 0;
   double objective_scale_ = 1.0;
-  Vector8d variable_scale_ = Vector8d::Ones();
+  Eigen::VectorXd variable_scale_;  ///< c (n_p)
+  Eigen::MatrixXd chain_;           ///< C_y^T diag(c) (8 x n_p): dg/dx
+  Vector8d start_gains_ = Vector8d::Zero();
   /// Sampled torques are held to u_max cos(w_max h / 2) (h the sample step,
   /// w_max the fastest closed-loop frequency at the start): a sinusoid of
   /// frequency w_max sampled every h peaks at most 1/cos(w_max h / 2) above

@@ -14,6 +14,7 @@
 
 #include "core/enum_names.h"
 #include "design/closed_loop.h"
+#include "design/controller_options.h"
 
 namespace antenna {
 
@@ -41,6 +42,9 @@ struct FormulationOptions {
   /// min_norm, max_decay, min_peak_torque; the design job sets it from
   /// design.method.
   std::string objective = "min_norm";
+  /// The controller structure whose parameters are the variables
+  /// (design.controller, design/controller_registry.h).
+  ControllerOptions controller;
   double min_damping_ratio = 0.1;      ///< beta_min
   /// sigma_min (min_norm, min_peak_torque): every eigenvalue has
   /// Re lambda <= -sigma_min, so that a mode that turned real (beta = 1 by

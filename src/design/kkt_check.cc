@@ -1,5 +1,7 @@
 #include "design/kkt_check.h"
 
+#include <functional>
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -103,6 +105,11 @@ KktReport CheckKkt(const NlpProblem& problem, const std::vector<double>& x, cons
   r.largest_row = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < m; ++i) r.largest_row = std::max(r.largest_row, c[static_cast<size_t>(i)]);
   r.max_violation = std::max(0.0, r.largest_row);
+  r.largest_rows = c;
+  const size_t shown = std::min<size_t>(6, r.largest_rows.size());
+  std::partial_sort(r.largest_rows.begin(), r.largest_rows.begin() + static_cast<std::ptrdiff_t>(shown),
+                    r.largest_rows.end(), std::greater<double>());
+  r.largest_rows.resize(shown);
   // The columns: grad c_i of the active rows, -e_j at an active lower
   // bound, +e_j at an active upper bound.
   std::vector<double> columns;

@@ -48,6 +48,9 @@ struct KktReport {
   double stationarity = 0.0;
   double gradient_norm = 0.0;   ///< |grad f|_inf
   int active_rows = 0;          ///< active constraint rows
+  /// The largest rows c_i, largest first (at most 6): how far the next rows
+  /// are from active (a stall at a kink shows as near-equal values).
+  std::vector<double> largest_rows;
   int active_bounds = 0;        ///< active bounds
   double largest_multiplier = 0.0;
 };

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "design/closed_loop.h"
+#include "design/constraint_block.h"
 #include "design/formulation_options.h"
 #include "design/member_measures.h"
 
@@ -22,12 +23,12 @@ namespace antenna {
 
 enum class ObjectiveSense { kMinimize, kMaximize };
 
-/// What an objective sees at one point.
+/// What an objective sees at one point (g, s).
 struct ObjectiveInput {
   const FormulationOptions& options;
-  const Vector8d& variable_scale;  ///< c: g = c .* x
-  double scale;                    ///< ScaleAt of the start
-  int num_variables;
+  const Vector8d& gains;  ///< g, report units
+  double slack;           ///< s (epigraph objectives; 0 otherwise)
+  double scale;           ///< ScaleAt of the start
 };
 
 class DesignObjective {
@@ -51,8 +52,9 @@ class DesignObjective {
   virtual double slack_upper() const { return 0.0; }
   /// The factor that makes the solver's f O(1) at the start; 1 by default.
   virtual double ScaleAt(const FormulationOptions&, const Vector8d& /*start_gains*/) const { return 1.0; }
-  /// f(x) in the solver's variables (minimized), its gradient if not null.
-  virtual double Value(const ObjectiveInput& in, const double* x, double* grad) const = 0;
+  /// f (minimized, times in.scale) and, if grad is not null, its gradient
+  /// in (g, s): kBlockColumns entries (design/constraint_block.h), s last.
+  virtual double Value(const ObjectiveInput& in, double* grad) const = 0;
   /// s where the rows of `gains` are just met on the members in the
   /// objective (epigraph objectives; torque_margin per member). Throws where
   /// a closed loop has no eigendecomposition.
@@ -72,17 +74,16 @@ class DesignObjective {
   virtual double RelativeShortfall(double J, const MemberMeasures& m, double weight) const = 0;
 };
 
-/// An epigraph objective (max s or min s, by its sense): f = -s or s in the
-/// solver's variables, s the last one.
+/// An epigraph objective (max s or min s, by its sense): f = -s or s.
 class EpigraphObjective : public DesignObjective {
  public:
-  double Value(const ObjectiveInput& in, const double* x, double* grad) const override {
+  double Value(const ObjectiveInput& in, double* grad) const override {
     const double sign = sense() == ObjectiveSense::kMaximize ? -1.0 : 1.0;
     if (grad) {
-      for (int j = 0; j < in.num_variables; ++j) grad[j] = 0.0;
-      grad[in.num_variables - 1] = sign;
+      for (int j = 0; j < kBlockColumns; ++j) grad[j] = 0.0;
+      grad[kSlackColumn] = sign;
     }
-    return sign * x[in.num_variables - 1];
+    return sign * in.slack;
   }
 };
 

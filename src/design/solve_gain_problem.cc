@@ -136,7 +136,7 @@ OptimizationResult SolveGainProblem(const GainFormulation& f, const SolverOption
     try {
       const std::vector<double> tight = f.WithTightSlack(total.x.data());
       total.kkt = CheckKkt(GainProblem(f, workspace), tight, options.kkt);
-      if (f.num_variables() == 9) total.slack_lag = std::abs(tight[8] - total.x[8]);
+      if (f.has_slack()) total.slack_lag = std::abs(tight[f.num_parameters()] - total.x[f.num_parameters()]);
     } catch (const std::invalid_argument&) {
       throw;
     } catch (const std::exception&) {

@@ -14,6 +14,7 @@
 #include "jobs/modes_job.h"
 
 #include "design/closed_loop_response.h"
+#include "design/controller_registry.h"
 #include "design/formulation_registry.h"
 #include "design/multi_start.h"
 #include "jobs/maneuver_job.h"
@@ -48,6 +49,17 @@ bool DesignJobInput::IsValid(std::string* error) const {
     if (!solver.IsValid(&inner)) return fail("design." + inner);
     if (initial_gains && (!initial_gains->allFinite() || initial_gains->cwiseAbs().maxCoeff() > kMaxGainReportUnits)) {
       return fail("design.initial_gains: each must be finite with |g| <= 10 (report units)");
+    }
+    // A given start the structure cannot realise would be changed silently.
+    if (initial_gains) {
+      const StaticGainStructure structure = MakeControllerStructure(formulation.controller, 1.0);
+      const Vector8d off = *initial_gains - structure.Project(*initial_gains);
+      for (int i = 0; i < 8; ++i) {
+        if (off(i) != 0.0) {
+          return fail("design.initial_gains: g" + std::to_string(i + 1) + " must be 0: " + DesignStateNames()[i] +
+                      " is not measured by controller " + formulation.controller.structure);
+        }
+      }
     }
   }
   const DesignVerificationInput& v = verification;
@@ -159,8 +171,12 @@ DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& membe
   DesignStartsResult result;
   const int count = static_cast<int>(points.size());
   result.starts.resize(count);
+  // Each start on the controller structure (for the state feedback the
+  // start itself; for measured states the gains on the others set to 0).
+  const StaticGainStructure structure =
+      MakeControllerStructure(formulation.controller, members.front().plant.normalization_kgm2);
   for (int k = 0; k < count; ++k) {
-    result.starts[k].initial_gains = points[k].gains;
+    result.starts[k].initial_gains = structure.Project(points[k].gains);
     result.starts[k].origin = points[k].origin;
   }
   // The members with the formulation's own initial state (one member: the
@@ -303,6 +319,20 @@ DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& membe
   return result;
 }
 
+namespace {
+// The design's controller as its structure realises it (the summary's
+// `controller`); the gains are the structure's by construction.
+void SetController(const ControllerOptions& options, double normalization_kgm2, DesignJobResult* r) {
+  const StaticGainStructure structure = MakeControllerStructure(options, normalization_kgm2);
+  if ((structure.Project(r->gains_report) - r->gains_report).cwiseAbs().maxCoeff() >
+      1e-12 * std::max(1.0, r->gains_report.cwiseAbs().maxCoeff())) {
+    throw std::logic_error("design: the gains are not of the controller structure " + std::string(structure.name()));
+  }
+  r->controller_structure = structure.name();
+  r->controller = structure.Realize(structure.Parameters(r->gains_report));
+}
+}  // namespace
+
 SolverOptions SolverOptionsFor(const DesignJobInput& in) {
   SolverOptions solver = in.solver;
   solver.control = in.control;
@@ -318,6 +348,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
     if (!r.has_gains) return r;
     const DesignPlant plant{Linearize(model, in.pitch_angle_rad), model.normalization_kgm2()};
     r.gains_si = model.normalization_kgm2() * r.gains_report;
+    SetController(in.formulation.controller, model.normalization_kgm2(), &r);
     r.closed_loop = AnalyzeClosedLoop(plant, r.gains_report);
     AddLoopMargins(plant, &r);
     FormulationOptions f = in.formulation;
@@ -414,6 +445,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
   }
   r.design_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.gains_si = model.normalization_kgm2() * r.gains_report;
+  SetController(formulation ? formulation->controller : ControllerOptions{}, model.normalization_kgm2(), &r);
   r.closed_loop = AnalyzeClosedLoop(plant, r.gains_report);
   AddLoopMargins(plant, &r);
 

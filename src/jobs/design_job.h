@@ -135,6 +135,10 @@ struct DesignJobResult {
   double design_wall_time_s = 0.0;
   Vector8d gains_report = Vector8d::Zero();
   Vector8d gains_si = Vector8d::Zero();
+  /// The controller the gains are (design.controller): its structure's
+  /// name and its state-space realisation (design/controller.h).
+  std::string controller_structure;
+  StateSpaceSystem controller;
   EigopSummary eigop;  ///< for method eigop
   ClosedLoopReport closed_loop;
   ResponseJobResult linear;     ///< verification, no saturation

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "design/controller_registry.h"
 #include "design/formulation_registry.h"
 #include "io/json_format.h"
 #include "kinds/problem.h"
@@ -43,7 +44,7 @@ std::vector<KeyUse> MakeDesignKeys() {
   };
   for (const std::string& method : ObjectiveNames()) {
     for (const char* key : {"initial_gains", "eigop_start", "solver", "solver_tolerance", "max_evaluations",
-                            "max_restarts", "max_time_s", "starts", "seed", "threads"}) {
+                            "max_restarts", "max_time_s", "starts", "seed", "threads", "controller"}) {
       use(key, method);
     }
     for (const std::string& key : FormulationKeys(ObjectiveNamed(method))) use(key, method);
@@ -58,8 +59,11 @@ const std::vector<KeyUse>& DesignKeys() {
 // A key of `design:` that `method` does not read is an error: a key of
 // another method names the methods that read it; a key of a constraint block
 // that the formulation does not have names that block (added by
-// design.constraints). `extra`: the blocks added by design.constraints.
-void RejectKeysOfOtherMethods(const YamlMap& m, const std::string& method, const std::vector<std::string>& extra) {
+// design.constraints). `extra`: the blocks added by design.constraints; a
+// key of a controller structure other than `structure` (design.controller)
+// names its structure.
+void RejectKeysOfOtherMethods(const YamlMap& m, const std::string& method, const std::vector<std::string>& extra,
+                              const std::string& structure) {
   const DesignObjective* objective = FindObjective(method);
   const std::vector<std::string> formulation =
       objective ? FormulationKeys(*objective, extra) : std::vector<std::string>{};
@@ -80,6 +84,14 @@ void RejectKeysOfOtherMethods(const YamlMap& m, const std::string& method, const
       if (!m.Has(key) || std::find(formulation.begin(), formulation.end(), key) != formulation.end()) continue;
       if (std::any_of(DesignKeys().begin(), DesignKeys().end(), [&](const KeyUse& u) { return u.key == key; })) continue;
       m.Fail(key, "not used by method " + method + " (a key of the " + name + " constraint block: add it with design.constraints: [" + name + "])");
+    }
+  }
+  const std::vector<std::string> own = objective ? ControllerStructureKeys(structure) : std::vector<std::string>{};
+  for (const std::string& name : ControllerStructureNames()) {
+    for (const std::string& key : ControllerStructureKeys(name)) {
+      if (!m.Has(key) || std::find(own.begin(), own.end(), key) != own.end()) continue;
+      m.Fail(key, objective ? "a key of controller structure " + name + " (set design.controller: " + name + ")"
+                            : "not used by method " + method + " (a key of controller structure " + name + ")");
     }
   }
 }
@@ -307,6 +319,7 @@ json Summary(const DesignJobResult& r) {
                       {"max_violation", st.kkt.max_violation},
                       {"largest_row", st.kkt.largest_row},
                       {"active_rows", st.kkt.active_rows},
+                      {"largest_rows", st.kkt.largest_rows},
                       {"active_bounds", st.kkt.active_bounds},
                       {"largest_multiplier", st.kkt.largest_multiplier},
                       {"slack_lag", st.slack_lag}};
@@ -331,7 +344,7 @@ json Summary(const DesignJobResult& r) {
   if (!r.has_gains) return j;  // no design: nothing else to say
   j["gains"]["report_units"] = VectorJson(r.gains_report);
   j["gains"]["si"] = VectorJson(r.gains_si);
-  j["controller"] = StateFeedbackJson(r.gains_si);
+  j["controller"] = ControllerJson(r.controller_structure, r.controller);
   // The post-maneuver state (th3 - alpha) the design and its verification start from.
   j["post_maneuver_state"] = StateJson(r.initial_deviation);
   json eig = json::array();
@@ -477,7 +490,12 @@ DesignKind::Input DesignKind::Read(YamlMap& top) {
   in.method = m.Choice("method", DesignMethodNames());
   std::vector<std::string> extra;
   if (in.method != "eigop" && m.Has("constraints")) extra = m.Choices("constraints", ConstraintBlockNames());
-  RejectKeysOfOtherMethods(m, in.method, extra);
+  ControllerOptions controller;
+  if (in.method != "eigop" && m.Has("controller")) {
+    controller.structure = m.Choice("controller", ControllerStructureNames());
+  }
+  RejectKeysOfOtherMethods(m, in.method, extra, controller.structure);
+  if (m.Has("measured_states")) controller.measured_states = m.Choices("measured_states", DesignStateNames());
   in.pitch_angle_rad = ReadAngleDeg(m, "pitch_angle_deg", 90.0);
   if (in.method == "eigop") {
     ReadEigop(m, &in.eigop);
@@ -510,6 +528,7 @@ DesignKind::Input DesignKind::Read(YamlMap& top) {
     f.aggregation_rho = m.Number("aggregation_rho", f.aggregation_rho);
     f.objective = in.method;  // the objective's blocks decide which blocks may be added
     f.constraints = extra;
+    f.controller = controller;
     f.max_natural_frequency_rad_s = m.Number("max_natural_frequency_rad_s", f.max_natural_frequency_rad_s);
     in.starts = m.Integer("starts", in.starts);
     {

@@ -26,20 +26,19 @@ class BandwidthBlock final : public ConstraintBlock {
   int Rows(const FormulationOptions&) const override { return kEigenvalues; }
 
   bool Evaluate(const BlockInput& in, double* c, double* jac) const override {
-    const int n = in.num_variables;
     const double w2 = in.options.max_natural_frequency_rad_s * in.options.max_natural_frequency_rad_s;
     const Eigen::VectorXcd& l = in.eigen.analysis.eigenvalues;
     std::vector<BlockRow> rows;
     for (Eigen::Index k = 0; k < l.size(); ++k) {
       if (l(k).imag() < 0.0) continue;  // its conjugate has the same row
-      BlockRow r = MakeBlockRow((std::norm(l(k)) - w2) / w2, n);
+      BlockRow r = MakeBlockRow((std::norm(l(k)) - w2) / w2);
       for (int j = 0; j < 8; ++j) {  // d|lambda|^2 = 2 Re(conj(lambda) d lambda)
-        r.gradient(j) = 2.0 * (std::conj(l(k)) * in.eigen.gradients(k, j)).real() / w2 * in.variable_scale(j);
+        r.gradient(j) = 2.0 * (std::conj(l(k)) * in.eigen.gradients(k, j)).real() / w2;
       }
       rows.push_back(std::move(r));
     }
     if (static_cast<int>(rows.size()) > kEigenvalues) return false;
-    for (int row = WriteSortedRows(std::move(rows), n, c, jac); row < kEigenvalues; ++row) c[row] = -1.0;
+    for (int row = WriteSortedRows(std::move(rows), c, jac); row < kEigenvalues; ++row) c[row] = -1.0;
     return true;
   }
 

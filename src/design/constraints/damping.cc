@@ -26,21 +26,20 @@ class DampingBlock final : public ConstraintBlock {
   int Rows(const FormulationOptions&) const override { return kModes; }
 
   bool Evaluate(const BlockInput& in, double* c, double* jac) const override {
-    const int n = in.num_variables;
     const double beta_min = in.slack ? in.member.weight * *in.slack : in.options.min_damping_ratio;
     std::vector<BlockRow> rows;
     for (int k = 0; k < kModes; ++k) {
-      BlockRow r = MakeBlockRow(beta_min - 1.0, n);
+      BlockRow r = MakeBlockRow(beta_min - 1.0);
       if (k < static_cast<int>(in.oscillatory.size())) {
         const std::complex<double> l = in.eigen.analysis.eigenvalues(in.oscillatory[k]);
         r.value = beta_min - DampingRatio(l);
         const Eigen::Matrix<double, 1, 8> db = DampingRatioGradient(l, in.eigen.gradients.row(in.oscillatory[k]));
-        for (int j = 0; j < 8; ++j) r.gradient(j) = -db(j) * in.variable_scale(j);
+        for (int j = 0; j < 8; ++j) r.gradient(j) = -db(j);
       }
-      if (in.slack) r.gradient(8) = in.member.weight;  // d beta_min / ds = w
+      if (in.slack) r.gradient(kSlackColumn) = in.member.weight;  // d beta_min / ds = w
       rows.push_back(std::move(r));
     }
-    WriteSortedRows(std::move(rows), n, c, jac);
+    WriteSortedRows(std::move(rows), c, jac);
     return true;
   }
 

@@ -62,26 +62,25 @@ class DecayBlock final : public ConstraintBlock {
         std::any_of(pairs.begin(), pairs.end(), [](const std::pair<int, int>& p) { return p.second < 0; })) {
       return false;
     }
-    const int n = in.num_variables;
     std::vector<BlockRow> mean_rows, product_rows;
     for (const auto& [i, j] : pairs) {
       const std::complex<double> yi = l(i) + sigma, yj = l(j) + sigma;
-      BlockRow a = MakeBlockRow(0.5 * (yi + yj).real(), n);
-      BlockRow b = MakeBlockRow(-(yi * yj).real(), n);
+      BlockRow a = MakeBlockRow(0.5 * (yi + yj).real());
+      BlockRow b = MakeBlockRow(-(yi * yj).real());
       for (int q = 0; q < 8; ++q) {
         const std::complex<double> di = in.eigen.gradients(i, q), dj = in.eigen.gradients(j, q);
-        a.gradient(q) = 0.5 * (di + dj).real() * in.variable_scale(q);
-        b.gradient(q) = -(yj * di + yi * dj).real() * in.variable_scale(q);
+        a.gradient(q) = 0.5 * (di + dj).real();
+        b.gradient(q) = -(yj * di + yi * dj).real();
       }
       if (in.slack) {  // d sigma / ds = w
-        a.gradient(8) = member.weight;
-        b.gradient(8) = -member.weight * (yi + yj).real();
+        a.gradient(kSlackColumn) = member.weight;
+        b.gradient(kSlackColumn) = -member.weight * (yi + yj).real();
       }
       mean_rows.push_back(std::move(a));
       product_rows.push_back(std::move(b));
     }
-    const int written = WriteSortedRows(std::move(mean_rows), n, c, jac);
-    WriteSortedRows(std::move(product_rows), n, c + written, jac ? jac + static_cast<size_t>(written) * n : nullptr);
+    const int written = WriteSortedRows(std::move(mean_rows), c, jac);
+    WriteSortedRows(std::move(product_rows), c + written, jac ? jac + static_cast<size_t>(written) * kBlockColumns : nullptr);
     return true;
   }
 

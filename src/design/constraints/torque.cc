@@ -39,7 +39,6 @@ class TorqueBlock final : public ConstraintBlock {
   bool Evaluate(const BlockInput& in, double* c, double* jac) const override {
     const FormulationOptions& options = in.options;
     const FormulationMember& member = in.member;
-    const int n = in.num_variables;
     const int rows_total = Rows(options);
     const double scale = 1.0 / options.max_torque_Nm;
     const double bound = in.slack ? *in.slack * in.torque_margin / member.weight : in.torque_margin;
@@ -55,17 +54,17 @@ class TorqueBlock final : public ConstraintBlock {
         if (!std::isfinite(p.torque_Nm) || !p.gradient.allFinite()) return false;
         const double magnitude = std::max(std::abs(p.torque_Nm), 1e-12 * options.max_torque_Nm);
         const double sign = p.torque_Nm >= 0.0 ? 1.0 : -1.0;
-        BlockRow r = MakeBlockRow(std::log(scale * magnitude) - std::log(bound), n);
+        BlockRow r = MakeBlockRow(std::log(scale * magnitude) - std::log(bound));
         if (in.gradient) {
-          for (int j = 0; j < 8; ++j) r.gradient(j) = sign * p.gradient(j) / magnitude * in.variable_scale(j);
-          if (in.slack) r.gradient(8) = -1.0 / *in.slack;
+          for (int j = 0; j < 8; ++j) r.gradient(j) = sign * p.gradient(j) / magnitude;
+          if (in.slack) r.gradient(kSlackColumn) = -1.0 / *in.slack;
         }
         rows.push_back(std::move(r));
       }
       if (options.torque_constraint == TorqueConstraint::kAggregated) {
         // KS over the p_k: weights w_k = exp(rho (p_k - max p)) / sum,
         // gradient sum w_k dp_k; no peak: the row -1.
-        BlockRow ks = MakeBlockRow(-1.0, n);
+        BlockRow ks = MakeBlockRow(-1.0);
         if (!rows.empty()) {
           const double top = rows.front().value, rho = options.aggregation_rho;
           double sum = 0.0;
@@ -77,7 +76,7 @@ class TorqueBlock final : public ConstraintBlock {
         rows.push_back(std::move(ks));
       }
       // Already in order (|u| largest first); unused peak rows -1.
-      for (int row = WriteSortedRows(std::move(rows), n, c, jac); row < rows_total; ++row) c[row] = -1.0;
+      for (int row = WriteSortedRows(std::move(rows), c, jac); row < rows_total; ++row) c[row] = -1.0;
       return true;
     }
     // Torque samples: (+-u_i - U) / u_max <= 0.
@@ -93,9 +92,9 @@ class TorqueBlock final : public ConstraintBlock {
         c[row] = std::min(1e3, scale * sign * u.torque_Nm[i] - bound);
         if (in.gradient && jac) {
           for (int j = 0; j < 8; ++j) {
-            jac[static_cast<size_t>(row) * n + j] = scale * sign * u.gradient[i](j) * in.variable_scale(j);
+            jac[static_cast<size_t>(row) * kBlockColumns + j] = scale * sign * u.gradient[i](j);
           }
-          if (in.slack) jac[static_cast<size_t>(row) * n + 8] = -in.torque_margin / member.weight;
+          if (in.slack) jac[static_cast<size_t>(row) * kBlockColumns + kSlackColumn] = -in.torque_margin / member.weight;
         }
         ++row;
       }

@@ -23,7 +23,6 @@ class WindowsBlock final : public ConstraintBlock {
   int Rows(const FormulationOptions&) const override { return 2 * kModes; }
 
   bool Evaluate(const BlockInput& in, double* c, double* jac) const override {
-    const int n = in.num_variables;
     int row = 0;
     for (int k = 0; k < kModes; ++k) {
       const bool has = k < static_cast<int>(in.oscillatory.size());
@@ -39,8 +38,8 @@ class WindowsBlock final : public ConstraintBlock {
         c[row] = side == 0 ? lo - l.imag() : l.imag() - hi;
         if (jac) {
           for (int j = 0; j < 8; ++j) {
-            jac[static_cast<size_t>(row) * n + j] =
-                sign * in.eigen.gradients(in.oscillatory[k], j).imag() * in.variable_scale(j);
+            jac[static_cast<size_t>(row) * kBlockColumns + j] =
+                sign * in.eigen.gradients(in.oscillatory[k], j).imag();
           }
         }
       }

@@ -29,12 +29,13 @@ class MinNormObjective final : public DesignObjective {
     return f > 0.0 ? 1.0 / f : 1.0;
   }
 
-  double Value(const ObjectiveInput& in, const double* x, double* grad) const override {
+  double Value(const ObjectiveInput& in, double* grad) const override {
     const FormulationOptions& o = in.options;
-    const Vector8d d = in.variable_scale.cwiseProduct(Eigen::Map<const Vector8d>(x)) - o.reference_gains;
-    if (grad) {  // df/dx = df/dg * c
-      const Vector8d gd = in.scale * o.weights.cwiseProduct(d).cwiseProduct(in.variable_scale);
+    const Vector8d d = in.gains - o.reference_gains;
+    if (grad) {  // df/dg = scale W (g - g_ref); df/ds = 0
+      const Vector8d gd = in.scale * o.weights.cwiseProduct(d);
       std::copy(gd.data(), gd.data() + 8, grad);
+      grad[kSlackColumn] = 0.0;
     }
     return in.scale * 0.5 * d.dot(o.weights.cwiseProduct(d));
   }
