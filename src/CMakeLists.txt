@@ -40,6 +40,9 @@ add_library(antenna_core STATIC
   design/constraints/windows.cc
   design/constraints/torque.cc
   design/constraints/bandwidth.cc
+  design/constraints/smoothed_decay.cc
+  design/objectives/max_smoothed_decay.cc
+  design/smoothed_abscissa.cc
   design/recheck.cc
   design/multi_start.cc
   robust/uncertainty.cc

@@ -11,6 +11,7 @@ add_executable(antenna_tests
   errata_effects_test.cc
   controller_test.cc
   controller_structure_test.cc
+  smoothed_abscissa_test.cc
   formulation_test.cc
   golden_test.cc
   job_layer_test.cc

@@ -298,7 +298,7 @@ TEST(FormulationRegistry, AnUnknownNameIsAnErrorThatListsTheRegisteredOnes) {
     ObjectiveNamed("eigop");
     ADD_FAILURE() << "eigop is not an optimization";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "design.method: 'eigop' is not an optimization method (min_norm, max_decay, min_peak_torque, max_damping)");
+    EXPECT_STREQ(e.what(), "design.method: 'eigop' is not an optimization method (min_norm, max_decay, min_peak_torque, max_damping, max_smoothed_decay)");
   }
   EXPECT_THROW(ConstraintBlockNamed("margins"), std::invalid_argument);
   FormulationOptions o;

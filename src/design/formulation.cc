@@ -57,6 +57,9 @@ bool FormulationOptions::IsValid(std::string* error) const {
       return fail("constraints: " + b + " is listed twice");
     }
   }
+  if (!(smoothing_epsilon_per_s > 0.0 && smoothing_epsilon_per_s <= 1.0)) {
+    return fail("smoothing_epsilon_per_s: must be in (0, 1] 1/s");
+  }
   const bool bandwidth = std::find(constraints.begin(), constraints.end(), "bandwidth") != constraints.end();
   if (bandwidth && !(max_natural_frequency_rad_s > 0.0 && max_natural_frequency_rad_s <= 1e4)) {
     return fail("max_natural_frequency_rad_s: must be in (0, 1e4] rad/s with the bandwidth block");

@@ -81,6 +81,12 @@ struct FormulationOptions {
   /// omega_max of the bandwidth block: |lambda_k| <= omega_max [rad/s]; in
   /// (0, 1e4] when the block is used.
   double max_natural_frequency_rad_s = kNoLimit;
+  /// epsilon of the smoothed_decay block (max_smoothed_decay): the smoothed
+  /// abscissa is the s where integral |exp((A_cl - s I) t)|_F^2 dt =
+  /// 1 / epsilon [s]; smaller is nearer the spectral abscissa and less
+  /// smooth. In (0, 1] 1/s; the default (1e-5) and the gaps of others are
+  /// measured in design/gain-design.md.
+  double smoothing_epsilon_per_s = 1e-5;
   /// rho of the aggregated form (in units of 1 / log(|u| / u_max)): two
   /// equal peaks are held 100 log(2) / rho % below the limit (0.35 % at 200).
   double aggregation_rho = 200.0;

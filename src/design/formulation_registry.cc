@@ -13,6 +13,7 @@ std::vector<std::unique_ptr<DesignObjective>> MakeObjectives() {
   units.push_back(MakeMaxDecayObjective());
   units.push_back(MakeMinPeakTorqueObjective());
   units.push_back(MakeMaxDampingObjective());
+  units.push_back(MakeMaxSmoothedDecayObjective());
   return units;
 }
 
@@ -23,6 +24,7 @@ std::vector<std::unique_ptr<ConstraintBlock>> MakeBlocks() {
   units.push_back(MakeWindowsBlock());
   units.push_back(MakeTorqueBlock());
   units.push_back(MakeBandwidthBlock());
+  units.push_back(MakeSmoothedDecayBlock());
   return units;
 }
 

@@ -49,11 +49,13 @@ std::unique_ptr<DesignObjective> MakeMinNormObjective();
 std::unique_ptr<DesignObjective> MakeMaxDecayObjective();
 std::unique_ptr<DesignObjective> MakeMinPeakTorqueObjective();
 std::unique_ptr<DesignObjective> MakeMaxDampingObjective();
+std::unique_ptr<DesignObjective> MakeMaxSmoothedDecayObjective();
 std::unique_ptr<ConstraintBlock> MakeDecayBlock();
 std::unique_ptr<ConstraintBlock> MakeDampingBlock();
 std::unique_ptr<ConstraintBlock> MakeWindowsBlock();
 std::unique_ptr<ConstraintBlock> MakeTorqueBlock();
 std::unique_ptr<ConstraintBlock> MakeBandwidthBlock();
+std::unique_ptr<ConstraintBlock> MakeSmoothedDecayBlock();
 
 }  // namespace antenna
 

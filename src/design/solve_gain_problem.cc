@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace antenna {
@@ -39,13 +40,21 @@ NlpProblem GainProblem(const GainFormulation& f, FormulationWorkspace& workspace
   return problem;
 }
 
-// One solver run on the formulation from x0.
+// One solver run on the formulation from x0; with `radius` > 0 inside the
+// box |x - x0|_inf <= radius (intersected with the bounds).
 OptimizationResult SolveOnce(const NlpSolver& solver, const GainFormulation& f, const std::vector<double>& x0,
-                             const SolverOptions& options) {
+                             const SolverOptions& options, double radius = 0.0) {
   const int n = f.num_variables();
   if (static_cast<int>(x0.size()) != n) throw std::invalid_argument("SolveGainProblem: x0 has the wrong size");
   FormulationWorkspace workspace;
-  const NlpProblem problem = GainProblem(f, workspace);
+  NlpProblem problem = GainProblem(f, workspace);
+  if (radius > 0.0) {
+    for (int i = 0; i < n; ++i) {
+      const size_t k = static_cast<size_t>(i);
+      problem.lower[k] = std::max(problem.lower[k], x0[k] - radius);
+      problem.upper[k] = std::min(problem.upper[k], x0[k] + radius);
+    }
+  }
   NlpOptions o;
   o.xtol_rel = options.relative_tolerance;
   o.ftol_rel = options.relative_tolerance;
@@ -68,6 +77,33 @@ OptimizationResult SolveOnce(const NlpSolver& solver, const GainFormulation& f, 
   return r;
 }
 
+// f at x with s tight, and whether the rows hold there (to 1e-9); nullopt
+// where the closed loop cannot be evaluated.
+struct TightPoint {
+  std::vector<double> x;
+  double f = 0.0;
+  bool feasible = false;
+};
+std::optional<TightPoint> Tight(const GainFormulation& f, const std::vector<double>& x) {
+  for (double v : x)
+    if (!std::isfinite(v)) return std::nullopt;
+  try {
+    TightPoint t;
+    t.x = f.WithTightSlack(x.data());
+    t.f = f.Objective(t.x.data(), nullptr);
+    FormulationWorkspace w;
+    std::vector<double> c(static_cast<size_t>(f.num_constraints()));
+    f.Constraints(t.x.data(), c.data(), nullptr, &w);
+    if (w.failed || !std::isfinite(t.f)) return std::nullopt;
+    t.feasible = std::all_of(c.begin(), c.end(), [](double v) { return v <= 1e-9; });
+    return t;
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 }  // namespace
 
 bool SolverOptions::IsValid(std::string* error) const {
@@ -82,6 +118,7 @@ bool SolverOptions::IsValid(std::string* error) const {
   if (max_evaluations < 1 || max_evaluations > kMaxEvaluations) return fail("max_evaluations: must be between 1 and 1000000");
   if (!(max_time_s > 0.0 && max_time_s <= 1e5)) return fail("max_time_s: must be in (0, 1e5] s");
   if (max_restarts < 0 || max_restarts > 10) return fail("max_restarts: must be between 0 and 10");
+  if (polish_steps < 0 || polish_steps > 1000) return fail("polish_steps: must be between 0 and 1000");
   return true;
 }
 
@@ -124,6 +161,34 @@ OptimizationResult SolveGainProblem(const GainFormulation& f, const SolverOption
     total.x = next.x;
     total.objective = next.objective;
     if (!moved) break;  // the restart stayed where the last run ended
+  }
+  // The trust-region polish (SolverOptions::polish_steps): from a feasible
+  // end, runs of the solver inside a box of radius r around the current
+  // point, accepted when they end feasible with a lower f (s tight), r
+  // doubled after a success and divided by 10 after a failure.
+  if (options.polish_steps > 0) {
+    std::optional<TightPoint> current = Tight(f, total.x);
+    double radius = 1e-3;
+    for (int step = 0; current && current->feasible && step < options.polish_steps && radius >= 1e-8; ++step) {
+      SolverOptions o = options;
+      o.max_evaluations = std::min(200, options.max_evaluations);
+      o.max_time_s = options.max_time_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      if (!(o.max_time_s > 0.0) || (options.control && options.control->TimeUp())) break;
+      const OptimizationResult next = SolveOnce(*solver, f, current->x, o, radius);
+      ++total.polish_steps;
+      total.iterations += next.iterations;
+      total.evaluations += next.evaluations;
+      const std::optional<TightPoint> candidate = Tight(f, next.x);
+      if (candidate && candidate->feasible && candidate->f < current->f - 1e-12 * std::max(1.0, std::abs(current->f))) {
+        current = candidate;
+        total.x = candidate->x;
+        total.objective = candidate->f;
+        ++total.polish_accepted;
+        radius *= 2.0;
+      } else {
+        radius /= 10.0;
+      }
+    }
   }
   // The engine's own word on where the last run ended: at the gains where
   // the solver ended, with the epigraph variable where their rows are just

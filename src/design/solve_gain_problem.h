@@ -27,6 +27,11 @@ struct SolverOptions {
   /// ended, with a fresh quasi-Newton state, at most this many times; the
   /// ending is the last run's. 0: no restart.
   int max_restarts = 3;
+  /// After the runs, at most this many trust-region polish runs from a
+  /// feasible end (design/gain-design.md: where the solver stalls near a
+  /// cluster of ill-conditioned eigenvalues, a run inside a small box
+  /// around the point still moves). 0: none.
+  int polish_steps = 0;
   /// The first-order check at the end (design/kkt_check.h): a start whose
   /// end satisfies it is converged whatever the solver's flag.
   KktOptions kkt;
@@ -52,6 +57,8 @@ struct OptimizationResult {
   int iterations = 0;      ///< solver iterations (NLopt: objective calls)
   int evaluations = 0;     ///< closed-loop evaluations
   int restarts = 0;
+  int polish_steps = 0;     ///< trust-region polish runs made
+  int polish_accepted = 0;  ///< of them, those that improved f
   /// The engine's first-order check at the gains of x with the epigraph
   /// variable s where their rows are just met (GainFormulation::
   /// WithTightSlack); not evaluated when x is not finite or the closed loop

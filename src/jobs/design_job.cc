@@ -234,6 +234,8 @@ DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& membe
       st->iterations += opt.iterations;
       st->evaluations += opt.evaluations;
       st->restarts += opt.restarts;
+      st->polish_steps += opt.polish_steps;
+      st->polish_accepted += opt.polish_accepted;
       st->gains = problem->Gains(opt.x.data());
       if (!st->gains.allFinite()) {
         st->gains = st->initial_gains;

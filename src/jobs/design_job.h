@@ -111,6 +111,7 @@ struct DesignStart {
   double objective_at_start = 0.0;
   double objective = 0.0;
   int restarts = 0;  ///< SolverOptions::max_restarts used
+  int polish_steps = 0, polish_accepted = 0;  ///< OptimizationResult::polish_steps, polish_accepted
   double constraint_violation = 0.0;  ///< as the re-check computes it
   int iterations = 0, evaluations = 0;
   double wall_time_s = 0.0;

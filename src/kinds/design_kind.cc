@@ -44,7 +44,7 @@ std::vector<KeyUse> MakeDesignKeys() {
   };
   for (const std::string& method : ObjectiveNames()) {
     for (const char* key : {"initial_gains", "eigop_start", "solver", "solver_tolerance", "max_evaluations",
-                            "max_restarts", "max_time_s", "starts", "seed", "threads", "controller"}) {
+                            "max_restarts", "polish_steps", "max_time_s", "starts", "seed", "threads", "controller"}) {
       use(key, method);
     }
     for (const std::string& key : FormulationKeys(ObjectiveNamed(method))) use(key, method);
@@ -309,6 +309,8 @@ json Summary(const DesignJobResult& r) {
                   {"solver_termination", st.solver_termination},
                   {"iterations", st.iterations},
                   {"restarts", st.restarts},
+                  {"polish_steps", st.polish_steps},
+                  {"polish_accepted", st.polish_accepted},
                   {"evaluations", st.evaluations},
                   {"wall_time_s", st.wall_time_s},
                   {"initial_gains", VectorJson(st.initial_gains)}};
@@ -509,6 +511,7 @@ DesignKind::Input DesignKind::Read(YamlMap& top) {
     in.solver.relative_tolerance = m.Number("solver_tolerance", in.solver.relative_tolerance);
     in.solver.max_evaluations = m.Integer("max_evaluations", in.solver.max_evaluations);
     in.solver.max_restarts = m.Integer("max_restarts", in.solver.max_restarts);
+    in.solver.polish_steps = m.Integer("polish_steps", in.solver.polish_steps);
     in.solver.max_time_s = m.Number("max_time_s", in.solver.max_time_s);
     FormulationOptions& f = in.formulation;
     f.min_damping_ratio = m.Number("min_damping_ratio", f.min_damping_ratio);
@@ -530,6 +533,7 @@ DesignKind::Input DesignKind::Read(YamlMap& top) {
     f.constraints = extra;
     f.controller = controller;
     f.max_natural_frequency_rad_s = m.Number("max_natural_frequency_rad_s", f.max_natural_frequency_rad_s);
+    f.smoothing_epsilon_per_s = m.Number("smoothing_epsilon_per_s", f.smoothing_epsilon_per_s);
     in.starts = m.Integer("starts", in.starts);
     {
       in.seed = m.Seed("seed", static_cast<std::uint32_t>(in.seed));
