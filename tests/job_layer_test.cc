@@ -191,6 +191,9 @@ TEST_F(JobLayer, AcceptedButWrongInputsAreNowErrors) {
                  "design.controller: 'output_feedback' is not one of");
   ExpectBadInput("run " + kReport + "/eigop-10pct.yaml --set design.controller=measured_states",
                  "design.controller: not used by method eigop");
+  ExpectBadInput("run " + kReport + "/eigop-10pct.yaml --set design.max_natural_frequency_rad_s=11",
+                 "design.max_natural_frequency_rad_s: not used by method eigop (a key of the bandwidth constraint "
+                 "block of the optimization methods)");
   // A given start on a state the structure does not measure.
   ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.controller=measured_states "
                  "--set design.measured_states=[th1_rad,th1_rate_rad_s] --set design.initial_gains=[1,1,0,0,1,0,0,0]",

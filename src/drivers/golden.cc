@@ -91,7 +91,9 @@ std::vector<GoldenComparison> CheckGolden(const std::string& golden_dir,
     const std::vector<double> golden_gains = g.at("gains_report_units").get<std::vector<double>>();
     const double rel = g.at("gain_tolerance_rel").get<double>();
     for (size_t i = 0; i < golden_gains.size(); ++i) {
-      c.labels.push_back("g" + std::to_string(i + 1));
+      std::string label = "g";  // not "g" + to_string: GCC 12's -Wrestrict false positive
+      label += std::to_string(i + 1);
+      c.labels.push_back(label);
       c.golden.push_back(golden_gains[i]);
       c.computed.push_back(gains.at(i));
       c.tolerance_abs.push_back(rel * std::abs(golden_gains[i]));

@@ -83,7 +83,10 @@ void RejectKeysOfOtherMethods(const YamlMap& m, const std::string& method, const
     for (const std::string& key : ConstraintBlockNamed(name).keys()) {
       if (!m.Has(key) || std::find(formulation.begin(), formulation.end(), key) != formulation.end()) continue;
       if (std::any_of(DesignKeys().begin(), DesignKeys().end(), [&](const KeyUse& u) { return u.key == key; })) continue;
-      m.Fail(key, "not used by method " + method + " (a key of the " + name + " constraint block: add it with design.constraints: [" + name + "])");
+      m.Fail(key, objective ? "not used by method " + method + " (a key of the " + name +
+                                  " constraint block: add it with design.constraints: [" + name + "])"
+                            : "not used by method " + method + " (a key of the " + name +
+                                  " constraint block of the optimization methods)");
     }
   }
   const std::vector<std::string> own = objective ? ControllerStructureKeys(structure) : std::vector<std::string>{};
