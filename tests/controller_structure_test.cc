@@ -186,7 +186,6 @@ TEST(ControllerStructure, ADesignOnMeasuredStatesLeavesTheUnmeasuredGainsAtZero)
   for (int i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(r.controller.d(0, i), -r.gains_si(measured[static_cast<size_t>(i)]));
   EXPECT_LT(r.constraint_violation, 1e-6);
   EXPECT_LE(r.linear.peak_torque_Nm, 30.0 * (1.0 + 1e-4));
-  std::printf("measured-states max_decay %.6f 1/s\n", r.objective);
 }
 
 }  // namespace

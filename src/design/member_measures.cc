@@ -60,4 +60,37 @@ MemberMeasures MeasureMember(const DesignPlant& plant, const Vector8d& gains, co
   return m;
 }
 
+double DecayBound(const FormulationMember& member, const FormulationOptions& options, const double* slack) {
+  return member.weight == 0.0 ? member.constraint_decay_rate_per_s
+         : slack              ? member.weight * *slack
+                              : options.min_decay_rate_per_s;
+}
+
+double DecayViolation(const MemberMeasures& m, const FormulationOptions& options, const FormulationMember& member) {
+  return DecayBound(member, options, nullptr) - m.closed_loop.slowest_decay_rate_per_s;
+}
+
+double DecayRelativeShortfall(const MemberMeasures& m, const FormulationOptions& options) {
+  return (options.min_decay_rate_per_s - m.closed_loop.slowest_decay_rate_per_s) /
+         std::max(options.min_decay_rate_per_s, 1e-3);
+}
+
+double WorstWeightedDecay(const std::vector<FormulationMember>& members, const std::vector<MemberMeasures>& measures,
+                          int* worst_member) {
+  double value = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < members.size(); ++k) {
+    if (members[k].weight == 0.0) continue;  // a constraint member: not in the objective
+    const double decay = measures[k].closed_loop.slowest_decay_rate_per_s / members[k].weight;
+    if (decay < value) {
+      value = decay;
+      *worst_member = static_cast<int>(k);
+    }
+  }
+  return value;
+}
+
+double DecayObjectiveShortfall(double J, const MemberMeasures& m, double weight) {
+  return (J - m.closed_loop.slowest_decay_rate_per_s / weight) / std::max(std::abs(J), 1e-3);
+}
+
 }  // namespace antenna

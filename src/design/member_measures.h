@@ -44,6 +44,24 @@ struct MemberMeasures {
 /// Throws where the closed loop has no eigendecomposition.
 MemberMeasures MeasureMember(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f);
 
+// The decay bound sigma and its measures, shared by the blocks and
+// objectives that bound the slowest decay (decay and smoothed_decay;
+// max_decay and max_smoothed_decay).
+
+/// sigma of a member: a constraint member's own; w s when `slack` is the
+/// epigraph variable; else min_decay_rate_per_s.
+double DecayBound(const FormulationMember& member, const FormulationOptions& options, const double* slack);
+/// The re-check of the decay bound: sigma - slowest decay [1/s].
+double DecayViolation(const MemberMeasures& m, const FormulationOptions& options, const FormulationMember& member);
+/// The robust check of the decay bound: (sigma_min - slowest decay) / max(sigma_min, 1e-3).
+double DecayRelativeShortfall(const MemberMeasures& m, const FormulationOptions& options);
+/// min over the members in the objective (weight > 0) of slowest decay / w;
+/// the member that sets it in *worst_member (left alone when none does).
+double WorstWeightedDecay(const std::vector<FormulationMember>& members, const std::vector<MemberMeasures>& measures,
+                          int* worst_member);
+/// How far a member's weighted decay falls short of the design's worst case J.
+double DecayObjectiveShortfall(double J, const MemberMeasures& m, double weight);
+
 }  // namespace antenna
 
 #endif  // ANTENNA_DESIGN_MEMBER_MEASURES_H_

@@ -28,9 +28,7 @@ class SmoothedDecayBlock final : public ConstraintBlock {
 
   bool Evaluate(const BlockInput& in, double* c, double* jac) const override {
     const FormulationMember& member = in.member;
-    const double sigma = member.weight == 0.0 ? member.constraint_decay_rate_per_s
-                         : in.slack           ? member.weight * *in.slack
-                                              : in.options.min_decay_rate_per_s;
+    const double sigma = DecayBound(member, in.options, in.slack);
     const Matrix8d a = member.plant.ClosedLoopMatrix(in.gains);
     const SmoothedAbscissa s = SmoothedSpectralAbscissa(a, in.options.smoothing_epsilon_per_s, in.gradient);
     if (!s.ok) return false;
@@ -48,13 +46,11 @@ class SmoothedDecayBlock final : public ConstraintBlock {
 
   double Violation(const MemberMeasures& m, const FormulationOptions& options,
                    const FormulationMember& member) const override {
-    const double sigma = member.weight == 0.0 ? member.constraint_decay_rate_per_s : options.min_decay_rate_per_s;
-    return sigma - m.closed_loop.slowest_decay_rate_per_s;
+    return DecayViolation(m, options, member);
   }
 
   double RelativeShortfall(const MemberMeasures& m, const FormulationOptions& options) const override {
-    return (options.min_decay_rate_per_s - m.closed_loop.slowest_decay_rate_per_s) /
-           std::max(options.min_decay_rate_per_s, 1e-3);
+    return DecayRelativeShortfall(m, options);
   }
 };
 

@@ -44,20 +44,11 @@ class MaxSmoothedDecayObjective final : public EpigraphObjective {
 
   double Recheck(const std::vector<FormulationMember>& members, const std::vector<MemberMeasures>& measures,
                  const FormulationOptions&, const Vector8d&, int* worst_member) const override {
-    double value = std::numeric_limits<double>::infinity();
-    for (size_t k = 0; k < members.size(); ++k) {
-      if (members[k].weight == 0.0) continue;
-      const double decay = measures[k].closed_loop.slowest_decay_rate_per_s / members[k].weight;
-      if (decay < value) {
-        value = decay;
-        *worst_member = static_cast<int>(k);
-      }
-    }
-    return value;
+    return WorstWeightedDecay(members, measures, worst_member);
   }
 
   double RelativeShortfall(double J, const MemberMeasures& m, double weight) const override {
-    return (J - m.closed_loop.slowest_decay_rate_per_s / weight) / std::max(std::abs(J), 1e-3);
+    return DecayObjectiveShortfall(J, m, weight);
   }
 };
 
