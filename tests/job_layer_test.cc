@@ -198,6 +198,20 @@ TEST_F(JobLayer, AcceptedButWrongInputsAreNowErrors) {
   ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.controller=measured_states "
                  "--set design.measured_states=[th1_rad,th1_rate_rad_s] --set design.initial_gains=[1,1,0,0,1,0,0,0]",
                  "design.initial_gains: g2 must be 0: th2_rad is not measured by controller measured_states");
+  // The bounds of the polish and of the smoothing, at the key (the
+  // comparison's own numbers), on both sides of each bound.
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.polish_steps=-1",
+                 "design.polish_steps: must be between 0 and 1000");
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.polish_steps=1001",
+                 "design.polish_steps: must be between 0 and 1000");
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.method=max_smoothed_decay "
+                 "--set design.smoothing_epsilon_per_s=0",
+                 "design.smoothing_epsilon_per_s: must be in (0, 1] 1/s");
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.method=max_smoothed_decay "
+                 "--set design.smoothing_epsilon_per_s=1.5",
+                 "design.smoothing_epsilon_per_s: must be in (0, 1] 1/s");
+  ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.smoothing_epsilon_per_s=1e-4",
+                 "design.smoothing_epsilon_per_s: not used by method max_decay");
   ExpectBadInput("run " + kReport + "/eigop-10pct.yaml --set design.modes=[1,1,2,3]",
                  "design.modes: mode 1 is listed twice");
   ExpectBadInput("run " + Problem("kind: response\n"), "response: missing required key");
