@@ -13,7 +13,7 @@ packages=(
   libboost-dev libsundials-dev gnuplot-nox
   clang libclang-rt-dev python3
   libopenmpi-dev openmpi-bin
-  libspectra-dev
+  libspectra-dev libslicot-dev
 )
 
 missing=()

@@ -12,6 +12,8 @@ add_library(antenna_core STATIC
   model/antenna_model.cc
   linear/linearization.cc
   linear/eigen_analysis.cc
+  linear/state_space.cc
+  linear/frequency_response.cc
   dynamics/lagrange.cc
   dynamics/mass_matrix_series.cc
   sim/torque_profile.cc
@@ -56,8 +58,11 @@ add_library(antenna_core STATIC
 target_include_directories(antenna_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunnonlinsolfixedpoint)
+# SLICOT (Fortran 77, no CMake config): the library and its LAPACK and BLAS.
+find_library(SLICOT_LIBRARY slicot REQUIRED)
+find_package(LAPACK REQUIRED)
 target_link_libraries(antenna_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads
-  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunnonlinsolfixedpoint)
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunnonlinsolfixedpoint ${SLICOT_LIBRARY} LAPACK::LAPACK)
 target_compile_options(antenna_core PRIVATE -Wall -Wextra -Wpedantic)
 
 # Ceres lives in its own small translation units: its headers alone cost about

@@ -12,6 +12,7 @@ add_executable(antenna_tests
   controller_test.cc
   controller_structure_test.cc
   smoothed_abscissa_test.cc
+  state_space_test.cc
   formulation_test.cc
   golden_test.cc
   job_layer_test.cc

@@ -277,7 +277,9 @@ TEST_F(Reliability, Item08TimeLimitInFeModesAndIdentify) {
   const std::string fe = Problem(
       "kind: fe_modes\nvariant: consistent\nfe_modes:\n  pitch_angle_deg: 90\n  mesh: {elements: 2000}\n"
       "  modes: 200\n  convergence_modes: 40\n");
-  EXPECT_EQ(Antenna("run " + fe + " --time-limit 1 --quiet --out " + out.string()), 3) << Err();
+  // The job takes 0.9 s here; the limit is a twentieth of that, so that the
+  // test does not depend on the machine's speed.
+  EXPECT_EQ(Antenna("run " + fe + " --time-limit 0.05 --quiet --out " + out.string()), 3) << Err();
   EXPECT_EQ(Summary(out)["termination"], "time_limit");
   // 10,000 starts (the bound): about 2 s here.
   std::string ratios, stiffnesses;

@@ -10,25 +10,6 @@
 
 namespace antenna {
 
-bool StateSpaceSystem::IsValid(std::string* error) const {
-  auto fail = [error](const std::string& what) {
-    if (error) *error = what;
-    return false;
-  };
-  const Eigen::Index n = a.rows(), m = b.cols(), p = c.rows();
-  if (a.cols() != n || b.rows() != n || c.cols() != n || d.rows() != p || d.cols() != m) {
-    return fail("controller: A, B, C, D sizes do not match (A n x n, B n x m, C p x n, D p x m)");
-  }
-  if (static_cast<Eigen::Index>(states.size()) != n || static_cast<Eigen::Index>(inputs.size()) != m ||
-      static_cast<Eigen::Index>(outputs.size()) != p) {
-    return fail("controller: one name per state, input and output");
-  }
-  if (!a.allFinite() || !b.allFinite() || !c.allFinite() || !d.allFinite()) {
-    return fail("controller: every entry must be finite");
-  }
-  return true;
-}
-
 const std::vector<std::string>& DesignStateNames() {
   static const std::vector<std::string> names = {"th1_rad",        "th2_rad",        "th3_minus_alpha_rad",
                                                  "th4_rad",        "th1_rate_rad_s", "th2_rate_rad_s",
@@ -120,9 +101,22 @@ StaticGainStructure StateFeedbackStructure(double normalization_kgm2) {
                              {"g1", "g2", "g3", "g4", "g5", "g6", "g7", "g8"}, normalization_kgm2);
 }
 
+StateSpaceSystem DesignPlantSystem(const DesignPlant& plant) {
+  const Eigen::PartialPivLU<Matrix8d> a(plant.A());
+  StateSpaceSystem g;
+  g.a = a.solve(plant.system.FirstOrderB());
+  g.b = a.solve(plant.InputColumn());
+  g.c = Eigen::MatrixXd::Identity(8, 8);
+  g.d = Eigen::MatrixXd::Zero(8, 1);
+  g.states = DesignStateNames();
+  g.inputs = {kMotorTorqueName};
+  g.outputs = DesignStateNames();
+  return g;
+}
+
 Eigen::MatrixXd ClosedLoopStateMatrix(const DesignPlant& plant, const StateSpaceSystem& controller) {
   std::string error;
-  if (!controller.IsValid(&error)) throw std::invalid_argument(error);
+  if (!controller.IsValid(&error)) throw std::invalid_argument("controller: " + error);
   if (controller.outputs != std::vector<std::string>{kMotorTorqueName}) {
     throw std::invalid_argument("controller: must give the motor torque, one output");
   }

@@ -20,20 +20,9 @@
 #include <Eigen/Core>
 
 #include "design/closed_loop.h"
+#include "linear/state_space.h"
 
 namespace antenna {
-
-/// x' = A x + B y, u = C x + D y with named states, inputs and outputs.
-struct StateSpaceSystem {
-  Eigen::MatrixXd a, b, c, d;
-  std::vector<std::string> states, inputs, outputs;
-  int num_states() const { return static_cast<int>(a.rows()); }
-  int num_inputs() const { return static_cast<int>(b.cols()); }
-  int num_outputs() const { return static_cast<int>(c.rows()); }
-  /// Sizes consistent (A n x n, B n x m, C p x n, D p x m, one name each),
-  /// every entry finite.
-  bool IsValid(std::string* error) const;
-};
 
 /// The names of the 4-DOF model's 8 states z = (dq, dq'), dq = (th1, th2,
 /// th3 - alpha, th4): th1_rad ... th4_rate_rad_s.
@@ -97,6 +86,13 @@ StaticGainStructure StateFeedbackStructure(double normalization_kgm2);
 
 /// The state feedback of SI gains k (u = -k^T z) as a system.
 StateSpaceSystem StateFeedbackController(const Vector8d& gains_si);
+
+/// The 4-DOF plant as a system: z' = F z + d u with F = A^-1 B0 and
+/// d = A^-1 [0; b] (the first-order form of (5.5)), the motor torque
+/// kMotorTorqueName [Nm] its one input, the 8 states its outputs (C = I,
+/// D = 0, named DesignStateNames()). Feedback(DesignPlantSystem(plant),
+/// controller) is ClosedLoopStateMatrix's loop; LoopAtInput gives L(s).
+StateSpaceSystem DesignPlantSystem(const DesignPlant& plant);
 
 /// The closed loop of the plant's first-order form A z' = B0 z + [0; b] u
 /// with a controller of some of the 8 states (its inputs named from

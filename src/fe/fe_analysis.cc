@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include <Eigen/Eigenvalues>
+
+#include "design/controller.h"
 
 namespace antenna {
 
@@ -166,6 +169,23 @@ Eigen::MatrixXd ModalStateMatrix(const FeModalModel& m, const Vector8d* gains_si
     a.bottomRightCorner(r, r) -= m.input * (kv.transpose() * m.sensors);
   }
   return a;
+}
+
+StateSpaceSystem FeModalSystem(const FeModalModel& m) {
+  const int r = m.modes();
+  StateSpaceSystem g;
+  g.a = ModalStateMatrix(m, nullptr);
+  g.b = Eigen::MatrixXd::Zero(2 * r, 1);
+  g.b.bottomRows(r) = m.input;
+  g.c = Eigen::MatrixXd::Zero(8, 2 * r);
+  g.c.topLeftCorner(4, r) = m.sensors;
+  g.c.bottomRightCorner(4, r) = m.sensors;
+  g.d = Eigen::MatrixXd::Zero(8, 1);
+  for (int i = 1; i <= r; ++i) g.states.push_back(std::string("eta").append(std::to_string(i)));
+  for (int i = 1; i <= r; ++i) g.states.push_back(std::string("eta").append(std::to_string(i)).append("_rate"));
+  g.inputs = {kMotorTorqueName};
+  g.outputs = DesignStateNames();
+  return g;
 }
 
 Eigen::VectorXcd SortByModulus(const Eigen::VectorXcd& v) {

@@ -11,6 +11,7 @@
 
 #include "design/closed_loop.h"
 #include "fe/fe_system.h"
+#include "linear/state_space.h"
 #include "fe/sparse_modes.h"
 #include "model/cantilever.h"
 
@@ -81,6 +82,16 @@ void AddModalDamping(double damping_ratio, FeModalModel* model);
 /// feedback if `gains_si` is null):
 ///   [[0, I], [-Omega^2 - beta k_d^T S_r, -D_r - beta k_v^T S_r]]   (2r x 2r)
 Eigen::MatrixXd ModalStateMatrix(const FeModalModel& model, const Vector8d* gains_si);
+
+/// The modal model as a system of x = (eta, eta') (states eta1 ...,
+/// eta1_rate ...: M-orthonormal coordinates, Phi^T M Phi = I): the motor torque
+/// (kMotorTorqueName, Nm) its one input, the sensors' angles and rates its
+/// outputs Theta = S_r eta, Theta' = S_r eta' under the 4-DOF design
+/// states' names (DesignStateNames(): th1_rad ... th4_rate_rad_s), so that
+/// a controller designed on the 4-DOF model connects by name.
+/// Feedback(FeModalSystem(m), StateFeedbackController(k)).a is
+/// ModalStateMatrix(m, &k).
+StateSpaceSystem FeModalSystem(const FeModalModel& model);
 
 /// `v` sorted by modulus, then by imaginary part (moduli equal to 1e-12
 /// relative count as equal).

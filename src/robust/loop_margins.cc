@@ -5,9 +5,13 @@
 #include <complex>
 #include <functional>
 #include <stdexcept>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+
+#include "design/controller.h"
+#include "linear/frequency_response.h"
 
 namespace antenna {
 
@@ -27,24 +31,14 @@ bool LoopMarginOptions::IsValid(std::string* error) const {
 namespace {
 
 using Complex = std::complex<double>;
-using Matrix8c = Eigen::Matrix<Complex, 8, 8>;
-using Vector8c = Eigen::Matrix<Complex, 8, 1>;
 
+// L(s) of the loop broken at the motor, evaluated in Hessenberg form.
 struct Loop {
-  Matrix8d f;
-  Vector8d d, k;
-  Complex At(double w) const {
-    Matrix8c m = (-f).cast<Complex>();
-    m.diagonal().array() += Complex(0.0, w);
-    const Vector8c x = m.partialPivLu().solve(d.cast<Complex>());
-    return (k.transpose().cast<Complex>() * x)(0);
-  }
+  StateSpaceSystem system;
+  FrequencyResponse response;
+  explicit Loop(StateSpaceSystem l) : system(std::move(l)), response(system) {}
+  Complex At(double w) const { return response.Scalar(w); }
 };
-
-Loop MakeLoop(const DesignPlant& plant, const Vector8d& gains) {
-  const Eigen::PartialPivLU<Matrix8d> a(plant.A());
-  return {a.solve(plant.system.FirstOrderB()), a.solve(plant.InputColumn()), plant.normalization_kgm2 * gains};
-}
 
 // The root of g on [lo, hi] (g(lo), g(hi) of opposite signs), by bisection
 // in log frequency.
@@ -90,17 +84,30 @@ double GoldenMinimum(const std::function<double(double)>& h, double lo, double h
 }  // namespace
 
 Complex LoopTransfer(const DesignPlant& plant, const Vector8d& gains, double omega_rad_s) {
-  return MakeLoop(plant, gains).At(omega_rad_s);
+  const Loop loop(
+      LoopAtInput(DesignPlantSystem(plant), StateFeedbackController(plant.normalization_kgm2 * gains)));
+  return loop.At(omega_rad_s);
 }
 
 std::vector<LoopFrequencyPoint> LoopFrequencyResponse(const DesignPlant& plant, const Vector8d& gains,
+                                                      const LoopMarginOptions& o, int points_per_decade) {
+  return LoopFrequencyResponse(DesignPlantSystem(plant), StateFeedbackController(plant.normalization_kgm2 * gains),
+                               o, points_per_decade);
+}
+
+LoopMargins ComputeLoopMargins(const DesignPlant& plant, const Vector8d& gains, const LoopMarginOptions& o) {
+  return ComputeLoopMargins(DesignPlantSystem(plant), StateFeedbackController(plant.normalization_kgm2 * gains), o);
+}
+
+std::vector<LoopFrequencyPoint> LoopFrequencyResponse(const StateSpaceSystem& plant,
+                                                      const StateSpaceSystem& controller,
                                                       const LoopMarginOptions& o, int points_per_decade) {
   std::string error;
   if (!o.IsValid(&error)) throw std::invalid_argument(error);
   if (points_per_decade < 1 || points_per_decade > 10000) {
     throw std::invalid_argument("points_per_decade: must be between 1 and 10000");
   }
-  const Loop loop = MakeLoop(plant, gains);
+  const Loop loop(LoopAtInput(plant, controller));
   const double decades = std::log10(o.max_frequency_rad_s / o.min_frequency_rad_s);
   const int n = static_cast<int>(std::ceil(decades * points_per_decade)) + 1;
   std::vector<LoopFrequencyPoint> out(n);
@@ -111,19 +118,26 @@ std::vector<LoopFrequencyPoint> LoopFrequencyResponse(const DesignPlant& plant, 
   return out;
 }
 
-LoopMargins ComputeLoopMargins(const DesignPlant& plant, const Vector8d& gains, const LoopMarginOptions& o) {
+LoopMargins ComputeLoopMargins(const StateSpaceSystem& plant, const StateSpaceSystem& controller,
+                               const LoopMarginOptions& o) {
   std::string error;
   if (!o.IsValid(&error)) throw std::invalid_argument(error);
   LoopMargins m;
-  m.closed_loop_stable = ClosedLoopEigenvalues(plant, gains).real().maxCoeff() < 0.0;
+  const Eigen::MatrixXd closed = Feedback(plant, controller).a;
+  m.closed_loop_stable = closed.size() == 0 || Eigen::EigenSolver<Eigen::MatrixXd>(closed, false)
+                                                       .eigenvalues()
+                                                       .real()
+                                                       .maxCoeff() < 0.0;
   if (!m.closed_loop_stable) return m;
-  const Loop loop = MakeLoop(plant, gains);
+  const Loop loop(LoopAtInput(plant, controller));
   // Undamped open-loop poles on the grid's range: |L| is infinite there.
   std::vector<double> poles;
-  const Eigen::EigenSolver<Matrix8d> open(loop.f, false);
-  for (int i = 0; i < 8; ++i) {
-    const Complex l = open.eigenvalues()(i);
-    if (l.imag() > 0.0 && std::abs(l.real()) <= 1e-9 * std::abs(l)) poles.push_back(l.imag());
+  if (loop.system.num_states() > 0) {
+    const Eigen::EigenSolver<Eigen::MatrixXd> open(loop.system.a, false);
+    for (Eigen::Index i = 0; i < open.eigenvalues().size(); ++i) {
+      const Complex l = open.eigenvalues()(i);
+      if (l.imag() > 0.0 && std::abs(l.real()) <= 1e-9 * std::abs(l)) poles.push_back(l.imag());
+    }
   }
   const auto holds_pole = [&](double lo, double hi) {
     return std::any_of(poles.begin(), poles.end(), [&](double p) { return p >= lo && p <= hi; });

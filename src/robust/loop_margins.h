@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "design/closed_loop.h"
+#include "linear/state_space.h"
 
 namespace antenna {
 
@@ -79,6 +80,21 @@ std::vector<LoopFrequencyPoint> LoopFrequencyResponse(const DesignPlant& plant, 
 /// (report units). Throws std::invalid_argument for invalid options.
 LoopMargins ComputeLoopMargins(const DesignPlant& plant, const Vector8d& gains,
                                const LoopMarginOptions& options = {});
+
+/// The same for any plant and any controller of some of its outputs
+/// (linear/state_space.h: the loop broken at the plant input the
+/// controller drives, L = LoopAtInput(plant, controller), evaluated by
+/// linear/frequency_response.h; stability from Feedback(plant,
+/// controller)). The 4-DOF forms above are these with
+/// DesignPlantSystem(plant) and the state feedback m L^3 g. Throws
+/// std::invalid_argument for invalid options or signals that do not
+/// connect.
+LoopMargins ComputeLoopMargins(const StateSpaceSystem& plant, const StateSpaceSystem& controller,
+                               const LoopMarginOptions& options = {});
+std::vector<LoopFrequencyPoint> LoopFrequencyResponse(const StateSpaceSystem& plant,
+                                                      const StateSpaceSystem& controller,
+                                                      const LoopMarginOptions& options = {},
+                                                      int points_per_decade = 100);
 
 }  // namespace antenna
 

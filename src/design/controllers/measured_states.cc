@@ -30,7 +30,9 @@ StaticGainStructure MakeMeasuredStatesStructure(const ControllerOptions& options
     const auto j = it - names.begin();
     if (c.col(j).any()) throw std::invalid_argument("measured_states: " + measured[i] + " is listed twice");
     c(static_cast<Eigen::Index>(i), j) = 1.0;
-    parameters.push_back("g" + std::to_string(j + 1));
+    std::string parameter = "g";  // not "g" + to_string: GCC 12's -Wrestrict false positive
+    parameter += std::to_string(j + 1);
+    parameters.push_back(parameter);
   }
   return StaticGainStructure("measured_states", c, measured, parameters, normalization_kgm2);
 }
