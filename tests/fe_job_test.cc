@@ -33,6 +33,32 @@ TEST(FeModesJob, DefaultReductionMovesTheLowestEightEigenvaluesByLessThan1e6) {
   }
 }
 
+TEST(FeModesJob, LoopMarginsOnTheFeMastOnlyForAStableLoop) {
+  // With 0.5 % damping: margins at the motor through the sensors where the
+  // FE closed loop is stable, none where it is not; the collocated design
+  // (gimbal angle and rate) keeps a margin on the FE mast close to its 4-DOF
+  // one, the full-state designs do not.
+  const Problem p = LoadProblem(kFeProblems + "/spillover-free-gimbal-damped.yaml",
+                                {"fe_modes.response.enabled=false", "fe_modes.cantilever_check=false", "plots=false"});
+  const JobOutput out = RunProblem(p);
+  ASSERT_TRUE(out.summary["success"].get<bool>());
+  bool collocated = false;
+  for (const auto& c : out.summary["controllers"]) {
+    const bool stable = c["fe"]["stable"].get<bool>();
+    EXPECT_EQ(c["fe"].contains("loop_margins"), stable) << c["name"];
+    ASSERT_TRUE(c["four_dof"].contains("loop_margins")) << c["name"];  // every design is stable on its own model
+    if (c["name"] == "consistent-max-decay-collocated-30Nm") {
+      collocated = true;
+      ASSERT_TRUE(stable);
+      const double fe = c["fe"]["loop_margins"]["disk_gain_margin_dB"].get<double>();
+      const double four = c["four_dof"]["loop_margins"]["disk_gain_margin_dB"].get<double>();
+      EXPECT_GT(fe, 6.0);
+      EXPECT_NEAR(fe, four, 0.5 * four);
+    }
+  }
+  EXPECT_TRUE(collocated);
+}
+
 TEST(FeModesJob, SystemFrequenciesConvergeWithTheMesh) {
   // 100 and 200 elements: the system's six lowest frequencies agree to the
   // h^4 error of the coarser mesh (about 1e-8 relative for these modes).

@@ -155,6 +155,35 @@ TEST(StateSpace, FeClosedLoopIsTheModalStateMatrix) {
   EXPECT_EQ(FeModalSystem(m).states[static_cast<size_t>(r)], "eta1_rate");
 }
 
+TEST(StateSpace, FeModalSystemResponseBySecondOrderSolve) {
+  // The first-order system against the modal equations solved at each
+  // frequency: eta = (Omega^2 - w^2 I + j w D_r)^-1 beta, Theta = S_r eta,
+  // Theta' = j w Theta.
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> uniform(0.1, 2.0);
+  FeModalModel m;
+  const int r = 9;
+  m.omega2.resize(r);
+  m.input.resize(r);
+  m.sensors.resize(4, r);
+  for (int i = 0; i < r; ++i) {
+    m.omega2(i) = uniform(rng) * (i + 1) * (i + 1);
+    m.input(i) = uniform(rng) - 1.0;
+    for (int j = 0; j < 4; ++j) m.sensors(j, i) = uniform(rng) - 1.0;
+  }
+  m.damping = 0.02 * Eigen::MatrixXd::Identity(r, r);
+  m.damping(0, 1) = m.damping(1, 0) = 0.005;  // a coupled D_r
+  const FrequencyResponse g(FeModalSystem(m));
+  for (double w : {0.03, 0.7, 2.5, 11.0}) {
+    Eigen::MatrixXcd z = m.damping.cast<Complex>() * Complex(0.0, w);
+    z.diagonal() += (m.omega2.array() - w * w).matrix().cast<Complex>();
+    const Eigen::VectorXcd theta = m.sensors.cast<Complex>() * z.partialPivLu().solve(m.input.cast<Complex>());
+    Eigen::VectorXcd expected(8);
+    expected << theta, Complex(0.0, w) * theta;
+    EXPECT_LT((g.At(w).col(0) - expected).norm(), 1e-12 * expected.norm()) << w;
+  }
+}
+
 TEST(StateSpace, DynamicControllerWithFeedthroughByTheReturnDifference) {
   std::mt19937 rng(11);
   StateSpaceSystem plant = RandomSystem(7, 2, 4, &rng, "p");  // input pu0 driven, pu1 a disturbance

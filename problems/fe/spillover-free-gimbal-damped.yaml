@@ -60,3 +60,9 @@ fe_modes:
       designed_on: consistent
       units: report
       values: [-0.04160343961825717, 0.00909972187143676, 0.0013423627665161521, 0.00023999183895456147, -0.08190560100079508, -0.0068262403117977325, 0.010697242164782884, 0.007601193045151765]
+    # problems/consistent/max-decay-collocated-30Nm.yaml: the gimbal angle
+    # and its rate only (the motor's own encoder), commit 0f97ed6.
+    - name: consistent-max-decay-collocated-30Nm
+      designed_on: consistent
+      units: report
+      values: [0, 0, 6.567059194034644e-05, 0, 0, 0, 0.002994966770596132, 0]

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "design/controller.h"
 #include "jobs/maneuver_job.h"
 #include "linear/linearization.h"
 #include "sim/simulation.h"
@@ -255,6 +256,8 @@ FeModesJobResult RunFeModesJob(const SystemParameters& p, const FeModesJobInput&
     plant.system = Linearize(m, in.pitch_angle_rad);
     plant.normalization_kgm2 = m.normalization_kgm2();
     cr.four_dof_eigenvalues = SortByModulus(ClosedLoopEigenvalues(plant, cr.gains_report));
+    cr.margins = ComputeLoopMargins(FeModalSystem(full.Truncated(in.modes)), StateFeedbackController(cr.gains_si));
+    cr.four_dof_margins = ComputeLoopMargins(plant, cr.gains_report);
     r.controllers.push_back(cr);
   }
   if (in.control && in.control->TimeUp()) throw TimeLimitReached{};

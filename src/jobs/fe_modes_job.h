@@ -19,6 +19,7 @@
 #include "jobs/modes_job.h"
 #include "jobs/response_job.h"
 #include "model/antenna_model.h"
+#include "robust/loop_margins.h"
 
 namespace antenna {
 
@@ -117,6 +118,10 @@ struct FeControllerResult {
   /// Largest change of the eight lowest FE eigenvalues from r to
   /// r + convergence_modes modes [1/s].
   double truncation_change = 0.0;
+  /// The loop broken at the motor (robust/loop_margins.h) on the FE mast's
+  /// r modes through the sensors (FeModalSystem), and on the 4-DOF variant;
+  /// margins presume a stable closed loop (closed_loop_stable false: none).
+  LoopMargins margins, four_dof_margins;
   /// With response.enabled: the FE and 4-DOF clipped closed loops.
   std::optional<FeClippedResponse> fe_response;
   double four_dof_peak_torque_Nm = 0.0, four_dof_settling_time_s = -1.0;

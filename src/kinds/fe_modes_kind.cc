@@ -99,6 +99,7 @@ json Summary(const FeModesJobInput& in, const FeModesJobResult& r) {
     row["four_dof"] = {{"eigenvalues", ComplexList(c.four_dof_eigenvalues, 8)},
                        {"damping_ratios", DampingRatios(c.four_dof_eigenvalues, 0, 8)},
                        {"max_real_part_per_s", MaxReal(c.four_dof_eigenvalues, 0, 8)}};
+    if (c.four_dof_margins.closed_loop_stable) row["four_dof"]["loop_margins"] = LoopMarginsJson(c.four_dof_margins);
     const double design = MaxReal(c.eigenvalues, 0, 8), all = MaxReal(c.eigenvalues, 0, n);
     row["fe"] = {{"design_modes", ComplexList(c.eigenvalues, 8)},
                  {"design_damping_ratios", DampingRatios(c.eigenvalues, 0, 8)},
@@ -107,6 +108,9 @@ json Summary(const FeModesJobInput& in, const FeModesJobResult& r) {
                  {"max_real_part_per_s", all},
                  {"stable", all < 0.0},
                  {"truncation_change_per_s", c.truncation_change}};
+    // At the motor, through the sensors, on the r modes: absent where the
+    // FE closed loop is unstable (no margin is invented for it).
+    if (c.margins.closed_loop_stable) row["fe"]["loop_margins"] = LoopMarginsJson(c.margins);
     if (c.fe_response) {
       const FeClippedResponse& f = *c.fe_response;
       json fr = {{"completed", f.completed}, {"peak_torque_Nm", f.peak_torque_Nm}, {"saturated", f.saturated}};

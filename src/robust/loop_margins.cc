@@ -32,6 +32,12 @@ namespace {
 
 using Complex = std::complex<double>;
 
+// Below this |L| a phase crossover is at a zero of L (an undamped mode the
+// loop does not see: the collocated loop of the undamped 4-DOF model), where
+// the phase is rounding: gain margins of 1e14 were found there. A gain
+// margin above 120 dB is not stated.
+constexpr double kSmallestLoopGain = 1e-6;
+
 // L(s) of the loop broken at the motor, evaluated in Hessenberg form.
 struct Loop {
   StateSpaceSystem system;
@@ -159,7 +165,7 @@ LoopMargins ComputeLoopMargins(const StateSpaceSystem& plant, const StateSpaceSy
     if ((l[i].imag() < 0.0) != (l[i + 1].imag() < 0.0) && (l[i].real() < 0.0 || l[i + 1].real() < 0.0)) {
       const double x = Bisect(im, w[i], w[i + 1]);
       const Complex lx = loop.At(x);
-      if (lx.real() < 0.0) m.gain_margins.emplace_back(x, 1.0 / std::abs(lx));
+      if (lx.real() < 0.0 && std::abs(lx) >= kSmallestLoopGain) m.gain_margins.emplace_back(x, 1.0 / std::abs(lx));
     }
     // Gain crossover: |L| = 1.
     if ((std::abs(l[i]) < 1.0) != (std::abs(l[i + 1]) < 1.0)) {

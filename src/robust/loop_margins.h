@@ -28,7 +28,9 @@
 //
 // Crossovers are found on a logarithmic grid and refined by bisection; a
 // bracket holding an undamped open-loop pole (where |L| passes through
-// infinity and its phase jumps) is not a crossover.
+// infinity and its phase jumps) is not a crossover, nor is a phase
+// crossover with |L| below 1e-6 (a zero of L, where the phase is rounding;
+// a gain margin above 120 dB is not stated).
 
 #include <limits>
 #include <string>
