@@ -4,10 +4,15 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
 #include "fe/fe_maneuver.h"
 #include "sim/torque_profile.h"
 
 #include "design/closed_loop.h"
+#include "design/controller.h"
+#include "fe/fe_analysis.h"
+#include "robust/loop_margins.h"
 #include "design/eigop.h"
 #include "design/formulation.h"
 #include "design/solve_gain_problem.h"
@@ -194,6 +199,36 @@ void BM_FeSlew(benchmark::State& state) {
   state.counters["completed"] = r.completed() ? 1 : 0;
 }
 BENCHMARK(BM_FeSlew)->Arg(8)->ArgName("beam_modes")->Unit(benchmark::kMillisecond);
+
+// The loop margins at the motor (robust/loop_margins.h) on a modal model
+// of r modes (2r states; 0.5 % damping, the sizes of fe_modes' reduction:
+// r = 60 by default) with a state feedback through the 8 sensor outputs;
+// the default grid (6 decades, 400 per decade) and its refinements, each
+// frequency one Hessenberg solve (TB05AD).
+void BM_LoopMarginsModal(benchmark::State& state) {
+  const int r = static_cast<int>(state.range(0));
+  FeModalModel m;
+  m.omega2.resize(r);
+  m.input.resize(r);
+  m.sensors.resize(4, r);
+  for (int i = 0; i < r; ++i) {
+    m.omega2(i) = std::pow(0.5 * (i + 1), 2);
+    m.input(i) = 0.1 * std::cos(1.3 * i);
+    for (int j = 0; j < 4; ++j) m.sensors(j, i) = 0.3 * std::sin(0.7 * i + j);
+  }
+  m.damping = (2.0 * 0.005 * m.omega2.array().sqrt()).matrix().asDiagonal();
+  Vector8d k;
+  k << 0.2, 0.1, 0.3, 0.0, 0.4, 0.1, 0.5, 0.0;
+  const StateSpaceSystem plant = FeModalSystem(m), controller = StateFeedbackController(k);
+  LoopMargins margins;
+  for (auto _ : state) {
+    margins = ComputeLoopMargins(plant, controller);
+    benchmark::DoNotOptimize(margins.stability_margin);
+  }
+  state.counters["states"] = 2.0 * r;
+  state.counters["stable"] = margins.closed_loop_stable ? 1 : 0;
+}
+BENCHMARK(BM_LoopMarginsModal)->Arg(4)->Arg(20)->Arg(60)->ArgName("modes")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace antenna
