@@ -53,6 +53,7 @@ add_library(antenna_core STATIC
   jobs/maneuver_job.cc
   jobs/response_job.cc
   jobs/montecarlo_job.cc
+  sim/slew.cc
   jobs/slew_job.cc
 )
 target_include_directories(antenna_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -17,6 +17,7 @@ add_executable(antenna_tests
   golden_test.cc
   job_layer_test.cc
   job_layer_reliability_test.cc
+  layering_test.cc
   linearization_test.cc
   nlp_solver_test.cc
   mast_identification_test.cc

@@ -12,7 +12,6 @@
 
 #include "core/parallel_for.h"
 #include "design/nlp_solver.h"
-#include "jobs/maneuver_job.h"
 #include "sim/torque_profile.h"
 
 namespace antenna {
@@ -52,7 +51,7 @@ constexpr int kCorrectionPasses = 5;      // of the final-angle and rate correct
 
 struct Evaluator {
   const std::vector<AntennaModel>* models;
-  const SlewJobInput* base;
+  const SlewOptions* base;
   const SlewDesignOptions* options;
   int k;
   int evaluations = 0;
@@ -101,14 +100,14 @@ struct Evaluator {
     if (invalid > 0.0) {
       g = kInvalidPenalty * (1.0 + invalid);
     } else {
-      SlewJobInput in = *base;
+      SlewOptions in = *base;
       in.profile = SlewProfileKind::kSymmetricSwitches;
       in.switch_fractions = Fractions(x);
       in.integrator = options->integrator;
       in.stiffness_scalings.clear();
       in.angle_trim_rad = 0.0;
       in.middle_shift_s = 0.0;
-      SlewJobResult r;
+      SlewResult r;
       // The final-angle and final-rate correction on the nominal model: the
       // rigid mode's coordinate at the slew's end,
       //   eta0 = th3 + (M31 th1 + M32 th2 + M34 th4) / M33,
@@ -194,7 +193,7 @@ bool RunCobyla(const NlpProblem& problem, const NlpOptions& options, std::vector
   return true;
 }
 
-void SolveStart(const std::vector<AntennaModel>& models, const SlewJobInput& base,
+void SolveStart(const std::vector<AntennaModel>& models, const SlewOptions& base,
                 const SlewDesignOptions& o, SlewDesignStart* st) {
   const auto t0 = std::chrono::steady_clock::now();
   const int k = o.switches, n = k;
@@ -373,7 +372,7 @@ std::vector<std::vector<double>> LinearStarts(const LinearResidual& lr, int k, i
 
 }  // namespace
 
-SlewDesignResult DesignSymmetricSlew(const AntennaModel& model, const SlewJobInput& base,
+SlewDesignResult DesignSymmetricSlew(const AntennaModel& model, const SlewOptions& base,
                                      const SlewDesignOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   std::string error;
@@ -388,7 +387,7 @@ SlewDesignResult DesignSymmetricSlew(const AntennaModel& model, const SlewJobInp
   // shortest profiles that cancel the lowest `switches` modes' residuals.
   LinearResidual lr{{}, model.RigidAntennaInertia(), base.angle_rad, base.torque_Nm};
   {
-    SlewJobResult modes;
+    SlewResult modes;
     BuildSlewProfile(model, base, &modes);
     for (size_t j = 0; j < modes.mode_frequencies_rad_s.size() && static_cast<int>(j) < o.switches; ++j)
       lr.omegas.push_back(modes.mode_frequencies_rad_s[j]);

@@ -29,7 +29,7 @@
 
 #include "core/enum_names.h"
 #include "core/run_control.h"
-#include "jobs/slew_job.h"
+#include "sim/slew.h"
 #include "model/antenna_model.h"
 
 namespace antenna {
@@ -100,7 +100,7 @@ struct SlewDesignResult {
 /// Designs the slew of `base` (angle, torque, band, damping gains in SI)
 /// on `model`. Throws std::invalid_argument if `options` or `base` fail
 /// IsValid.
-SlewDesignResult DesignSymmetricSlew(const AntennaModel& model, const SlewJobInput& base,
+SlewDesignResult DesignSymmetricSlew(const AntennaModel& model, const SlewOptions& base,
                                      const SlewDesignOptions& options);
 
 }  // namespace antenna

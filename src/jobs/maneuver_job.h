@@ -28,11 +28,6 @@ struct ProfileSpec {
 
 TorqueProfile MakeProfile(const ProfileSpec& spec, double rigid_inertia_kgm2);
 
-/// Bounds of the time-history jobs (maneuver, response, verification).
-inline constexpr int kMaxOutputPoints = 100000;   ///< output_points
-inline constexpr double kMaxSimulatedTimeS = 1e5;  ///< simulated time [s]
-inline constexpr double kMaxTorqueNm = 1e4;        ///< any motor torque [Nm]
-inline constexpr double kMaxInitialStateMagnitude = 10.0;  ///< |x_i| [rad, rad/s]
 
 struct ManeuverJobInput {
   ProfileSpec profile;

@@ -18,6 +18,13 @@
 
 namespace antenna {
 
+/// Bounds of the time histories (the maneuver, response, slew and
+/// verification runs).
+inline constexpr int kMaxOutputPoints = 100000;   ///< output_points
+inline constexpr double kMaxSimulatedTimeS = 1e5;  ///< simulated time [s]
+inline constexpr double kMaxTorqueNm = 1e4;        ///< any motor torque [Nm]
+inline constexpr double kMaxInitialStateMagnitude = 10.0;  ///< |x_i| [rad, rad/s]
+
 using Vector8d = Eigen::Matrix<double, 8, 1>;
 
 /// The gimbal motor: an open-loop profile, plus optionally full-state
