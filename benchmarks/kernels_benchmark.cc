@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include <Eigen/LU>
+
 #include "fe/fe_maneuver.h"
 #include "sim/torque_profile.h"
 
@@ -15,6 +17,7 @@
 #include "robust/loop_margins.h"
 #include "design/eigop.h"
 #include "design/formulation.h"
+#include "design/smoothed_abscissa.h"
 #include "design/solve_gain_problem.h"
 #include "design/torque_peaks.h"
 #include "dynamics/lagrange.h"
@@ -229,6 +232,47 @@ void BM_LoopMarginsModal(benchmark::State& state) {
   state.counters["stable"] = margins.closed_loop_stable ? 1 : 0;
 }
 BENCHMARK(BM_LoopMarginsModal)->Arg(4)->Arg(20)->Arg(60)->ArgName("modes")->Unit(benchmark::kMillisecond);
+
+// The smoothed spectral abscissa with its gradient (design/smoothed_abscissa.h:
+// one DGEES, then two SB03MY solves per Newton step) on a stable random
+// n x n matrix, and, for comparison, what one Newton step cost in the
+// Kronecker form it replaced (an n^2 x n^2 LU, solved for P and Q).
+Eigen::MatrixXd StableRandom(int n) {
+  Eigen::MatrixXd a(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) a(i, j) = std::sin(1.7 * i + 0.9 * j + 0.3);
+  return a - 3.0 * std::sqrt(static_cast<double>(n)) * Eigen::MatrixXd::Identity(n, n);
+}
+void BM_SmoothedAbscissa(benchmark::State& state) {
+  const Eigen::MatrixXd a = StableRandom(static_cast<int>(state.range(0)));
+  SmoothedAbscissa r;
+  for (auto _ : state) {
+    r = SmoothedSpectralAbscissa(a, 1e-5, true);
+    benchmark::DoNotOptimize(r.value);
+  }
+  state.counters["newton_steps"] = r.iterations;
+  state.counters["ok"] = r.ok ? 1 : 0;
+}
+BENCHMARK(BM_SmoothedAbscissa)->Arg(8)->Arg(16)->Arg(32)->ArgName("n")->Unit(benchmark::kMicrosecond);
+void BM_KroneckerLyapunovStep(benchmark::State& state) {
+  const Eigen::Index n = state.range(0);
+  const Eigen::MatrixXd m = StableRandom(static_cast<int>(n));
+  const Eigen::VectorXd rhs = -Eigen::VectorXd::Map(Eigen::MatrixXd::Identity(n, n).eval().data(), n * n);
+  for (auto _ : state) {
+    Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n * n, n * n);
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (Eigen::Index i = 0; i < n; ++i)
+        for (Eigen::Index l = 0; l < n; ++l) {
+          k(j * n + i, j * n + l) += m(l, i);
+          k(j * n + i, l * n + i) += m(l, j);
+        }
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(k);
+    Eigen::VectorXd p = lu.solve(rhs), q = lu.transpose().solve(rhs);
+    benchmark::DoNotOptimize(p.data());
+    benchmark::DoNotOptimize(q.data());
+  }
+}
+BENCHMARK(BM_KroneckerLyapunovStep)->Arg(8)->Arg(16)->ArgName("n")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace antenna

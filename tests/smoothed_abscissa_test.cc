@@ -1,15 +1,18 @@
 // The smoothed spectral abscissa (design/smoothed_abscissa.h): its defining
 // integral by quadrature of the matrix exponential (a second route to
 // trace P), the closed form of a diagonal matrix, the gradient against
-// central differences, and its approach to the spectral abscissa.
+// central differences, its approach to the spectral abscissa, and the
+// Schur-form Lyapunov solves against the Kronecker form on larger matrices.
 
 #include "design/smoothed_abscissa.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <unsupported/Eigen/MatrixFunctions>
 
 namespace antenna {
@@ -24,6 +27,43 @@ Eigen::MatrixXd NonNormal() {
       -0.5, 0.0, -1.5, 10.0,  //
       0.0, 0.3, 0.0, -2.0;
   return a;
+}
+
+// trace P(s) by the Kronecker form: vec(M^T P + P M) = (I (x) M^T + M^T (x)
+// I) vec(P), one dense LU of n^2 x n^2 (the route SB03MY replaces).
+double KroneckerTraceP(const Eigen::MatrixXd& a, double s) {
+  const Eigen::Index n = a.rows();
+  const Eigen::MatrixXd m = a - s * Eigen::MatrixXd::Identity(n, n);
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n * n, n * n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index l = 0; l < n; ++l) {
+        k(j * n + i, j * n + l) += m(l, i);
+        k(j * n + i, l * n + i) += m(l, j);
+      }
+  const Eigen::VectorXd minus_identity = -Eigen::VectorXd::Map(Eigen::MatrixXd::Identity(n, n).eval().data(), n * n);
+  const Eigen::VectorXd p = k.partialPivLu().solve(minus_identity);
+  return Eigen::Map<const Eigen::MatrixXd>(p.data(), n, n).trace();
+}
+
+TEST(SmoothedAbscissa, SchurSolvesAgreeWithTheKroneckerForm) {
+  // Random matrices of 6 and 16 states with complex pairs (Schur blocks of
+  // 2 x 2): at the returned s the Kronecker route's trace P must be
+  // 1/epsilon. Its own rounding (cond(K) eps, K of 256 x 256) bounds the
+  // agreement: 1e-9 relative.
+  std::mt19937 rng(21);
+  std::normal_distribution<double> normal;
+  for (int n : {6, 16}) {
+    Eigen::MatrixXd a(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) a(i, j) = normal(rng);
+    const double epsilon = 1e-3;
+    const SmoothedAbscissa r = SmoothedSpectralAbscissa(a, epsilon, false);
+    ASSERT_TRUE(r.ok) << n;
+    const double alpha = Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues().real().maxCoeff();
+    EXPECT_NEAR(r.abscissa, alpha, 1e-12 * std::max(1.0, std::abs(alpha))) << n;
+    EXPECT_NEAR(KroneckerTraceP(a, r.value) * epsilon, 1.0, 1e-9) << n;
+  }
 }
 
 TEST(SmoothedAbscissa, DiagonalMatrixHasTheClosedForm) {

@@ -2,33 +2,58 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
+#include <vector>
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
+
+// LAPACK's real Schur factorisation and SLICOT's Bartels-Stewart solver
+// for a quasi-triangular Lyapunov equation (Fortran 77: arguments by
+// pointer, column-major, hidden CHARACTER lengths last).
+extern "C" void dgees_(const char* jobvs, const char* sort, void* select, const int* n, double* a, const int* lda,
+                       int* sdim, double* wr, double* wi, double* vs, const int* ldvs, double* work,
+                       const int* lwork, int* bwork, int* info, std::size_t jobvs_len, std::size_t sort_len);
+extern "C" void sb03my_(const char* trana, const int* n, const double* a, const int* lda, double* c, const int* ldc,
+                        double* scale, int* info, std::size_t trana_len);
 
 namespace antenna {
 namespace {
 
-// The Lyapunov operator of M = A - s I in Kronecker form:
-// vec(M^T P + P M) = (I (x) M^T + M^T (x) I) vec(P), column-major vec.
-Eigen::MatrixXd LyapunovOperator(const Eigen::MatrixXd& m) {
-  const Eigen::Index n = m.rows();
-  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n * n, n * n);
-  for (Eigen::Index j = 0; j < n; ++j) {      // column j of P
-    for (Eigen::Index i = 0; i < n; ++i) {    // row i of P
-      const Eigen::Index row = j * n + i;
-      for (Eigen::Index l = 0; l < n; ++l) {
-        k(row, j * n + l) += m(l, i);  // (M^T P)_ij = sum_l M_li P_lj
-        k(row, l * n + i) += m(l, j);  // (P M)_ij = sum_l P_il M_lj
-      }
-    }
-  }
-  return k;
+// A = U T U^T with T in LAPACK's Schur canonical form (2 x 2 blocks with
+// equal diagonal entries, which SB03MY needs), and the eigenvalues' real
+// parts. false if DGEES fails.
+struct Schur {
+  Eigen::MatrixXd t, u;
+  Eigen::VectorXd real_parts;
+};
+bool RealSchur(const Eigen::MatrixXd& a, Schur* schur) {
+  const int n = static_cast<int>(a.rows());
+  schur->t = a;
+  schur->u.resize(n, n);
+  Eigen::VectorXd wi(n);
+  schur->real_parts.resize(n);
+  int sdim = 0, info = 0, lwork = -1;
+  double query = 0.0;
+  dgees_("V", "N", nullptr, &n, schur->t.data(), &n, &sdim, schur->real_parts.data(), wi.data(), schur->u.data(), &n,
+         &query, &lwork, nullptr, &info, 1, 1);
+  if (info != 0) return false;
+  lwork = std::max(3 * n, static_cast<int>(query));
+  std::vector<double> work(static_cast<size_t>(lwork));
+  dgees_("V", "N", nullptr, &n, schur->t.data(), &n, &sdim, schur->real_parts.data(), wi.data(), schur->u.data(), &n,
+         work.data(), &lwork, nullptr, &info, 1, 1);
+  return info == 0;
 }
 
-Eigen::MatrixXd Unvec(const Eigen::VectorXd& v, Eigen::Index n) {
-  return Eigen::Map<const Eigen::MatrixXd>(v.data(), n, n);
+// X with op(M)^T X + X op(M) = -I for M = T - s I quasi-triangular
+// ('N': M^T X + X M, 'T': M X + X M^T). false where SB03MY had to perturb
+// (M and -M with close eigenvalues: s at alpha) or scaled the solution.
+bool SolveLyapunov(const Eigen::MatrixXd& m, const char* trana, Eigen::MatrixXd* x) {
+  const int n = static_cast<int>(m.rows());
+  *x = -Eigen::MatrixXd::Identity(n, n);
+  double scale = 1.0;
+  int info = 0;
+  sb03my_(trana, &n, m.data(), &n, x->data(), &n, &scale, &info, 1);
+  return info == 0 && scale == 1.0;
 }
 
 }  // namespace
@@ -39,26 +64,29 @@ SmoothedAbscissa SmoothedSpectralAbscissa(const Eigen::MatrixXd& a, double epsil
   SmoothedAbscissa r;
   if (!a.allFinite()) return r;
   const Eigen::Index n = a.rows();
-  r.abscissa = Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues().real().maxCoeff();
-  const Eigen::VectorXd minus_identity = -Eigen::VectorXd::Map(Eigen::MatrixXd::Identity(n, n).eval().data(), n * n);
+  // One Schur factorisation serves every s: A - s I = U (T - s I) U^T, and
+  // the right-hand side -I is invariant under U, so P = U P~ U^T with
+  // (T - s I)^T P~ + P~ (T - s I) = -I, trace P = trace P~, and likewise Q.
+  Schur schur;
+  if (!RealSchur(a, &schur)) return r;
+  r.abscissa = schur.real_parts.maxCoeff();
   const double target = -std::log(epsilon);  // log trace P = log(1 / epsilon)
   // h(s) = log trace P(s) - log(1/epsilon): +infinity at alpha, decreasing.
   struct Eval {
     bool ok;
     double h, dh;
-    Eigen::MatrixXd p, q;
+    Eigen::MatrixXd p, q;  // P~, Q~ in the Schur basis
   };
   const auto evaluate = [&](double s, bool dual) {
     Eval e{false, 0.0, 0.0, {}, {}};
-    const Eigen::MatrixXd m = a - s * Eigen::MatrixXd::Identity(n, n);
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(LyapunovOperator(m));
-    e.p = Unvec(lu.solve(minus_identity), n);
+    const Eigen::MatrixXd m = schur.t - s * Eigen::MatrixXd::Identity(n, n);
+    if (!SolveLyapunov(m, "N", &e.p)) return e;
     const double trace = e.p.trace();
     if (!std::isfinite(trace) || !(trace > 0.0)) return e;
     e.h = std::log(trace) - target;
     if (dual) {
-      e.q = Unvec(lu.transpose().solve(minus_identity), n);  // M Q + Q M^T = -I
-      e.dh = -2.0 * (e.p * e.q).trace() / trace;               // d trace P / ds = -2 trace(P Q)
+      if (!SolveLyapunov(m, "T", &e.q)) return e;  // M Q + Q M^T = -I
+      e.dh = -2.0 * (e.p * e.q).trace() / trace;    // d trace P / ds = -2 trace(P Q)
     }
     e.ok = std::isfinite(e.h);
     return e;
@@ -100,7 +128,7 @@ SmoothedAbscissa SmoothedSpectralAbscissa(const Eigen::MatrixXd& a, double epsil
   if (!e.ok) return r;
   r.value = s;
   if (with_gradient) {
-    const Eigen::MatrixXd pq = e.p * e.q;
+    const Eigen::MatrixXd pq = schur.u * (e.p * e.q) * schur.u.transpose();
     r.gradient = pq / pq.trace();  // d s / dA = P Q / trace(P Q)
   }
   r.ok = true;

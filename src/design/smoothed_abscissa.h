@@ -17,9 +17,10 @@
 //
 //   d s / d A = P Q / trace(P Q),   (A - s I) Q + Q (A - s I)^T = -I.
 //
-// The Lyapunov equations are solved as one n^2 x n^2 linear system
-// (Kronecker form, one LU for P and, transposed, for Q): exact to rounding
-// and cheap for the design plants (n = 8: 64 x 64); not for FE sizes.
+// The Lyapunov equations are solved by Bartels-Stewart (SLICOT's SB03MY)
+// on one real Schur form of A (LAPACK's DGEES), which every s shares:
+// O(n^3) per s after one O(n^3) factorisation (it was an n^2 x n^2 LU of
+// the Kronecker form, O(n^6), before).
 
 #include <Eigen/Core>
 

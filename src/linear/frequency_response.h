@@ -5,7 +5,8 @@
 // size, by SLICOT's TB05AD (Laub 1986): A is reduced once to upper
 // Hessenberg form H = Q^T A Q (B, C to Q^T B, C Q), then each frequency
 // costs one Hessenberg solve, O(n^2) instead of the O(n^3) of a dense LU.
-// This file's .cc is the only code that sees SLICOT.
+// This file's .cc and design/smoothed_abscissa.cc are the only code that
+// calls SLICOT.
 
 #include <complex>
 
