@@ -108,9 +108,7 @@ MemberOutcome EvaluateMember(const AntennaModel& model, double pitch_angle_rad, 
   const double abscissa = l.real().maxCoeff();
   m.stable = abscissa < -stability_floor_per_s;
   m.slowest_decay_rate_per_s = -abscissa;
-  m.least_damping_ratio = 1.0;
-  for (int k = 0; k < 8; ++k)
-    if (l(k).imag() != 0.0) m.least_damping_ratio = std::min(m.least_damping_ratio, DampingRatio(l(k)));
+  m.least_damping_ratio = LeastDampingRatio(l);
   return m;
 }
 

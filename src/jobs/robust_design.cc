@@ -149,8 +149,7 @@ MemberEvaluation Evaluate(const PreparedMember& pm, const Vector8d& g, const For
     return e;
   }
   e.evaluated = true;
-  e.least_damping_ratio = 1.0;
-  for (double b : e.closed_loop.damping_ratios) e.least_damping_ratio = std::min(e.least_damping_ratio, b);
+  e.least_damping_ratio = LeastDampingRatio(e.closed_loop.eigenvalues);
   e.peak_torque_Nm = FinePeakTorque(pm.plant, g, WithState(f, pm.z0));
   const double decay = e.closed_loop.slowest_decay_rate_per_s;
   double s = -std::numeric_limits<double>::infinity();

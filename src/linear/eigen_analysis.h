@@ -4,6 +4,7 @@
 // Eigenanalysis of a first-order system A z' = B z (sections 4.3, 5.2):
 // eigenvalues, right and left eigenvectors, and their grouping into modes.
 
+#include <algorithm>
 #include <complex>
 #include <string>
 #include <vector>
@@ -77,6 +78,18 @@ struct EigenAnalysisOptions {
 /// beta = -Re(lambda) / |lambda| (5.56): the damping ratio of a complex
 /// eigenvalue (1 for a negative real one, -1 for a positive one).
 inline double DampingRatio(std::complex<double> lambda) { return -lambda.real() / std::abs(lambda); }
+
+/// The least damping ratio of the complex eigenvalues among `eigenvalues`
+/// (those with Im lambda != 0), 1 if there is none (real modes count as
+/// damped): what the Monte Carlo members and the robust design's members
+/// report.
+template <typename Range>
+double LeastDampingRatio(const Range& eigenvalues) {
+  double least = 1.0;
+  for (const std::complex<double>& l : eigenvalues)
+    if (l.imag() != 0.0) least = std::min(least, DampingRatio(l));
+  return least;
+}
 
 /// Indices into a.eigenvalues of the oscillatory eigenvalues with
 /// Im lambda > a.zero_tolerance, by ascending frequency: one per
