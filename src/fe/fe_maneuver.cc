@@ -7,7 +7,7 @@
 
 #include <boost/numeric/odeint.hpp>
 #include <ceres/jet.h>
-#include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include "dynamics/lagrange.h"
 #include "analysis/settling.h"
@@ -42,6 +42,8 @@ class ManeuverModel {
     j_.row(1).head(r_) = shapes_.row(SlopeIndex(mesh.elements));
     j_(2, r_) = 1.0;
     j_(3, r_ + 1) = 1.0;
+    s_ = j_.topLeftCorner(2, r_);  // the top's deflection and slope per beam mode
+    g_ = s_ * s_.transpose();
     top_ = {1.0, 0.0, p.mast.tip_offset_m, p.antenna.boom_length_m, p.antenna.dish_arm_length_m};
   }
   int size() const { return n_; }
@@ -50,10 +52,14 @@ class ManeuverModel {
   const Eigen::MatrixXd& top_map() const { return j_; }
 
   // M(p) and h(p, p') (the velocity terms), from Jets of AntennaMassMatrix.
-  void Terms(const Eigen::VectorXd& pos, const Eigen::VectorXd& vel, Eigen::MatrixXd* mass,
-             Eigen::VectorXd* h) const {
+  // The top body's M_top(q) and h_top(q, q') at q = J p, q' = J p'.
+  LagrangeTerms TopTerms(const Eigen::Ref<const Eigen::VectorXd>& pos,
+                         const Eigen::Ref<const Eigen::VectorXd>& vel) const {
     using Jet = ceres::Jet<double, 4>;
-    const Eigen::Vector4d q = j_ * pos, qd = j_ * vel;
+    // J = [[S, 0], [0, I]] (S: 2 x r): the products with J by its blocks,
+    // into the caller's storage (no allocation in the right-hand side).
+    const Eigen::Vector4d q(s_.row(0).dot(pos.head(r_)), s_.row(1).dot(pos.head(r_)), pos(r_), pos(r_ + 1));
+    const Eigen::Vector4d qd(s_.row(0).dot(vel.head(r_)), s_.row(1).dot(vel.head(r_)), vel(r_), vel(r_ + 1));
     Vector4T<Jet> qj;
     for (int k = 0; k < 4; ++k) qj(k) = Jet(q(k), k);
     const Matrix4T<Jet> mj = AntennaMassMatrix(top_.Cast<Jet>(), p_.antenna, qj);
@@ -65,19 +71,51 @@ class ManeuverModel {
         for (int k = 0; k < 4; ++k) dm[k](i, l) = mj(i, l).v[k];
       }
     }
-    const LagrangeTerms top = LagrangeTermsFromDerivatives(ma, dm, qd);
-    *mass = j_.transpose() * top.mass * j_;
-    mass->topLeftCorner(r_, r_).diagonal().array() += 1.0;
-    *h = j_.transpose() * top.velocity_terms;
+    return LagrangeTermsFromDerivatives(ma, dm, qd);
   }
 
-  // K p and C p' (the beam's modal stiffness, lambda3 and lambda4, D).
-  Eigen::VectorXd Restoring(const Eigen::VectorXd& pos, const Eigen::VectorXd& vel) const {
-    Eigen::VectorXd f(n_);
-    f.head(r_) = omega2_.cwiseProduct(pos.head(r_));
-    f(r_) = p_.gimbal.stiffness_Nm_per_rad * pos(r_) + p_.gimbal.damping_Nms_per_rad * vel(r_);
-    f(r_ + 1) = p_.antenna.dish_stiffness_Nm_per_rad * pos(r_ + 1);
-    return f;
+  void Terms(const Eigen::Ref<const Eigen::VectorXd>& pos, const Eigen::Ref<const Eigen::VectorXd>& vel,
+             Eigen::MatrixXd* mass, Eigen::VectorXd* h) const {
+    mass->resize(n_, n_);  // no-ops at the right size
+    h->resize(n_);
+    const LagrangeTerms top = TopTerms(pos, vel);
+    // M = J^T M_top J + diag(I_r, 0): [[S^T A S + I, S^T B], [B^T S, C]].
+    const Eigen::Matrix<double, 2, Eigen::Dynamic> as = top.mass.topLeftCorner<2, 2>() * s_;
+    mass->topLeftCorner(r_, r_).noalias() = s_.transpose() * as;
+    mass->topLeftCorner(r_, r_).diagonal().array() += 1.0;
+    mass->topRightCorner(r_, 2).noalias() = s_.transpose() * top.mass.topRightCorner<2, 2>();
+    mass->bottomLeftCorner(2, r_) = mass->topRightCorner(r_, 2).transpose();
+    mass->bottomRightCorner<2, 2>() = top.mass.bottomRightCorner<2, 2>();
+    h->head(r_).noalias() = s_.transpose() * top.velocity_terms.head<2>();
+    h->tail<2>() = top.velocity_terms.tail<2>();
+  }
+
+  // p'' from M p'' = f, f = -h - K p - C p' + u e_th3, by M's structure
+  // instead of an n x n factorisation: with y = S x_b the beam block gives
+  // x_b = f_b - S^T (A y + B x_g), and y, x_g solve the 4 x 4 system
+  //   [[I + G A, G B], [B^T, C]] [y; x_g] = [S f_b; f_g],  G = S S^T,
+  // O(r) per call (Energy's assembled M is the check: the energy balance).
+  template <typename Pos, typename Vel, typename Acc>
+  void Accelerations(const Pos& pos, const Vel& vel, double torque_Nm, Acc&& acc) const {
+    const LagrangeTerms top = TopTerms(pos, vel);
+    const Eigen::Matrix2d a = top.mass.topLeftCorner<2, 2>(), b = top.mass.topRightCorner<2, 2>();
+    const Eigen::Matrix2d c = top.mass.bottomRightCorner<2, 2>();
+    // f_b = -S^T h_top,b - Omega^2 p_b; S f_b without forming f_b.
+    const Eigen::Vector2d s_fb = -g_ * top.velocity_terms.head<2>() - s_ * omega2_.cwiseProduct(pos.head(r_));
+    Eigen::Vector2d f_g = -top.velocity_terms.tail<2>();
+    f_g(0) -= p_.gimbal.stiffness_Nm_per_rad * pos(r_) + p_.gimbal.damping_Nms_per_rad * vel(r_) - torque_Nm;
+    f_g(1) -= p_.antenna.dish_stiffness_Nm_per_rad * pos(r_ + 1);
+    Eigen::Matrix4d k;
+    k.topLeftCorner<2, 2>() = Eigen::Matrix2d::Identity() + g_ * a;
+    k.topRightCorner<2, 2>() = g_ * b;
+    k.bottomLeftCorner<2, 2>() = b.transpose();
+    k.bottomRightCorner<2, 2>() = c;
+    Eigen::Vector4d rhs;
+    rhs << s_fb, f_g;
+    const Eigen::Vector4d yx = k.partialPivLu().solve(rhs);
+    const Eigen::Vector2d coupling = a * yx.head<2>() + b * yx.tail<2>();
+    acc.head(r_) = -omega2_.cwiseProduct(pos.head(r_)) - s_.transpose() * (top.velocity_terms.head<2>() + coupling);
+    acc.tail(2) = yx.tail<2>();
   }
 
   double Energy(const Eigen::VectorXd& pos, const Eigen::VectorXd& vel) const {
@@ -96,6 +134,8 @@ class ManeuverModel {
   Eigen::MatrixXd shapes_;  // 2n x r
   Eigen::VectorXd omega2_;
   Eigen::MatrixXd j_;
+  Eigen::Matrix<double, 2, Eigen::Dynamic> s_;
+  Eigen::Matrix2d g_;
   ModelGeometry<double> top_;
   int r_ = 0, n_ = 0;
 };
@@ -128,17 +168,13 @@ FeManeuverResult SimulateFeManeuver(const SystemParameters& p, const BeamMesh& m
   out.end_time_s = profile.end_time_s();
   out.final_pitch_rad = final_pitch_rad;
 
-  Eigen::MatrixXd mass(n, n);
-  Eigen::VectorXd h(n);
   // The motor's torque by the profile (the 4-DOF simulation's convention,
-  // sim/simulation.h: each switch time starts its segment).
+  // sim/simulation.h: each switch time starts its segment); its virtual
+  // work is u d(th3).
   const DynamicOdeSystem rhs = [&](const DynamicState& y, DynamicState& dy, double t) {
     const Eigen::Map<const Eigen::VectorXd> pos(y.data(), n), vel(y.data() + n, n);
-    model.Terms(pos, vel, &mass, &h);
-    Eigen::VectorXd force = -h - model.Restoring(pos, vel);
-    force(n - 2) += profile.TorqueAt(t);  // the motor's virtual work u d(th3)
     Eigen::Map<Eigen::VectorXd>(dy.data(), n) = vel;
-    Eigen::Map<Eigen::VectorXd>(dy.data() + n, n) = mass.ldlt().solve(force);
+    model.Accelerations(pos, vel, profile.TorqueAt(t), Eigen::Map<Eigen::VectorXd>(dy.data() + n, n));
   };
   // The outputs are the switch times: the energy balance is checked at each.
   const std::vector<double>& switches = profile.switch_times_s;
