@@ -98,7 +98,7 @@ TEST(FeModesJob, SlewResponsesRun) {
       EXPECT_TRUE(c.fe_response->saturated);  // FE mode 3 grows: the motor ends at its limit
       EXPECT_FALSE(c.four_dof_saturated);     // on its own 4-DOF model it does not
     } else {
-      EXPECT_TRUE(c.fe_response->completed);
+      EXPECT_TRUE(c.fe_response->completed());
       EXPECT_GT(c.fe_response->settling_time_s, 0.0);
       EXPECT_LE(c.fe_response->peak_torque_Nm, 30.0);
     }

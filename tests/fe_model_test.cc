@@ -276,12 +276,12 @@ TEST(FeManeuver, UnclippedResponseEqualsTheMatrixExponential) {
   const Eigen::VectorXd dish = Eigen::VectorXd::Ones(8);
   const double horizon = 10.0;
   const FeClippedResponse r = SimulateFeClippedResponse(m, dish, gains, eta0, rate0, 1e9, horizon, 11);
-  ASSERT_TRUE(r.completed);
+  ASSERT_TRUE(r.completed()) << r.message;
   const Eigen::MatrixXd a = ModalStateMatrix(m, &gains);
   Eigen::VectorXd x0(16);
   x0 << eta0, rate0;
   const Eigen::VectorXd x = (a * horizon).exp() * x0;
-  // dopri5 at rtol 1e-9 against Pade: agreement to 1e-7 of the state's size.
+  // DOP853 at rtol 1e-10 against Pade: agreement to 1e-7 of the state's size.
   EXPECT_NEAR(r.dish_angle_rad.back(), dish.dot(x.head(8)), 1e-7 * x0.norm());
   EXPECT_FALSE(r.saturated);
 }

@@ -5,7 +5,6 @@
 #include <optional>
 #include <stdexcept>
 
-#include <boost/numeric/odeint.hpp>
 #include <ceres/jet.h>
 #include <Eigen/LU>
 
@@ -16,8 +15,6 @@
 namespace antenna {
 namespace {
 
-namespace odeint = boost::numeric::odeint;
-using StateVector = std::vector<double>;
 
 
 // The maneuver model of fe_maneuver.h.
@@ -214,51 +211,44 @@ FeManeuverResult SimulateFeManeuver(const SystemParameters& p, const BeamMesh& m
 FeClippedResponse SimulateFeClippedResponse(const FeModalModel& m, const Eigen::VectorXd& dish,
                                             const Vector8d& gains, const Eigen::VectorXd& eta0,
                                             const Eigen::VectorXd& eta0_rate, double saturation, double horizon_s,
-                                            int samples) {
+                                            int samples, const IntegratorOptions& integrator) {
   const int r = m.modes();
   if (dish.size() != r || eta0.size() != r || eta0_rate.size() != r)
     throw std::invalid_argument("clipped response: sizes do not match the modal model");
   if (!(horizon_s > 0.0) || samples < 2 || !(saturation > 0.0))
     throw std::invalid_argument("clipped response: horizon, samples and saturation must be positive");
+  std::string error;
+  if (!integrator.IsValid(&error)) throw std::invalid_argument(error);
   const Eigen::RowVectorXd kd = gains.head<4>().transpose() * m.sensors, kv = gains.tail<4>().transpose() * m.sensors;
   auto torque_of = [&](const double* x) {
     const Eigen::Map<const Eigen::VectorXd> eta(x, r), rate(x + r, r);
     return std::clamp(-(kd.dot(eta) + kv.dot(rate)), -saturation, saturation);
   };
-  auto rhs = [&](const StateVector& x, StateVector& dx, double) {
+  const DynamicOdeSystem rhs = [&](const DynamicState& x, DynamicState& dx, double) {
     const Eigen::Map<const Eigen::VectorXd> eta(x.data(), r), rate(x.data() + r, r);
     const double u = torque_of(x.data());
     Eigen::Map<Eigen::VectorXd>(dx.data(), r) = rate;
-    Eigen::Map<Eigen::VectorXd>(dx.data() + r, r) =
-        -m.omega2.cwiseProduct(eta) - m.damping * rate + m.input * u;
+    Eigen::Map<Eigen::VectorXd>(dx.data() + r, r) = -m.omega2.cwiseProduct(eta) - m.damping * rate + m.input * u;
   };
-  StateVector x(2 * r);
-  Eigen::Map<Eigen::VectorXd>(x.data(), r) = eta0;
-  Eigen::Map<Eigen::VectorXd>(x.data() + r, r) = eta0_rate;
-  std::vector<double> times(samples);
-  for (int i = 0; i < samples; ++i) times[i] = horizon_s * i / (samples - 1);
+  DynamicState x0(static_cast<size_t>(2 * r));
+  Eigen::Map<Eigen::VectorXd>(x0.data(), r) = eta0;
+  Eigen::Map<Eigen::VectorXd>(x0.data() + r, r) = eta0_rate;
+  std::vector<double> times(static_cast<size_t>(samples));
+  for (int i = 0; i < samples; ++i) times[static_cast<size_t>(i)] = horizon_s * i / (samples - 1);
+  const DynamicIntegrationResult run = Integrate(rhs, x0, times, {}, integrator);
   FeClippedResponse out;
-  struct Diverged {};
-  auto observe = [&](const StateVector& s, double t) {
-    for (double v : s)
-      if (!std::isfinite(v) || std::abs(v) > 1e6) throw Diverged{};
-    const double u = std::clamp(-(kd.dot(Eigen::Map<const Eigen::VectorXd>(s.data(), r)) +
-                                  kv.dot(Eigen::Map<const Eigen::VectorXd>(s.data() + r, r))),
-                                -saturation, saturation);
-    out.t.push_back(t);
+  out.termination = run.termination;
+  out.message = run.message;
+  out.stats = run.stats;
+  for (size_t k = 0; k < run.x.size(); ++k) {
+    const double u = torque_of(run.x[k].data());
+    out.t.push_back(run.t[k]);
     out.torque_Nm.push_back(u);
-    out.dish_angle_rad.push_back(dish.dot(Eigen::Map<const Eigen::VectorXd>(s.data(), r)));
+    out.dish_angle_rad.push_back(dish.dot(Eigen::Map<const Eigen::VectorXd>(run.x[k].data(), r)));
     out.peak_torque_Nm = std::max(out.peak_torque_Nm, std::abs(u));
     if (std::abs(u) >= saturation) out.saturated = true;
-  };
-  auto stepper = odeint::make_dense_output<odeint::runge_kutta_dopri5<StateVector>>(1e-12, 1e-9);
-  try {
-    odeint::integrate_times(stepper, rhs, x, times.begin(), times.end(), 1e-3, observe);
-    out.completed = true;
-    out.settling_time_s = SettlingTime(out.t, out.dish_angle_rad, 0.01);
-  } catch (const Diverged&) {
-    out.completed = false;
   }
+  if (out.completed()) out.settling_time_s = SettlingTime(out.t, out.dish_angle_rad, 0.01);
   return out;
 }
 

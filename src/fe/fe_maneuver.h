@@ -77,9 +77,14 @@ FeManeuverResult SimulateFeManeuver(const SystemParameters& parameters, const Be
 
 /// The clipped closed loop on the modal model: eta'' + D_r eta' + Omega^2 eta
 /// = beta u, u = clip(-k . (S_r eta, S_r eta'), +-saturation), from eta0,
-/// eta0' over `horizon_s`, sampled at `samples` times.
+/// eta0' over `horizon_s`, sampled at `samples` times, on the shared
+/// integrator (its terminations: a diverging loop ends `diverged` with the
+/// samples up to there; the time limit through the options' control).
 struct FeClippedResponse {
-  bool completed = false;
+  IntegrationTermination termination = IntegrationTermination::kFailed;
+  std::string message;  ///< why it stopped, if not completed
+  IntegrationStats stats;
+  bool completed() const { return termination == IntegrationTermination::kCompleted; }
   std::vector<double> t, torque_Nm, dish_angle_rad;
   double peak_torque_Nm = 0.0;
   bool saturated = false;
@@ -88,11 +93,11 @@ struct FeClippedResponse {
   double settling_time_s = -1.0;
 };
 /// `dish` (r): the dish pointing angle's row on eta. Throws
-/// std::invalid_argument for sizes that do not match.
+/// std::invalid_argument for sizes that do not match or invalid options.
 FeClippedResponse SimulateFeClippedResponse(const FeModalModel& model, const Eigen::VectorXd& dish,
                                             const Vector8d& gains_si, const Eigen::VectorXd& eta0,
                                             const Eigen::VectorXd& eta0_rate, double saturation_Nm, double horizon_s,
-                                            int samples);
+                                            int samples, const IntegratorOptions& integrator = FeManeuverIntegrator());
 
 }  // namespace antenna
 

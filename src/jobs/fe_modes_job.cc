@@ -102,8 +102,11 @@ void Responses(const SystemParameters& p, const FeModesJobInput& in, const Anten
     g.crossover_m = r->crossover_m;
     FeModalModel modal = ReduceToModes(s, r->modes.eigenvalues.head(opt.modes), phi, FeSensorMatrix(s, g));
     AddModalDamping(in.structural_damping_ratio, &modal);
+    IntegratorOptions io = FeManeuverIntegrator();
+    io.control = in.control;
     cr.fe_response = SimulateFeClippedResponse(modal, dish, cr.gains_si, slew.eta, slew.eta_rate,
-                                               opt.saturation_Nm, opt.horizon_s, opt.samples);
+                                               opt.saturation_Nm, opt.horizon_s, opt.samples, io);
+    if (cr.fe_response->termination == IntegrationTermination::kTimeLimit) throw TimeLimitReached{};
     // The 4-DOF variant: its own maneuver, then its clipped linear loop.
     MotorLaw motor;
     motor.profile = BangBangProfile(opt.saturation_Nm, m.RigidAntennaInertia(), in.pitch_angle_rad);

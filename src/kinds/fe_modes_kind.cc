@@ -113,8 +113,17 @@ json Summary(const FeModesJobInput& in, const FeModesJobResult& r) {
     if (c.margins.closed_loop_stable) row["fe"]["loop_margins"] = LoopMarginsJson(c.margins);
     if (c.fe_response) {
       const FeClippedResponse& f = *c.fe_response;
-      json fr = {{"completed", f.completed}, {"peak_torque_Nm", f.peak_torque_Nm}, {"saturated", f.saturated}};
-      if (f.completed && f.settling_time_s >= 0.0) fr["settling_time_s"] = f.settling_time_s;
+      json fr = {{"completed", f.completed()},
+                 {"termination", ToString(f.termination)},
+                 {"rhs_evaluations", f.stats.rhs_evaluations}};
+      // A run that stopped early has no peak or settling time of the horizon.
+      if (f.completed()) {
+        fr["peak_torque_Nm"] = f.peak_torque_Nm;
+        fr["saturated"] = f.saturated;
+        if (f.settling_time_s >= 0.0) fr["settling_time_s"] = f.settling_time_s;
+      } else {
+        fr["message"] = f.message;
+      }
       json f4 = {{"completed", c.four_dof_completed},
                  {"peak_torque_Nm", c.four_dof_peak_torque_Nm},
                  {"saturated", c.four_dof_saturated}};
