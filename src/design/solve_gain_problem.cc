@@ -84,7 +84,9 @@ struct TightPoint {
   double f = 0.0;
   bool feasible = false;
 };
-std::optional<TightPoint> Tight(const GainFormulation& f, const std::vector<double>& x) {
+// The feasibility test of the polish; its closed-loop evaluations are added
+// to *evaluations (the run's count includes them).
+std::optional<TightPoint> Tight(const GainFormulation& f, const std::vector<double>& x, int* evaluations) {
   for (double v : x)
     if (!std::isfinite(v)) return std::nullopt;
   try {
@@ -94,6 +96,7 @@ std::optional<TightPoint> Tight(const GainFormulation& f, const std::vector<doub
     FormulationWorkspace w;
     std::vector<double> c(static_cast<size_t>(f.num_constraints()));
     f.Constraints(t.x.data(), c.data(), nullptr, &w);
+    *evaluations += w.evaluations;
     if (w.failed || !std::isfinite(t.f)) return std::nullopt;
     t.feasible = std::all_of(c.begin(), c.end(), [](double v) { return v <= 1e-9; });
     return t;
@@ -167,7 +170,7 @@ OptimizationResult SolveGainProblem(const GainFormulation& f, const SolverOption
   // point, accepted when they end feasible with a lower f (s tight), r
   // doubled after a success and divided by 10 after a failure.
   if (options.polish_steps > 0) {
-    std::optional<TightPoint> current = Tight(f, total.x);
+    std::optional<TightPoint> current = Tight(f, total.x, &total.evaluations);
     double radius = 1e-3;
     for (int step = 0; current && current->feasible && step < options.polish_steps && radius >= 1e-8; ++step) {
       SolverOptions o = options;
@@ -178,7 +181,7 @@ OptimizationResult SolveGainProblem(const GainFormulation& f, const SolverOption
       ++total.polish_steps;
       total.iterations += next.iterations;
       total.evaluations += next.evaluations;
-      const std::optional<TightPoint> candidate = Tight(f, next.x);
+      const std::optional<TightPoint> candidate = Tight(f, next.x, &total.evaluations);
       if (candidate && candidate->feasible && candidate->f < current->f - 1e-12 * std::max(1.0, std::abs(current->f))) {
         current = candidate;
         total.x = candidate->x;
