@@ -116,8 +116,10 @@ StateSpaceSystem Feedback(const StateSpaceSystem& plant, const StateSpaceSystem&
   cl.a.bottomRightCorner(nk, nk) = controller.a + bks * d_e * u_k;
   const Eigen::MatrixXd d_cl = d_w + d_e * u_w;
   cl.b.resize(np + nk, static_cast<Eigen::Index>(k.others.size()));
-  cl.b.topRows(np) = b_w + b_e * u_w;
-  cl.b.bottomRows(nk) = bks * d_cl;
+  if (cl.b.cols() > 0) {  // a block at an offset of an empty matrix is undefined behaviour (UBSan)
+    cl.b.topRows(np) = b_w + b_e * u_w;
+    cl.b.bottomRows(nk) = bks * d_cl;
+  }
   cl.c.resize(plant.num_outputs(), np + nk);
   cl.c.leftCols(np) = plant.c + d_e * u_x;
   cl.c.rightCols(nk) = d_e * u_k;
