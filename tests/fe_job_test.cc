@@ -54,6 +54,9 @@ TEST(FeModesJob, LoopMarginsOnTheFeMastOnlyForAStableLoop) {
       const double four = c["four_dof"]["loop_margins"]["disk_gain_margin_dB"].get<double>();
       EXPECT_GT(fe, 6.0);
       EXPECT_NEAR(fe, four, 0.5 * four);
+      // The undamped 4-DOF loop crosses the negative real axis only at zeros
+      // of L (|L| ~ 1e-14), where the phase is rounding: no gain margin.
+      EXPECT_FALSE(c["four_dof"]["loop_margins"].contains("gain_margin_dB")) << c["four_dof"]["loop_margins"];
     }
   }
   EXPECT_TRUE(collocated);

@@ -73,6 +73,24 @@ Complex Det(const Eigen::MatrixXd& a, Complex s) {
   return m.partialPivLu().determinant();
 }
 
+// A modal model of r modes with random frequencies, input and sensors and
+// no damping (the identities tested on it are algebraic).
+FeModalModel RandomModalModel(int r, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uniform(0.1, 2.0);
+  FeModalModel m;
+  m.omega2.resize(r);
+  m.damping = Eigen::MatrixXd::Zero(r, r);
+  m.input.resize(r);
+  m.sensors.resize(4, r);
+  for (int i = 0; i < r; ++i) {
+    m.omega2(i) = uniform(rng) * (i + 1) * (i + 1);
+    m.input(i) = uniform(rng) - 1.0;
+    for (int j = 0; j < 4; ++j) m.sensors(j, i) = uniform(rng) - 1.0;
+  }
+  return m;
+}
+
 TEST(StateSpace, FrequencyResponseMatchesADenseSolve) {
   std::mt19937 rng(7);
   const StateSpaceSystem s = RandomSystem(30, 2, 3, &rng, "");
@@ -130,22 +148,10 @@ TEST(StateSpace, FourDofClosedLoopByTwoRoutes) {
 }
 
 TEST(StateSpace, FeClosedLoopIsTheModalStateMatrix) {
-  // A modal model of 12 modes with damping, input and sensors (the sizes of
-  // FeModalModel; the values random: the identity is algebraic).
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> uniform(0.1, 2.0);
-  FeModalModel m;
+  // 12 modes with a diagonal damping (the identity is algebraic).
   const int r = 12;
-  m.omega2.resize(r);
-  m.damping = Eigen::MatrixXd::Zero(r, r);
-  m.input.resize(r);
-  m.sensors.resize(4, r);
-  for (int i = 0; i < r; ++i) {
-    m.omega2(i) = uniform(rng) * (i + 1) * (i + 1);
-    m.damping(i, i) = 0.01 * uniform(rng);
-    m.input(i) = uniform(rng) - 1.0;
-    for (int j = 0; j < 4; ++j) m.sensors(j, i) = uniform(rng) - 1.0;
-  }
+  FeModalModel m = RandomModalModel(r, 3);
+  for (int i = 0; i < r; ++i) m.damping(i, i) = 0.01 * (1.0 + 0.1 * i);
   Vector8d k;
   k << 3.0, -1.0, 2.0, 0.5, 1.5, 0.2, -0.7, 0.1;
   const StateSpaceSystem cl = Feedback(FeModalSystem(m), StateFeedbackController(k));
@@ -159,18 +165,8 @@ TEST(StateSpace, FeModalSystemResponseBySecondOrderSolve) {
   // The first-order system against the modal equations solved at each
   // frequency: eta = (Omega^2 - w^2 I + j w D_r)^-1 beta, Theta = S_r eta,
   // Theta' = j w Theta.
-  std::mt19937 rng(4);
-  std::uniform_real_distribution<double> uniform(0.1, 2.0);
-  FeModalModel m;
   const int r = 9;
-  m.omega2.resize(r);
-  m.input.resize(r);
-  m.sensors.resize(4, r);
-  for (int i = 0; i < r; ++i) {
-    m.omega2(i) = uniform(rng) * (i + 1) * (i + 1);
-    m.input(i) = uniform(rng) - 1.0;
-    for (int j = 0; j < 4; ++j) m.sensors(j, i) = uniform(rng) - 1.0;
-  }
+  FeModalModel m = RandomModalModel(r, 4);
   m.damping = 0.02 * Eigen::MatrixXd::Identity(r, r);
   m.damping(0, 1) = m.damping(1, 0) = 0.005;  // a coupled D_r
   const FrequencyResponse g(FeModalSystem(m));
@@ -260,7 +256,7 @@ TEST(StateSpace, MarginsOfADynamicRealisationEqualTheStaticOnes) {
 }
 
 TEST(StateSpace, FeMarginAgainstADenseGrid) {
-  // A damped 20-mode modal model with the report's tau2 gains: the
+  // A damped 20-mode modal model with a stabilising state feedback: the
   // stability margin min_w |1 + L(jw)| found by the grid and refinement
   // against 20,000 frequencies of a dense solve (the refined minimum can
   // only lie at or below the dense grid's).
