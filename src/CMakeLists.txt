@@ -23,6 +23,7 @@ add_library(antenna_core STATIC
   sim/simulation.cc
   sim/rigid_body_loads.cc
   design/closed_loop.cc
+  design/output_feedback.cc
   design/eigop.cc
   design/closed_loop_response.cc
   design/torque_peaks.cc

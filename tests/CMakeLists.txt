@@ -13,6 +13,7 @@ add_executable(antenna_tests
   controller_structure_test.cc
   smoothed_abscissa_test.cc
   state_space_test.cc
+  output_feedback_test.cc
   formulation_test.cc
   golden_test.cc
   job_layer_test.cc

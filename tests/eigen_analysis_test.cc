@@ -170,8 +170,24 @@ TEST(EigenAnalysis, DampedCaseRealPartsSumToTheTrace) {
   for (int k = 1; k < 4; ++k) EXPECT_GT(r.analysis.modes[k].damping_ratio, 0.0);
 }
 
+// An odd size (a plant with one controller state) is solved: the real
+// eigenvalue left over is in no mode.
+TEST(EigenAnalysis, AnOddSizeLeavesOneRealEigenvalueOutOfTheModes) {
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(3, 3);
+  b(0, 1) = 1.0;   // x1' = x2
+  b(1, 0) = -4.0;  // x2' = -4 x1: +-2i
+  b(2, 2) = -5.0;  // x3' = -5 x3
+  const ModalAnalysis a = AnalyzeModes(Eigen::MatrixXd::Identity(3, 3), b);
+  ASSERT_EQ(a.eigenvalues.size(), 3);
+  ASSERT_EQ(a.modes.size(), 1u);
+  EXPECT_NEAR(a.modes[0].omega_rad_s, 2.0, 1e-14);
+  EXPECT_NEAR(a.eigenvalues.real().minCoeff(), -5.0, 1e-14);
+}
+
 TEST(EigenAnalysis, RejectsBadInput) {
-  EXPECT_THROW(AnalyzeModes(Eigen::MatrixXd::Identity(3, 3), Eigen::MatrixXd::Identity(3, 3)),
+  EXPECT_THROW(AnalyzeModes(Eigen::MatrixXd::Identity(3, 3), Eigen::MatrixXd::Identity(4, 4)),
+               std::invalid_argument);
+  EXPECT_THROW(AnalyzeModes(Eigen::MatrixXd::Identity(3, 4), Eigen::MatrixXd::Identity(3, 4)),
                std::invalid_argument);
   EXPECT_THROW(AnalyzeModes(Eigen::MatrixXd::Zero(4, 4), Eigen::MatrixXd::Identity(4, 4)),
                std::invalid_argument);

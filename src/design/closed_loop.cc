@@ -1,5 +1,7 @@
 #include "design/closed_loop.h"
 
+#include "design/controller.h"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <stdexcept>
@@ -13,6 +15,17 @@ Matrix8d DesignPlant::ClosedLoopB(const Vector8d& gains) const {
 
 Matrix8d DesignPlant::ClosedLoopMatrix(const Vector8d& gains) const {
   return A().partialPivLu().solve(ClosedLoopB(gains));
+}
+
+OutputFeedbackLoop DesignPlant::StateFeedbackLoop() const {
+  OutputFeedbackLoop loop;
+  loop.e = A();
+  loop.a0 = system.FirstOrderB();
+  loop.b = InputColumn();
+  loop.m = Eigen::MatrixXd::Identity(8, 8);
+  loop.scale = normalization_kgm2;
+  loop.states = DesignStateNames();
+  return loop;
 }
 
 ClosedLoopEigen ClosedLoopEigenSensitivities(const DesignPlant& plant, const Vector8d& gains) {
@@ -36,17 +49,6 @@ Eigen::Matrix<std::complex<double>, 8, 1> ClosedLoopEigenvalues(const DesignPlan
     throw std::runtime_error("ClosedLoopEigenvalues: the eigenvalue iteration did not converge");
   }
   return solver.eigenvalues();
-}
-
-Eigen::Matrix<double, 1, 8> OmegaGradient(const Eigen::Matrix<std::complex<double>, 1, 8>& dl) {
-  return dl.imag();
-}
-
-Eigen::Matrix<double, 1, 8> DampingRatioGradient(
-    std::complex<double> lambda, const Eigen::Matrix<std::complex<double>, 1, 8>& dl) {
-  const double re = lambda.real(), im = lambda.imag(), r2 = re * re + im * im;
-  // (5.58): [Re (Re Re' + Im Im') - Re' (Re^2 + Im^2)] / (Re^2 + Im^2)^(3/2)
-  return (re * (re * dl.real() + im * dl.imag()) - dl.real() * r2) / std::pow(r2, 1.5);
 }
 
 }  // namespace antenna

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "design/output_feedback.h"
 #include "linear/eigen_analysis.h"
 #include "linear/linearization.h"
 
@@ -38,6 +39,10 @@ struct DesignPlant {
   Matrix8d ClosedLoopMatrix(const Vector8d& gains) const;
   /// dB/dg_l = -m L^3 [0; b] e_l^T, the same for every l up to the column.
   Vector8d InputColumn() const { return system.FirstOrderInput(); }
+  /// The state feedback u = -m L^3 g . z as an output-feedback loop
+  /// (design/output_feedback.h): E = A, A0 = B0, b = [0; b], M = m L^3 I,
+  /// p = g; the states named DesignStateNames().
+  OutputFeedbackLoop StateFeedbackLoop() const;
 };
 
 /// Eigenvalues of the closed loop and their gradients with respect to g.
@@ -54,12 +59,6 @@ ClosedLoopEigen ClosedLoopEigenSensitivities(const DesignPlant& plant, const Vec
 /// eigensolver's order: the cheap path of a Monte Carlo member. Throws
 /// std::runtime_error if the eigenvalue iteration does not converge.
 Eigen::Matrix<std::complex<double>, 8, 1> ClosedLoopEigenvalues(const DesignPlant& plant, const Vector8d& gains);
-
-/// d omega / dg and d beta / dg of one eigenvalue from d lambda / dg
-/// (5.57), (5.58): omega = Im lambda, beta = -Re lambda / |lambda|.
-Eigen::Matrix<double, 1, 8> OmegaGradient(const Eigen::Matrix<std::complex<double>, 1, 8>& dl);
-Eigen::Matrix<double, 1, 8> DampingRatioGradient(std::complex<double> lambda,
-                                                 const Eigen::Matrix<std::complex<double>, 1, 8>& dl);
 
 }  // namespace antenna
 

@@ -114,6 +114,121 @@ StateSpaceSystem DesignPlantSystem(const DesignPlant& plant) {
   return g;
 }
 
+bool LinearParametrization::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& what) {
+    if (error) *error = what;
+    return false;
+  };
+  const Eigen::Index nk = a_k.rows(), ny = b_k.cols(), np = p_y.rows();
+  if (a_k.cols() != nk || b_k.rows() != nk || p_y.cols() != ny || p_k.rows() != np || p_k.cols() != nk) {
+    return fail("controller: A_k n_k x n_k, B_k n_k x n_y, P_y n_p x n_y, P_k n_p x n_k");
+  }
+  if (np < 1 || np > kMaxLoopParameters) return fail("controller: 1 to 32 parameters");
+  if (static_cast<Eigen::Index>(inputs.size()) != ny || static_cast<Eigen::Index>(states.size()) != nk) {
+    return fail("controller: one name per input and per state");
+  }
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    if (std::find(inputs.begin(), inputs.begin() + static_cast<std::ptrdiff_t>(i), inputs[i]) !=
+        inputs.begin() + static_cast<std::ptrdiff_t>(i)) {
+      return fail("controller: input " + inputs[i] + " is listed twice");
+    }
+  }
+  if (!a_k.allFinite() || !b_k.allFinite() || !p_y.allFinite() || !p_k.allFinite()) {
+    return fail("controller: every entry must be finite");
+  }
+  if (!(scale > 0.0) || !std::isfinite(scale)) return fail("controller: the normalisation s must be finite and above 0");
+  return true;
+}
+
+StateSpaceSystem LinearParametrization::Realize(const Eigen::VectorXd& p) const {
+  std::string error;
+  if (!IsValid(&error)) throw std::invalid_argument(error);
+  if (p.size() != num_parameters()) {
+    throw std::invalid_argument("controller: " + std::to_string(num_parameters()) + " parameters, got " +
+                                std::to_string(p.size()));
+  }
+  StateSpaceSystem k;
+  k.a = a_k;
+  k.b = b_k;
+  k.c = -scale * (p.transpose() * p_k);
+  k.d = -scale * (p.transpose() * p_y);
+  k.states = states;
+  k.inputs = inputs;
+  k.outputs = {kMotorTorqueName};
+  return k;
+}
+
+LinearParametrization FilteredMeasurementParametrization(const std::vector<std::string>& measured_states,
+                                                         double corner_rad_s, double normalization_kgm2) {
+  if (!(corner_rad_s > 0.0 && corner_rad_s <= 1e4)) {
+    throw std::invalid_argument("filter corner: must be in (0, 1e4] rad/s");
+  }
+  const std::vector<std::string>& names = DesignStateNames();
+  const auto n = static_cast<Eigen::Index>(measured_states.size());
+  if (n < 1 || n > 8) throw std::invalid_argument("filtered measurements: 1 to 8 of the design states");
+  LinearParametrization k;
+  for (const std::string& s : measured_states) {
+    if (std::find(names.begin(), names.end(), s) == names.end()) {
+      throw std::invalid_argument("filtered measurements: '" + s + "' is not a design state");
+    }
+    k.states.push_back(s + "_filtered");
+  }
+  k.inputs = measured_states;
+  k.a_k = -corner_rad_s * Eigen::MatrixXd::Identity(n, n);
+  k.b_k = corner_rad_s * Eigen::MatrixXd::Identity(n, n);
+  k.p_y = Eigen::MatrixXd::Zero(n, n);
+  k.p_k = Eigen::MatrixXd::Identity(n, n);
+  k.scale = normalization_kgm2;
+  std::string error;
+  if (!k.IsValid(&error)) throw std::invalid_argument("filtered measurements: " + error);
+  return k;
+}
+
+namespace {
+
+// y = S z for controller inputs named from the design states, each once.
+Eigen::MatrixXd DesignStateSelection(const std::vector<std::string>& inputs) {
+  const std::vector<std::string>& names = DesignStateNames();
+  Eigen::MatrixXd s = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(inputs.size()), 8);
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const auto it = std::find(names.begin(), names.end(), inputs[i]);
+    if (it == names.end()) {
+      throw std::invalid_argument("controller: input " + inputs[i] + " is not one of the 8 design states");
+    }
+    const auto j = it - names.begin();
+    if (s.col(j).any()) throw std::invalid_argument("controller: " + *it + " is an input twice");
+    s(static_cast<Eigen::Index>(i), j) = 1.0;
+  }
+  return s;
+}
+
+}  // namespace
+
+OutputFeedbackLoop ClosedLoopOf(const DesignPlant& plant, const LinearParametrization& k) {
+  std::string error;
+  if (!k.IsValid(&error)) throw std::invalid_argument(error);
+  const Eigen::MatrixXd s = DesignStateSelection(k.inputs);
+  const Eigen::Index nk = k.a_k.rows(), n = 8 + nk;
+  OutputFeedbackLoop loop;
+  loop.e = Eigen::MatrixXd::Identity(n, n);
+  loop.e.topLeftCorner(8, 8) = plant.A();
+  loop.a0 = Eigen::MatrixXd::Zero(n, n);
+  loop.a0.topLeftCorner(8, 8) = plant.system.FirstOrderB();
+  loop.b = Eigen::VectorXd::Zero(n);
+  loop.b.head(8) = plant.InputColumn();
+  loop.m.resize(k.num_parameters(), n);
+  loop.m.leftCols(8) = k.p_y * s;
+  if (nk > 0) {  // no block at an offset of an empty matrix (UndefinedBehaviorSanitizer)
+    loop.a0.bottomLeftCorner(nk, 8) = k.b_k * s;
+    loop.a0.bottomRightCorner(nk, nk) = k.a_k;
+    loop.m.rightCols(nk) = k.p_k;
+  }
+  loop.scale = k.scale;
+  loop.states = DesignStateNames();
+  loop.states.insert(loop.states.end(), k.states.begin(), k.states.end());
+  return loop;
+}
+
 Eigen::MatrixXd ClosedLoopStateMatrix(const DesignPlant& plant, const StateSpaceSystem& controller) {
   std::string error;
   if (!controller.IsValid(&error)) throw std::invalid_argument("controller: " + error);

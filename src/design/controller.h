@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include "design/closed_loop.h"
+#include "design/output_feedback.h"
 #include "linear/state_space.h"
 
 namespace antenna {
@@ -93,6 +94,42 @@ StateSpaceSystem StateFeedbackController(const Vector8d& gains_si);
 /// D = 0, named DesignStateNames()). Feedback(DesignPlantSystem(plant),
 /// controller) is ClosedLoopStateMatrix's loop; LoopAtInput gives L(s).
 StateSpaceSystem DesignPlantSystem(const DesignPlant& plant);
+
+/// A controller linear in its parameters with fixed dynamics (the form that
+/// design/output_feedback.h closes around a plant):
+///   x_k' = A_k x_k + B_k y,   u = -s p^T (P_y y + P_k x_k),
+/// y the signals named `inputs` (plant outputs), x_k named `states`.
+struct LinearParametrization {
+  Eigen::MatrixXd a_k;  ///< n_k x n_k
+  Eigen::MatrixXd b_k;  ///< n_k x n_y
+  Eigen::MatrixXd p_y;  ///< n_p x n_y
+  Eigen::MatrixXd p_k;  ///< n_p x n_k
+  double scale = 1.0;   ///< s (m L^3: p in the report's units)
+  std::vector<std::string> inputs, states;
+  int num_parameters() const { return static_cast<int>(p_y.rows()); }
+  /// Sizes consistent, names one each and distinct, entries finite, s > 0.
+  bool IsValid(std::string* error) const;
+  /// K(s; p) as a system: A_k, B_k, C_k = -s p^T P_k, D_k = -s p^T P_y.
+  StateSpaceSystem Realize(const Eigen::VectorXd& p) const;
+};
+
+/// Each measured state through its own first-order low-pass of corner
+/// omega_f [rad/s] (a sensor's bandwidth; the "filtering out the higher
+/// modes" of appendix C), then a gain each:
+///   x_k,i' = omega_f (y_i - x_k,i),   u = -s p^T x_k,
+/// so that at low frequency it is the static feedback u = -s p^T y of the
+/// same states. States "<name>_filtered". Throws std::invalid_argument for
+/// an unknown or repeated state or omega_f outside (0, 1e4].
+LinearParametrization FilteredMeasurementParametrization(const std::vector<std::string>& measured_states,
+                                                         double corner_rad_s, double normalization_kgm2);
+
+/// The closed loop of the 4-DOF plant (its first-order form
+/// A z' = B0 z + [0; b] u, outputs the 8 design states) with a controller
+/// linear in its parameters, as an output-feedback loop on x = (z, x_k):
+/// E = diag(A, I), A0 = [[B0, 0], [B_k S, A_k]], b = [[0; b]; 0],
+/// M = [P_y S, P_k], s the controller's. Throws std::invalid_argument for
+/// a controller of signals that are not design states.
+OutputFeedbackLoop ClosedLoopOf(const DesignPlant& plant, const LinearParametrization& controller);
 
 /// The closed loop of the plant's first-order form A z' = B0 z + [0; b] u
 /// with a controller of some of the 8 states (its inputs named from

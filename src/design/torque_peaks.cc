@@ -59,24 +59,29 @@ Eigen::Matrix<double, N, 1> ExpTimes(const Eigen::Matrix<double, N, N>& m, doubl
   }
 }
 
-}  // namespace
-
-std::vector<TorquePeak> ClosedLoopTorquePeaks(const DesignPlant& plant, const Vector8d& g, const Vector8d& z0,
-                                              double horizon, const TorquePeakOptions& o) {
-  std::string error;
-  if (!o.IsValid(&error)) throw std::invalid_argument(error);
-  if (!(horizon > 0.0) || !std::isfinite(horizon)) throw std::invalid_argument("horizon_s: must be positive");
-  const double n = plant.normalization_kgm2;
+template <int N>
+std::vector<TorquePeak> LoopTorquePeaksAtSize(const OutputFeedbackLoop& loop, const Eigen::VectorXd& p_in,
+                                              const Eigen::VectorXd& x0, double horizon, const TorquePeakOptions& o) {
+  using Mat = Eigen::Matrix<double, N, N>;
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Row = Eigen::Matrix<double, 1, N>;
+  constexpr int N2 = N == Eigen::Dynamic ? Eigen::Dynamic : 2 * N;
+  using Block = Eigen::Matrix<double, N2, N2>;
+  using BlockVec = Eigen::Matrix<double, N2, 1>;
+  const int ns = loop.num_states();
   const int m = o.coarse_samples;
   const double h = horizon / (m - 1);
-  const Matrix8d a_cl = plant.ClosedLoopMatrix(g);
-  const Matrix8d phi = (a_cl * h).exp();
-  // c^T z = u, c1^T z = u', c2^T z = u''.
-  const Eigen::Matrix<double, 1, 8> c = -n * g.transpose();
-  const Eigen::Matrix<double, 1, 8> c1 = c * a_cl, c2 = c1 * a_cl;
-  const Vector8d d = plant.A().partialPivLu().solve(plant.InputColumn());
+  const double s = loop.scale;
+  const Eigen::PartialPivLU<Mat> e(Mat(loop.e));
+  const Mat a_cl = e.solve(Mat(loop.ClosedLoopB(p_in)));
+  const Mat phi = (a_cl * h).exp();
+  // c^T x = u, c1^T x = u', c2^T x = u''.
+  const Row c = -s * Row(loop.MeasuredGains(p_in));
+  const Row c1 = c * a_cl, c2 = c1 * a_cl;
+  const Vec d = e.solve(Vec(loop.b));
+  const Vec z0 = x0;
 
-  std::vector<Vector8d> z(m);
+  std::vector<Vec> z(m);
   std::vector<double> u(m);
   z[0] = z0;
   for (int i = 0; i < m; ++i) {
@@ -97,7 +102,7 @@ std::vector<TorquePeak> ClosedLoopTorquePeaks(const DesignPlant& plant, const Ve
   std::vector<TorquePeak> peaks;
   for (int i : candidates) {
     TorquePeak p;
-    Vector8d zp = z[i];
+    Vec zp = z[i];
     p.t_s = h * i;
     // An end is a peak of its own unless the slope points into the interval
     // (then the interior maximum next to it is found from its neighbour).
@@ -108,13 +113,13 @@ std::vector<TorquePeak> ClosedLoopTorquePeaks(const DesignPlant& plant, const Ve
       // u' changes sign in [t_lo, t_hi]: safeguarded Newton from the grid point.
       const int lo_index = std::max(i - 1, 0), hi_index = std::min(i + 1, m - 1);
       const double t_lo = h * lo_index, t_hi = h * hi_index;
-      auto state_at = [&](double t) -> Vector8d { return ExpTimes<8>(a_cl, t - h * lo_index, z[lo_index]); };
+      auto state_at = [&](double t) -> Vec { return ExpTimes<N>(a_cl, t - h * lo_index, z[lo_index]); };
       double lo = t_lo, hi = t_hi;
       double f_lo = c1 * z[lo_index], f_hi = c1 * z[hi_index];
       double t = p.t_s;
       if (f_lo * f_hi <= 0.0) {
         for (int k = 0; k < o.max_newton_iterations; ++k) {
-          const Vector8d zt = state_at(t);
+          const Vec zt = state_at(t);
           const double f = c1 * zt, df = c2 * zt;
           if ((f < 0.0) == (f_lo < 0.0)) {
             lo = t;
@@ -139,32 +144,33 @@ std::vector<TorquePeak> ClosedLoopTorquePeaks(const DesignPlant& plant, const Ve
     peaks.push_back(p);
   }
   if (o.with_gradient && !peaks.empty()) {
-    // du/dg = -N z^T - N g^T W, W = dz/dg (8 x 8), W' = A_cl W - N d z^T,
-    // W(0) = 0, so W(t) = int_0^t exp(A_cl (t - s)) Q exp(A_cl^T s) ds with
-    // Q = -N d z0^T: the upper-right block of exp(M t), M = [[A_cl, Q],
-    // [0, A_cl^T]] (Van Loan). Only the row c W(t) is needed: it is the
-    // right half of r(t) = [c, 0] exp(M t), propagated over the grid by
-    // r_{i+1} = r_i exp(M h) (one 16 x 16 exponential per call) and from the
-    // grid point below a peak to the peak by the Taylor series.
-    Eigen::Matrix<double, 16, 16> block = Eigen::Matrix<double, 16, 16>::Zero();
-    block.topLeftCorner<8, 8>() = a_cl;
-    block.topRightCorner<8, 8>() = -n * d * z0.transpose();
-    block.bottomRightCorner<8, 8>() = a_cl.transpose();
-    const Eigen::Matrix<double, 16, 16> step = (block * h).exp();
-    const Eigen::Matrix<double, 16, 16> block_t = block.transpose();
+    // du/dp = -s (M x)^T + (c W) M^T, W' = A_cl W - s d x^T, W(0) = 0 (the
+    // derivative dx/dp = W M^T, since dA_cl/dp_l = -s d M_l), so
+    // W(t) = int_0^t exp(A_cl (t - r)) Q exp(A_cl^T r) dr with Q = -s d x0^T:
+    // the upper-right block of exp(B t), B = [[A_cl, Q], [0, A_cl^T]] (Van
+    // Loan). Only the row c W(t) is needed: it is the right half of
+    // r(t) = [c, 0] exp(B t), propagated over the grid by r_{i+1} = r_i
+    // exp(B h) (one 2N x 2N exponential per call) and from the grid point
+    // below a peak to the peak by the Taylor series.
+    Block block = Block::Zero(2 * ns, 2 * ns);
+    block.topLeftCorner(ns, ns) = a_cl;
+    block.topRightCorner(ns, ns) = -s * d * z0.transpose();
+    block.bottomRightCorner(ns, ns) = a_cl.transpose();
+    const Block step = (block * h).exp();
+    const Block block_t = block.transpose();
     std::vector<int> order(peaks.size());
     for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
     std::sort(order.begin(), order.end(), [&](int a, int b) { return peaks[a].t_s < peaks[b].t_s; });
-    Eigen::Matrix<double, 16, 1> r = Eigen::Matrix<double, 16, 1>::Zero();  // as a column: r^T
-    r.head<8>() = c.transpose();
+    BlockVec r = BlockVec::Zero(2 * ns);  // as a column: r^T
+    r.head(ns) = c.transpose();
     int at = 0;  // r is r(h at)
     for (int k : order) {
       TorquePeak& p = peaks[k];
       const int below = std::min(static_cast<int>(std::floor(p.t_s / h)), m - 1);
       for (; at < below; ++at) r = step.transpose() * r;
-      const Eigen::Matrix<double, 16, 1> rp = ExpTimes<16>(block_t, p.t_s - h * at, r);
-      const Vector8d zp = ExpTimes<8>(a_cl, p.t_s - h * at, z[at]);
-      p.gradient = -n * zp.transpose() + rp.tail<8>().transpose();
+      const BlockVec rp = ExpTimes<N2>(block_t, p.t_s - h * at, r);
+      const Vec zp = ExpTimes<N>(a_cl, p.t_s - h * at, z[at]);
+      p.gradient = -s * (loop.m * zp).transpose() + rp.tail(ns).transpose() * loop.m.transpose();
     }
   }
   // Two candidates may refine to one peak: keep the first (the larger).
@@ -177,6 +183,26 @@ std::vector<TorquePeak> ClosedLoopTorquePeaks(const DesignPlant& plant, const Ve
   std::sort(unique.begin(), unique.end(),
             [](const TorquePeak& a, const TorquePeak& b) { return std::abs(a.torque_Nm) > std::abs(b.torque_Nm); });
   return unique;
+}
+
+}  // namespace
+
+std::vector<TorquePeak> LoopTorquePeaks(const OutputFeedbackLoop& loop, const Eigen::VectorXd& p,
+                                        const Eigen::VectorXd& x0, double horizon, const TorquePeakOptions& o) {
+  std::string error;
+  if (!o.IsValid(&error)) throw std::invalid_argument(error);
+  if (!loop.IsValid(&error)) throw std::invalid_argument(error);
+  if (!(horizon > 0.0) || !std::isfinite(horizon)) throw std::invalid_argument("horizon_s: must be positive");
+  if (p.size() != loop.num_parameters() || x0.size() != loop.num_states()) {
+    throw std::invalid_argument("LoopTorquePeaks: p and x0 must match the loop's parameters and states");
+  }
+  if (loop.num_states() == 8) return LoopTorquePeaksAtSize<8>(loop, p, x0, horizon, o);
+  return LoopTorquePeaksAtSize<Eigen::Dynamic>(loop, p, x0, horizon, o);
+}
+
+std::vector<TorquePeak> ClosedLoopTorquePeaks(const DesignPlant& plant, const Vector8d& g, const Vector8d& z0,
+                                              double horizon, const TorquePeakOptions& o) {
+  return LoopTorquePeaks(plant.StateFeedbackLoop(), g, z0, horizon, o);
 }
 
 }  // namespace antenna

@@ -30,6 +30,7 @@
 #include <Eigen/Core>
 
 #include "design/closed_loop.h"
+#include "design/output_feedback.h"
 
 namespace antenna {
 
@@ -52,11 +53,21 @@ struct TorquePeak {
   double t_s = 0.0;
   double torque_Nm = 0.0;           ///< u(t*), signed
   bool at_end = false;              ///< t* is 0 or T (not a stationary point)
-  Eigen::Matrix<double, 1, 8> gradient = Eigen::Matrix<double, 1, 8>::Zero();  ///< du(t*)/dg
+  ParameterRow gradient;            ///< du(t*)/dp (the state feedback: du/dg)
 };
 
-/// The local maxima of |u(t)| on [0, horizon_s], largest first. `gains` in
-/// report units, `z0` the initial state (th3 - alpha).
+/// The local maxima of |u(t)| = |s p^T M x(t)| of an output-feedback loop
+/// (design/output_feedback.h) on [0, horizon_s] from x(0) = x0, largest
+/// first. The header's formulas with N g^T z -> s p^T M x, d = E^-1 b and
+/// Q = -s d x0^T: du/dp = -s (M x)^T + (c W) M^T. Throws std::invalid_argument
+/// for invalid options, loop or sizes.
+std::vector<TorquePeak> LoopTorquePeaks(const OutputFeedbackLoop& loop, const Eigen::VectorXd& p,
+                                        const Eigen::VectorXd& x0, double horizon_s,
+                                        const TorquePeakOptions& options = {});
+
+/// The state feedback of the 4-DOF plant: LoopTorquePeaks of
+/// plant.StateFeedbackLoop() at p = g. `gains` in report units, `z0` the
+/// initial state (th3 - alpha).
 std::vector<TorquePeak> ClosedLoopTorquePeaks(const DesignPlant& plant, const Vector8d& gains,
                                               const Vector8d& z0, double horizon_s,
                                               const TorquePeakOptions& options = {});

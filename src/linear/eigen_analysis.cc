@@ -184,8 +184,8 @@ ModalAnalysis AnalyzeModes(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
   const Eigen::Index n2 = a.rows();
-  if (a.cols() != n2 || b.rows() != n2 || b.cols() != n2 || n2 % 2 != 0) {
-    throw std::invalid_argument("AnalyzeModes: A and B must be square, equal, of even size");
+  if (n2 < 1 || a.cols() != n2 || b.rows() != n2 || b.cols() != n2) {
+    throw std::invalid_argument("AnalyzeModes: A and B must be square and of equal size");
   }
   if (n2 == 8) return AnalyzeModesAtSize<8>(a, b, options);
   return AnalyzeModesAtSize<Eigen::Dynamic>(a, b, options);

@@ -5,6 +5,7 @@
 // eigenvalues, right and left eigenvectors, and their grouping into modes.
 
 #include <algorithm>
+#include <cmath>
 #include <complex>
 #include <string>
 #include <vector>
@@ -79,6 +80,21 @@ struct EigenAnalysisOptions {
 /// eigenvalue (1 for a negative real one, -1 for a positive one).
 inline double DampingRatio(std::complex<double> lambda) { return -lambda.real() / std::abs(lambda); }
 
+/// d omega / dp and d beta / dp of one eigenvalue from its gradient
+/// dl = d lambda / dp (a row, of any length; (5.57), (5.58)):
+/// omega = Im lambda, beta = -Re lambda / |lambda|.
+template <typename Derived>
+Eigen::Matrix<double, 1, Derived::ColsAtCompileTime> OmegaGradient(const Eigen::MatrixBase<Derived>& dl) {
+  return dl.imag();
+}
+template <typename Derived>
+Eigen::Matrix<double, 1, Derived::ColsAtCompileTime> DampingRatioGradient(std::complex<double> lambda,
+                                                                         const Eigen::MatrixBase<Derived>& dl) {
+  const double re = lambda.real(), im = lambda.imag(), r2 = re * re + im * im;
+  // (5.58): [Re (Re Re' + Im Im') - Re' (Re^2 + Im^2)] / (Re^2 + Im^2)^(3/2)
+  return (re * (re * dl.real() + im * dl.imag()) - dl.real() * r2) / std::pow(r2, 1.5);
+}
+
 /// The least damping ratio of the complex eigenvalues among `eigenvalues`
 /// (those with Im lambda != 0), 1 if there is none (real modes count as
 /// damped): what the Monte Carlo members and the robust design's members
@@ -97,6 +113,8 @@ double LeastDampingRatio(const Range& eigenvalues) {
 std::vector<int> OscillatoryByFrequency(const ModalAnalysis& a);
 
 /// Solves lambda A phi = B phi for square A (invertible), B of equal size.
+/// Of an odd size (a plant with a controller's states, design/output_feedback.h)
+/// one real eigenvalue is in no mode; the shapes are the first n/2 entries.
 /// Throws std::invalid_argument on mismatched sizes or a singular A.
 ModalAnalysis AnalyzeModes(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                            const EigenAnalysisOptions& options = {});
