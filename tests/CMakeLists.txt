@@ -14,6 +14,7 @@ add_executable(antenna_tests
   smoothed_abscissa_test.cc
   state_space_test.cc
   output_feedback_test.cc
+  dynamic_structure_test.cc
   formulation_test.cc
   golden_test.cc
   job_layer_test.cc

@@ -39,7 +39,7 @@ TEST(ControllerStructure, MeasuredStatesMapTheirGainsAndZeroTheOthers) {
   ControllerOptions c;
   c.structure = "measured_states";
   c.measured_states = {"th4_rate_rad_s", "th1_rad"};  // any order
-  const StaticGainStructure s = MakeControllerStructure(c, 2.0);
+  const GainStructure s = MakeControllerStructure(c, 2.0);
   ASSERT_EQ(s.num_parameters(), 2);
   EXPECT_EQ(s.parameter_names(), (std::vector<std::string>{"g8", "g1"}));
   Vector8d g;
@@ -56,7 +56,7 @@ TEST(ControllerStructure, MeasuredStatesMapTheirGainsAndZeroTheOthers) {
   EXPECT_EQ(k.d(0, 0), -16.0);  // u = -m L^3 p^T y
   EXPECT_EQ(k.d(0, 1), -2.0);
   // The state feedback: p = g exactly.
-  const StaticGainStructure full = MakeControllerStructure(ControllerOptions{}, 2.0);
+  const GainStructure full = MakeControllerStructure(ControllerOptions{}, 2.0);
   EXPECT_EQ(full.Project(g), g);
   std::string error;
   c.measured_states = {"th1_rad", "th1_rad"};
@@ -77,7 +77,7 @@ TEST(ControllerStructure, MeasuredStatesMapTheirGainsAndZeroTheOthers) {
 // the projected gains (closed_loop.h, from g directly).
 TEST(ControllerStructure, ClosedLoopOfMeasuredStatesEqualsThePlantsOfTheProjectedGains) {
   const DesignPlant plant = Plant();
-  const StaticGainStructure s = MakeControllerStructure(WithoutDishBending(), plant.normalization_kgm2);
+  const GainStructure s = MakeControllerStructure(WithoutDishBending(), plant.normalization_kgm2);
   const Vector8d g = s.Project(testing_values::ReportGainVector());
   EXPECT_EQ(g(3), 0.0);
   EXPECT_EQ(g(7), 0.0);

@@ -26,7 +26,7 @@ DesignPlant Plant() {
 TEST(Controller, StateFeedbackIsAStaticSystemOfTheEightStates) {
   const DesignPlant plant = Plant();
   const Vector8d g = testing_values::ReportGainVector();
-  const StaticGainStructure structure = StateFeedbackStructure(plant.normalization_kgm2);
+  const GainStructure structure = StateFeedbackStructure(plant.normalization_kgm2);
   const StateSpaceSystem k = structure.Realize(g);
   std::string error;
   ASSERT_TRUE(k.IsValid(&error)) << error;
@@ -75,7 +75,7 @@ TEST(Controller, ADecoupledControllerStateAddsItsEigenvalueOnly) {
 }
 
 TEST(Controller, DerivativesEqualCentralDifferences) {
-  const StaticGainStructure structure = StateFeedbackStructure(3.6e6);
+  const GainStructure structure = StateFeedbackStructure(3.6e6);
   const Eigen::VectorXd p = testing_values::ReportGainVector();
   for (int i = 0; i < 8; ++i) {
     const double h = 1e-6;

@@ -25,41 +25,44 @@
 
 namespace antenna {
 
-/// The columns of a block's Jacobian: the 8 state gains g (report units),
-/// then the epigraph variable s (kSlackColumn; 0 where the block is not the
-/// epigraph). The formulation chains them to its own variables
-/// (design/formulation.h: the structure's parameters p with g = C_y^T p,
-/// scaled, and s), so that a block knows nothing of the controller
-/// structure or the scaling.
-inline constexpr int kBlockColumns = 9;
-inline constexpr int kSlackColumn = 8;
-using BlockGradient = Eigen::Matrix<double, 1, kBlockColumns>;
+/// The columns of a block's Jacobian: the structure's parameters p (for
+/// the state feedback the 8 gains g, report units), then the epigraph
+/// variable s (BlockInput::slack_column(); 0 where the block is not the
+/// epigraph). The formulation scales them to its own variables
+/// (design/formulation.h), so that a block knows nothing of the scaling; the
+/// loop (design/output_feedback.h) gives it the closed loop of any
+/// structure and any plant size.
+inline constexpr int kMaxBlockColumns = kMaxLoopParameters + 1;
+using BlockGradient = Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxBlockColumns>;
 
-/// What a block sees of one member at one point (g, s).
+/// What a block sees of one member at one point (p, s).
 struct BlockInput {
   const FormulationOptions& options;
   const FormulationMember& member;
-  const ClosedLoopEigen& eigen;          ///< eigenvalues and d lambda / d g at the gains
+  const MemberLoop& loop;                ///< the member's loop with the structure
+  const LoopEigen& eigen;                ///< eigenvalues of the loop and d lambda / d p at p
   const std::vector<int>& oscillatory;   ///< OscillatoryByFrequency(eigen.analysis)
-  const Vector8d& gains;                 ///< g, report units
+  const Eigen::VectorXd& parameters;     ///< p
   /// s when this block is the objective's epigraph on this member (a member
   /// with a weight above 0): its bound is then a function of s. Else null.
   const double* slack;
   /// The sampled torque form's factor on u_max (design/formulation.h).
   double torque_margin;
   bool gradient;                         ///< fill the Jacobian
+  /// n_p + 1: the Jacobian's row length.
+  int columns() const { return static_cast<int>(parameters.size()) + 1; }
+  int slack_column() const { return static_cast<int>(parameters.size()); }
 };
 
-/// A row and its gradient with respect to (g, s) (fixed size: no heap).
+/// A row and its gradient with respect to (p, s) (fixed capacity: no heap).
 struct BlockRow {
   double value = 0.0;
-  BlockGradient gradient = BlockGradient::Zero();
+  BlockGradient gradient;
 };
-inline BlockRow MakeBlockRow(double value) { return {value, BlockGradient::Zero()}; }
+inline BlockRow MakeBlockRow(double value, int columns) { return {value, BlockGradient::Zero(columns)}; }
 /// Writes `rows` sorted by value, largest first (a stable sort), into c and
-/// jac (row-major, kBlockColumns columns) from row 0; returns the count
-/// written.
-int WriteSortedRows(std::vector<BlockRow> rows, double* c, double* jac);
+/// jac (row-major, `columns` columns) from row 0; returns the count written.
+int WriteSortedRows(std::vector<BlockRow> rows, double* c, double* jac, int columns);
 
 class ConstraintBlock {
  public:
@@ -76,10 +79,11 @@ class ConstraintBlock {
   virtual bool on_constraint_members() const { return true; }
   /// Whether the block's bound can be the epigraph variable s.
   virtual bool can_be_epigraph() const { return false; }
-  /// Its row count per member (fixed for given options: unused rows are -1).
-  virtual int Rows(const FormulationOptions& options) const = 0;
+  /// Its row count per member for a loop of `loop_states` states (fixed for
+  /// given options and structure: unused rows are -1).
+  virtual int Rows(const FormulationOptions& options, int loop_states) const = 0;
   /// Its Rows() rows at one member into c and, if in.gradient, their
-  /// gradients in (g, s) into jac (row-major Rows x kBlockColumns, zeroed by
+  /// gradients in (p, s) into jac (row-major Rows x in.columns(), zeroed by
   /// the caller). False where the rows cannot be evaluated (a non-finite value):
   /// the formulation then marks the point as failed.
   virtual bool Evaluate(const BlockInput& in, double* c, double* jac) const = 0;

@@ -28,14 +28,14 @@ StateSpaceSystem StateFeedbackController(const Vector8d& gains_si) {
   return k;
 }
 
-StaticGainStructure::StaticGainStructure(std::string name, Eigen::MatrixXd measurement,
-                                         std::vector<std::string> measurement_names,
-                                         std::vector<std::string> parameter_names, double normalization_kgm2)
+GainStructure::GainStructure(std::string name, Eigen::MatrixXd measurement, std::vector<std::string> measurement_names,
+                             std::vector<std::string> parameter_names, double normalization_kgm2, double filter_rad_s)
     : name_(std::move(name)),
       measurement_(std::move(measurement)),
       measurement_names_(std::move(measurement_names)),
       parameter_names_(std::move(parameter_names)),
-      normalization_kgm2_(normalization_kgm2) {
+      normalization_kgm2_(normalization_kgm2),
+      filter_rad_s_(filter_rad_s) {
   const Eigen::Index n = measurement_.rows();
   if (measurement_.cols() != 8 || n < 1 || n > 8) {
     throw std::invalid_argument(name_ + ": the measurement matrix must have 8 columns and 1 to 8 rows");
@@ -58,12 +58,41 @@ StaticGainStructure::StaticGainStructure(std::string name, Eigen::MatrixXd measu
     throw std::invalid_argument(name_ + ": the measurements are not independent (rank below their count)");
   }
   gain_map_ = measurement_.transpose();
+  if (filter_rad_s_ != 0.0) {
+    if (!(filter_rad_s_ > 0.0 && filter_rad_s_ <= 1e4)) {
+      throw std::invalid_argument(name_ + ": the roll-off corner must be 0 (none) or in (0, 1e4] rad/s");
+    }
+    // The filter's inputs are signals by name: C_y must select design states.
+    const std::vector<std::string>& names = DesignStateNames();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const auto it = std::find(names.begin(), names.end(), measurement_names_[static_cast<size_t>(i)]);
+      Eigen::RowVectorXd unit = Eigen::RowVectorXd::Zero(8);
+      if (it != names.end()) unit(it - names.begin()) = 1.0;
+      if (it == names.end() || measurement_.row(i) != unit) {
+        throw std::invalid_argument(name_ + ": a roll-off needs each measurement to be a design state by name");
+      }
+    }
+  }
 }
 
-StateSpaceSystem StaticGainStructure::Realize(const Eigen::VectorXd& p) const {
+OutputFeedbackLoop GainStructure::Loop(const DesignPlant& plant) const {
+  if (filter_rad_s_ > 0.0) {
+    return ClosedLoopOf(plant, FilteredMeasurementParametrization(measurement_names_, filter_rad_s_,
+                                                                  normalization_kgm2_));
+  }
+  OutputFeedbackLoop loop = plant.StateFeedbackLoop();
+  loop.m = measurement_;
+  loop.scale = normalization_kgm2_;
+  return loop;
+}
+
+StateSpaceSystem GainStructure::Realize(const Eigen::VectorXd& p) const {
   if (p.size() != num_parameters()) {
     throw std::invalid_argument(name_ + ": " + std::to_string(num_parameters()) + " parameters, got " +
                                 std::to_string(p.size()));
+  }
+  if (filter_rad_s_ > 0.0) {
+    return FilteredMeasurementParametrization(measurement_names_, filter_rad_s_, normalization_kgm2_).Realize(p);
   }
   StateSpaceSystem k;
   const int n = num_parameters();
@@ -76,14 +105,20 @@ StateSpaceSystem StaticGainStructure::Realize(const Eigen::VectorXd& p) const {
   return k;
 }
 
-StateSpaceSystem StaticGainStructure::Derivative(const Eigen::VectorXd& p, int i) const {
+StateSpaceSystem GainStructure::Derivative(const Eigen::VectorXd& p, int i) const {
   if (i < 0 || i >= num_parameters()) throw std::invalid_argument(name_ + ": parameter index out of range");
   StateSpaceSystem k = Realize(Eigen::VectorXd::Zero(p.size()));
-  k.d(0, i) = -normalization_kgm2_;
+  k.a.setZero();  // the filter's dynamics do not depend on p
+  k.b.setZero();
+  if (filter_rad_s_ > 0.0) {
+    k.c(0, i) = -normalization_kgm2_;  // u = -m L^3 p^T x_k
+  } else {
+    k.d(0, i) = -normalization_kgm2_;
+  }
   return k;
 }
 
-Vector8d StaticGainStructure::Gains(const Eigen::VectorXd& p) const {
+Vector8d GainStructure::Gains(const Eigen::VectorXd& p) const {
   if (p.size() != num_parameters()) {
     throw std::invalid_argument(name_ + ": " + std::to_string(num_parameters()) + " parameters, got " +
                                 std::to_string(p.size()));
@@ -91,14 +126,14 @@ Vector8d StaticGainStructure::Gains(const Eigen::VectorXd& p) const {
   return gain_map_ * p;
 }
 
-Eigen::VectorXd StaticGainStructure::Parameters(const Vector8d& g) const {
+Eigen::VectorXd GainStructure::Parameters(const Vector8d& g) const {
   // min |C_y^T p - g|: C_y C_y^T p = C_y g (C_y of full row rank).
   return (measurement_ * gain_map_).ldlt().solve(measurement_ * g);
 }
 
-StaticGainStructure StateFeedbackStructure(double normalization_kgm2) {
-  return StaticGainStructure("state_feedback", Eigen::MatrixXd::Identity(8, 8), DesignStateNames(),
-                             {"g1", "g2", "g3", "g4", "g5", "g6", "g7", "g8"}, normalization_kgm2);
+GainStructure StateFeedbackStructure(double normalization_kgm2, double filter_rad_s) {
+  return GainStructure("state_feedback", Eigen::MatrixXd::Identity(8, 8), DesignStateNames(),
+                       {"g1", "g2", "g3", "g4", "g5", "g6", "g7", "g8"}, normalization_kgm2, filter_rad_s);
 }
 
 StateSpaceSystem DesignPlantSystem(const DesignPlant& plant) {

@@ -10,7 +10,7 @@
 // K(s; p), with the derivatives d(A_k, B_k, C_k, D_k)/dp_i. Today's state
 // feedback (section 5.3, (5.37)) is one structure: all 8 states measured,
 // no controller states, D_k = -m L^3 g^T with p = g in the report's units;
-// measured states (a subset of the 8) another (StaticGainStructure).
+// measured states (a subset of the 8) another (GainStructure).
 // Every design summary writes its controller this way
 // (kinds/kind_support.h: ControllerJson).
 
@@ -43,26 +43,36 @@ class ControllerStructure {
   virtual StateSpaceSystem Derivative(const Eigen::VectorXd& p, int i) const = 0;
 };
 
-/// A static controller of measured signals y = C_y z of the 8 design
-/// states: u = -m L^3 p^T y, p in the report's units, so that the state
-/// gains (5.37) are g = C_y^T p. The state feedback is C_y = I; a set of
-/// measured states is rows of I (the structures of
-/// design/controller_registry.h). The design engine optimises p
-/// (design/formulation.h: the variables are p, the rows' gradients in g are
-/// chained through C_y^T).
-class StaticGainStructure final : public ControllerStructure {
+/// A controller of measured signals y = C_y z of the 8 design states:
+/// u = -m L^3 p^T y, p in the report's units, so that the state gains
+/// (5.37) are g = C_y^T p. The state feedback is C_y = I; a set of measured
+/// states is rows of I (the structures of design/controller_registry.h).
+/// With a roll-off (filter_rad_s > 0) each measured signal passes a
+/// first-order low-pass of that corner first (FilteredMeasurementParametrization):
+/// a controller with n_y states, whose low-frequency gains are still
+/// g = C_y^T p. The design engine optimises p (design/formulation.h) on
+/// Loop(plant), the output-feedback loop of the plant and the structure.
+class GainStructure final : public ControllerStructure {
  public:
   /// `measurement` C_y (n_y x 8, 1 <= n_y <= 8) with one distinct name per
-  /// row, of full row rank, every entry finite; throws std::invalid_argument
-  /// naming what is wrong.
-  StaticGainStructure(std::string name, Eigen::MatrixXd measurement, std::vector<std::string> measurement_names,
-                      std::vector<std::string> parameter_names, double normalization_kgm2);
+  /// row, of full row rank, every entry finite; `filter_rad_s` 0 (no
+  /// filter) or in (0, 1e4] (then C_y must be rows of I: the filter's
+  /// inputs are signals by name); throws std::invalid_argument naming what
+  /// is wrong.
+  GainStructure(std::string name, Eigen::MatrixXd measurement, std::vector<std::string> measurement_names,
+                std::vector<std::string> parameter_names, double normalization_kgm2, double filter_rad_s = 0.0);
   const char* name() const override { return name_.c_str(); }
   int num_parameters() const override { return static_cast<int>(measurement_.rows()); }
   std::vector<std::string> parameter_names() const override { return parameter_names_; }
   StateSpaceSystem Realize(const Eigen::VectorXd& p) const override;
   StateSpaceSystem Derivative(const Eigen::VectorXd& p, int i) const override;
 
+  /// The roll-off corner [rad/s], 0 for none.
+  double filter_rad_s() const { return filter_rad_s_; }
+  /// The closed loop of `plant` with this structure (design/output_feedback.h):
+  /// without a filter the state feedback's loop with M = C_y, with one the
+  /// plant and the n_y filter states (ClosedLoopOf).
+  OutputFeedbackLoop Loop(const DesignPlant& plant) const;
   /// C_y^T (8 x n_y): g = C_y^T p.
   const Eigen::MatrixXd& gain_map() const { return gain_map_; }
   /// g = C_y^T p [report units]; throws for p of the wrong size.
@@ -79,11 +89,13 @@ class StaticGainStructure final : public ControllerStructure {
   Eigen::MatrixXd measurement_, gain_map_;
   std::vector<std::string> measurement_names_, parameter_names_;
   double normalization_kgm2_;
+  double filter_rad_s_;
 };
 
 /// The state feedback u = -m L^3 g^T z, all 8 states measured (5.37),
-/// p = g = (g1 ... g8) [report units].
-StaticGainStructure StateFeedbackStructure(double normalization_kgm2);
+/// p = g = (g1 ... g8) [report units]; with a roll-off of every state if
+/// filter_rad_s > 0.
+GainStructure StateFeedbackStructure(double normalization_kgm2, double filter_rad_s = 0.0);
 
 /// The state feedback of SI gains k (u = -k^T z) as a system.
 StateSpaceSystem StateFeedbackController(const Vector8d& gains_si);

@@ -17,6 +17,12 @@ struct ControllerOptions {
   /// th1_rad ... th4_rate_rad_s), each once, 1 to 8 of them; the gains on
   /// the others are 0.
   std::vector<std::string> measured_states;
+  /// A first-order roll-off of every measured signal at this corner
+  /// [rad/s] (GainStructure), 0 for none: a controller with states. Set by
+  /// library callers only: the design job cannot yet verify a controller
+  /// with states (its maneuver, margins and re-check take gains), so it is
+  /// not a problem-file key.
+  double measurement_filter_rad_s = 0.0;
   /// The structure is registered and its options build it (the messages
   /// are the structure's own).
   bool IsValid(std::string* error) const;

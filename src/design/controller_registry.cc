@@ -9,7 +9,7 @@ namespace {
 struct StructureEntry {
   const char* name;
   std::vector<std::string> keys;
-  StaticGainStructure (*make)(const ControllerOptions&, double);
+  GainStructure (*make)(const ControllerOptions&, double);
 };
 
 // One line per structure.
@@ -51,7 +51,7 @@ std::vector<std::string> AllControllerStructureKeys() {
   return keys;
 }
 
-StaticGainStructure MakeControllerStructure(const ControllerOptions& options, double normalization_kgm2) {
+GainStructure MakeControllerStructure(const ControllerOptions& options, double normalization_kgm2) {
   const StructureEntry* e = Find(options.structure);
   if (!e) {
     std::string list;

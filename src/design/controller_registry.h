@@ -23,12 +23,12 @@ std::vector<std::string> ControllerStructureKeys(const std::string& name);
 std::vector<std::string> AllControllerStructureKeys();
 /// The structure of `options` for a plant of normalization m L^3; throws
 /// std::invalid_argument for an unknown structure or options it refuses.
-StaticGainStructure MakeControllerStructure(const ControllerOptions& options, double normalization_kgm2);
+GainStructure MakeControllerStructure(const ControllerOptions& options, double normalization_kgm2);
 
 // The structures' factories (each in its own file under controllers/), for
 // the registry's table only.
-StaticGainStructure MakeStateFeedbackStructure(const ControllerOptions& options, double normalization_kgm2);
-StaticGainStructure MakeMeasuredStatesStructure(const ControllerOptions& options, double normalization_kgm2);
+GainStructure MakeStateFeedbackStructure(const ControllerOptions& options, double normalization_kgm2);
+GainStructure MakeMeasuredStatesStructure(const ControllerOptions& options, double normalization_kgm2);
 
 }  // namespace antenna
 

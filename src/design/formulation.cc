@@ -67,8 +67,7 @@ bool FormulationOptions::IsValid(std::string* error) const {
   return true;
 }
 
-int WriteSortedRows(std::vector<BlockRow> rows, double* c, double* jac) {
-  constexpr int n = kBlockColumns;
+int WriteSortedRows(std::vector<BlockRow> rows, double* c, double* jac, int n) {
   std::stable_sort(rows.begin(), rows.end(), [](const BlockRow& p, const BlockRow& q) { return p.value > q.value; });
   int row = 0;
   for (const BlockRow& r : rows) {
@@ -120,7 +119,14 @@ GainFormulation::GainFormulation(std::vector<FormulationMember> members, const F
     throw std::invalid_argument(std::string("members: ") + objective_->name() +
                                 " needs a member with a weight above 0");
   }
-  for (const ConstraintBlock* b : blocks_) rows_per_member_ += b->Rows(options_);
+  // Each member's loop with the structure, from (z0, 0).
+  for (const FormulationMember& m : members_) {
+    MemberLoop l{structure_.Loop(m.plant), Eigen::VectorXd()};
+    l.initial_state = Eigen::VectorXd::Zero(l.loop.num_states());
+    l.initial_state.head(8) = m.initial_deviation;
+    loops_.push_back(std::move(l));
+  }
+  for (const ConstraintBlock* b : blocks_) rows_per_member_ += b->Rows(options_, loops_.front().loop.num_states());
   num_constraints_ = rows_per_member_ * static_cast<int>(members_.size());
 
   // The start on the structure: its parameters, and the gains they give.
@@ -130,13 +136,12 @@ GainFormulation::GainFormulation(std::vector<FormulationMember> members, const F
   const double largest = std::max(p0.cwiseAbs().maxCoeff(), 1e-12);
   variable_scale_.resize(np);
   for (int i = 0; i < np; ++i) variable_scale_(i) = std::max(std::abs(p0(i)), 1e-2 * largest);
-  chain_ = structure_.gain_map() * variable_scale_.asDiagonal();
   const Eigen::VectorXd xs = p0.cwiseQuotient(variable_scale_);
   start_.assign(xs.data(), xs.data() + np);
   const double h = options_.horizon_s / (options_.samples - 1);
-  for (const FormulationMember& m : members_) {
+  for (const MemberLoop& l : loops_) {
     // Throws where the start's closed loop has no eigendecomposition.
-    const ModalAnalysis a = AnalyzeModes(m.plant.A(), m.plant.ClosedLoopB(start_gains_));
+    const ModalAnalysis a = AnalyzeModes(l.loop.e, l.loop.ClosedLoopB(p0));
     const double w_max = a.eigenvalues.imag().cwiseAbs().maxCoeff();
     const double margin = options_.torque_constraint != TorqueConstraint::kSampled
                               ? options_.torque_limit_factor
@@ -144,16 +149,16 @@ GainFormulation::GainFormulation(std::vector<FormulationMember> members, const F
     torque_margin_.push_back(margin);
   }
   objective_scale_ = objective_->ScaleAt(options_, start_gains_);
-  if (has_slack_) start_.push_back(TightSlack(start_gains_));
+  if (has_slack_) start_.push_back(TightSlack(p0));
 }
 
-double GainFormulation::TightSlack(const Vector8d& gains) const {
-  return objective_->TightSlack(members_, torque_margin_, options_, gains);
+double GainFormulation::TightSlack(const Eigen::VectorXd& p) const {
+  return objective_->TightSlack(members_, loops_, torque_margin_, options_, p);
 }
 
 std::vector<double> GainFormulation::WithTightSlack(const double* x) const {
   std::vector<double> out(x, x + num_variables());
-  if (has_slack_) out[num_parameters()] = TightSlack(Gains(x));
+  if (has_slack_) out[num_parameters()] = TightSlack(Parameters(x));
   return out;
 }
 
@@ -181,18 +186,17 @@ Vector8d GainFormulation::Gains(const double* x) const { return structure_.Gains
 
 void GainFormulation::Chain(const double* natural, double* out) const {
   const int np = num_parameters();
-  for (int i = 0; i < np; ++i) {
-    double sum = 0.0;
-    for (int q = 0; q < 8; ++q) sum += natural[q] * chain_(q, i);
-    out[i] = sum;
-  }
-  if (has_slack_) out[np] = natural[kSlackColumn];
+  for (int i = 0; i < np; ++i) out[i] = natural[i] * variable_scale_(i);
+  if (has_slack_) out[np] = natural[np];
 }
 
 double GainFormulation::Objective(const double* x, double* grad) const {
-  const ObjectiveInput in{options_, Gains(x), has_slack_ ? x[num_parameters()] : 0.0, objective_scale_};
+  const Eigen::VectorXd p = Parameters(x);
+  const Vector8d g = structure_.Gains(p);
+  const ObjectiveInput in{options_, p, g, structure_.gain_map(), has_slack_ ? x[num_parameters()] : 0.0,
+                          objective_scale_};
   if (!grad) return objective_->Value(in, nullptr);
-  double natural[kBlockColumns];
+  double natural[kMaxBlockColumns];
   const double f = objective_->Value(in, natural);
   Chain(natural, grad);
   return f;
@@ -212,7 +216,9 @@ void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorksp
   w->failed = false;
   std::vector<double>& c = w->c;
   std::vector<double>& jac = w->jac;
-  const Vector8d g = Gains(x);
+  const Eigen::VectorXd p = Parameters(x);
+  const Vector8d g = structure_.Gains(p);
+  const int columns = num_parameters() + 1;  // a block's (p, s)
   // Where the closed loop cannot be evaluated (no eigendecomposition: a
   // defective closed loop; or a torque that overflows: growth beyond
   // exp(709) over the horizon) every row is +1, of the rows' natural size,
@@ -223,13 +229,22 @@ void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorksp
     std::fill(jac.begin(), jac.end(), 0.0);
     w->failed = true;
   };
-  std::vector<double> block_jac;  // one block's rows in (g, s)
+  std::vector<double> block_jac;  // one block's rows in (p, s)
   int row = 0;
   for (size_t mi = 0; mi < members_.size(); ++mi) {
     const FormulationMember& member = members_[mi];
-    ClosedLoopEigen ce;
+    const MemberLoop& loop = loops_[mi];
+    LoopEigen ce;
     try {
-      ce = ClosedLoopEigenSensitivities(member.plant, g);
+      if (loop.loop.num_states() == 8) {
+        // A structure without states: the 8-state sensitivities (fixed
+        // size), d lambda / dp = (d lambda / dg) C_y^T.
+        ClosedLoopEigen fixed = ClosedLoopEigenSensitivities(member.plant, g);
+        ce.gradients = fixed.gradients * structure_.gain_map().cast<std::complex<double>>();
+        ce.analysis = std::move(fixed.analysis);
+      } else {
+        ce = LoopEigenSensitivities(loop.loop, p);
+      }
     } catch (const std::exception&) {
       return fail();
     }
@@ -240,19 +255,19 @@ void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorksp
     const bool constraint_member = member.weight == 0.0;
     for (size_t b = 0; b < blocks_.size(); ++b) {
       const ConstraintBlock& block = *blocks_[b];
-      const int rows = block.Rows(options_);
+      const int rows = block.Rows(options_, loop.loop.num_states());
       if (constraint_member && !block.on_constraint_members()) {
         for (int k = 0; k < rows; ++k) c[row++] = -1.0;
         continue;
       }
       const bool epigraph = static_cast<int>(b) == epigraph_ && !constraint_member;
-      const BlockInput in{options_,           member,  ce, oscillatory, g, epigraph ? &x[num_parameters()] : nullptr,
+      const BlockInput in{options_, member, loop, ce, oscillatory, p, epigraph ? &x[num_parameters()] : nullptr,
                           torque_margin_[mi], gradient};
-      block_jac.assign(static_cast<size_t>(rows) * kBlockColumns, 0.0);
+      block_jac.assign(static_cast<size_t>(rows) * columns, 0.0);
       if (!block.Evaluate(in, c.data() + row, gradient ? block_jac.data() : nullptr)) return fail();
       if (gradient) {
         for (int k = 0; k < rows; ++k) {
-          Chain(block_jac.data() + static_cast<size_t>(k) * kBlockColumns, jac.data() + static_cast<size_t>(row + k) * n);
+          Chain(block_jac.data() + static_cast<size_t>(k) * columns, jac.data() + static_cast<size_t>(row + k) * n);
         }
       }
       row += rows;

@@ -31,14 +31,18 @@
 // that keep their meaning matter to Ipopt (one slack per row) and to the
 // quasi-Newton updates of SLSQP (design/gain-design.md).
 //
-// u(t) is the linear closed-loop torque from the post-maneuver state z0;
-// gradients are exact (closed_loop.h, closed_loop_response.h,
-// torque_peaks.h). The blocks and the objective give their gradients in
-// (g, s); the formulation chains them: d/dx_i = sum_q d/dg_q (C_y^T)_qi c_i.
+// Every member is evaluated on its output-feedback loop with the structure
+// (design/output_feedback.h, GainStructure::Loop: the 8-state loop for
+// gains, with the filter states for a roll-off), so the blocks and the
+// objective give their gradients in (p, s) for any structure and any loop
+// size; a structure without states takes the fixed-size 8-state
+// sensitivities, d lambda / dp = (d lambda / dg) C_y^T. u(t) is the linear
+// closed-loop torque from the post-maneuver state (z0, 0); gradients are
+// exact (closed_loop.h, closed_loop_response.h, torque_peaks.h).
 // The solver sees scaled variables: p_i = c_i x_i with
 // c_i = max(|p_start,i|, 1e-2 max_j |p_start,j|), fixed by the constructor
 // (p_start: the start gains projected onto the structure,
-// StaticGainStructure::Parameters); s is in 1/s (decay) or in units of
+// GainStructure::Parameters); s is in 1/s (decay) or in units of
 // u_max (torque).
 
 #include <string>
@@ -88,7 +92,9 @@ class GainFormulation {
   int num_variables() const { return num_parameters() + (has_slack_ ? 1 : 0); }
   int num_parameters() const { return structure_.num_parameters(); }
   bool has_slack() const { return has_slack_; }
-  const StaticGainStructure& structure() const { return structure_; }
+  const GainStructure& structure() const { return structure_; }
+  /// Member k's closed loop with the structure (GainStructure::Loop).
+  const MemberLoop& loop(int k) const { return loops_[static_cast<size_t>(k)]; }
   int num_constraints() const { return num_constraints_; }
   int num_members() const { return static_cast<int>(members_.size()); }
   /// Member k's rows are [k rows_per_member(), (k + 1) rows_per_member()).
@@ -125,13 +131,14 @@ class GainFormulation {
 
  private:
   void Evaluate(const double* x, bool gradient, FormulationWorkspace* w) const;
-  double TightSlack(const Vector8d& gains) const;
-  /// out (n) = the (g, s) gradient `natural` (kBlockColumns) chained to x.
+  double TightSlack(const Eigen::VectorXd& parameters) const;
+  /// out (n) = the (p, s) gradient `natural` (n_p + 1) scaled to x.
   void Chain(const double* natural, double* out) const;
 
   std::vector<FormulationMember> members_;
+  std::vector<MemberLoop> loops_;  ///< one per member
   FormulationOptions options_;
-  StaticGainStructure structure_;
+  GainStructure structure_;
   const DesignObjective* objective_ = nullptr;
   std::vector<const ConstraintBlock*> blocks_;
   int epigraph_ = -1;  ///< the index in blocks_ of the objective's epigraph block, or -1
@@ -139,8 +146,7 @@ class GainFormulation {
   bool has_slack_ = false;
   int num_constraints_ = 0;
   double objective_scale_ = 1.0;
-  Eigen::VectorXd variable_scale_;  ///< c (n_p)
-  Eigen::MatrixXd chain_;           ///< C_y^T diag(c) (8 x n_p): dg/dx
+  Eigen::VectorXd variable_scale_;  ///< c (n_p): dp/dx
   Vector8d start_gains_ = Vector8d::Zero();
   /// Sampled torques are held to u_max cos(w_max h / 2) (h the sample step,
   /// w_max the fastest closed-loop frequency at the start): a sinusoid of

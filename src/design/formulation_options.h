@@ -117,6 +117,14 @@ struct FormulationMember {
   double constraint_decay_rate_per_s = 0.0;
 };
 
+/// A member's closed loop with the formulation's controller structure
+/// (GainStructure::Loop) and its initial state (z0, 0): what the blocks
+/// and the objectives evaluate, built by GainFormulation once per member.
+struct MemberLoop {
+  OutputFeedbackLoop loop;
+  Eigen::VectorXd initial_state;
+};
+
 }  // namespace antenna
 
 #endif  // ANTENNA_DESIGN_FORMULATION_OPTIONS_H_

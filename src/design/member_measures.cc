@@ -10,8 +10,8 @@
 
 namespace antenna {
 
-ClosedLoopReport AnalyzeClosedLoop(const DesignPlant& plant, const Vector8d& gains) {
-  const ModalAnalysis a = AnalyzeModes(plant.A(), plant.ClosedLoopB(gains));
+ClosedLoopReport AnalyzeClosedLoop(const OutputFeedbackLoop& loop, const Eigen::VectorXd& p) {
+  const ModalAnalysis a = AnalyzeModes(loop.e, loop.ClosedLoopB(p));
   ClosedLoopReport r;
   r.slowest_decay_rate_per_s = 1e300;
   for (Eigen::Index k = 0; k < a.eigenvalues.size(); ++k) {
@@ -27,9 +27,13 @@ ClosedLoopReport AnalyzeClosedLoop(const DesignPlant& plant, const Vector8d& gai
   return r;
 }
 
-double FinePeakTorque(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f) {
-  const TorqueSamples fine =
-      ClosedLoopTorque(plant, gains, f.initial_deviation, f.horizon_s, 10 * (f.samples - 1) + 1, false);
+ClosedLoopReport AnalyzeClosedLoop(const DesignPlant& plant, const Vector8d& gains) {
+  return AnalyzeClosedLoop(plant.StateFeedbackLoop(), gains);
+}
+
+double FinePeakTorque(const OutputFeedbackLoop& loop, const Eigen::VectorXd& p, const Eigen::VectorXd& x0,
+                      const FormulationOptions& f) {
+  const TorqueSamples fine = LoopTorque(loop, p, x0, f.horizon_s, 10 * (f.samples - 1) + 1, false);
   double peak = 0.0;
   for (double u : fine.torque_Nm) {
     if (!std::isfinite(u)) return std::numeric_limits<double>::infinity();
@@ -38,26 +42,40 @@ double FinePeakTorque(const DesignPlant& plant, const Vector8d& gains, const For
   return peak;
 }
 
-double ConstraintGridPeakTorque(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f) {
+double FinePeakTorque(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f) {
+  return FinePeakTorque(plant.StateFeedbackLoop(), gains, f.initial_deviation, f);
+}
+
+double ConstraintGridPeakTorque(const OutputFeedbackLoop& loop, const Eigen::VectorXd& p, const Eigen::VectorXd& x0,
+                                const FormulationOptions& f) {
   if (f.torque_constraint != TorqueConstraint::kSampled) {
-    TorquePeakOptions p;
-    p.coarse_samples = f.samples;
-    p.max_peaks = 1;
-    p.with_gradient = false;
-    const std::vector<TorquePeak> peaks = ClosedLoopTorquePeaks(plant, gains, f.initial_deviation, f.horizon_s, p);
+    TorquePeakOptions o;
+    o.coarse_samples = f.samples;
+    o.max_peaks = 1;
+    o.with_gradient = false;
+    const std::vector<TorquePeak> peaks = LoopTorquePeaks(loop, p, x0, f.horizon_s, o);
     return peaks.empty() ? 0.0 : std::abs(peaks.front().torque_Nm);
   }
-  const TorqueSamples u = ClosedLoopTorque(plant, gains, f.initial_deviation, f.horizon_s, f.samples, false);
+  const TorqueSamples u = LoopTorque(loop, p, x0, f.horizon_s, f.samples, false);
   double peak = 0.0;
   for (double v : u.torque_Nm) peak = std::max(peak, std::abs(v));
   return peak;
 }
 
-MemberMeasures MeasureMember(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f) {
+double ConstraintGridPeakTorque(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f) {
+  return ConstraintGridPeakTorque(plant.StateFeedbackLoop(), gains, f.initial_deviation, f);
+}
+
+MemberMeasures MeasureMember(const OutputFeedbackLoop& loop, const Eigen::VectorXd& p, const Eigen::VectorXd& x0,
+                             const FormulationOptions& f) {
   MemberMeasures m;
-  m.closed_loop = AnalyzeClosedLoop(plant, gains);
-  m.fine_peak_torque_Nm = FinePeakTorque(plant, gains, f);
+  m.closed_loop = AnalyzeClosedLoop(loop, p);
+  m.fine_peak_torque_Nm = FinePeakTorque(loop, p, x0, f);
   return m;
+}
+
+MemberMeasures MeasureMember(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f) {
+  return MeasureMember(plant.StateFeedbackLoop(), gains, f.initial_deviation, f);
 }
 
 double DecayBound(const FormulationMember& member, const FormulationOptions& options, const double* slack) {

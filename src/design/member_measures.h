@@ -13,25 +13,33 @@
 
 namespace antenna {
 
-/// Closed-loop figures of merit of one gain vector.
+/// Closed-loop figures of merit of one gain vector (of one loop at p).
 struct ClosedLoopReport {
-  std::vector<std::complex<double>> eigenvalues;  ///< all 8, sorted
-  std::vector<double> omega_rad_s;     ///< the 4 modes, ascending
-  std::vector<double> damping_ratios;  ///< the 4 modes (1 for a real mode)
+  std::vector<std::complex<double>> eigenvalues;  ///< all N (8 for the state feedback), sorted
+  std::vector<double> omega_rad_s;     ///< the modes (4 for the state feedback), ascending
+  std::vector<double> damping_ratios;  ///< the modes (1 for a real mode)
   double slowest_decay_rate_per_s = 0.0;  ///< min over all eigenvalues of -Re
   bool stable = false;
 };
 
 /// Throws std::runtime_error where the closed loop has no eigendecomposition.
+/// Every measure here is one of a loop (design/output_feedback.h) at p, from
+/// its initial state x0; the 4-DOF forms are those of
+/// plant.StateFeedbackLoop() at p = g from f.initial_deviation.
+ClosedLoopReport AnalyzeClosedLoop(const OutputFeedbackLoop& loop, const Eigen::VectorXd& p);
 ClosedLoopReport AnalyzeClosedLoop(const DesignPlant& plant, const Vector8d& gains);
 
 /// max |u(t)| [Nm] of the linear closed loop from f.initial_deviation on
 /// a uniform grid 10 times finer than f.samples over [0, f.horizon_s]; not
 /// finite if the closed loop is unstable enough to overflow.
+double FinePeakTorque(const OutputFeedbackLoop& loop, const Eigen::VectorXd& p, const Eigen::VectorXd& x0,
+                      const FormulationOptions& f);
 double FinePeakTorque(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f);
 
 /// max |u(t)| [Nm] on the formulation's own grid: the largest local-reduction
 /// peak (local_reduction, aggregated) or the largest sample (sampled).
+double ConstraintGridPeakTorque(const OutputFeedbackLoop& loop, const Eigen::VectorXd& p, const Eigen::VectorXd& x0,
+                                const FormulationOptions& f);
 double ConstraintGridPeakTorque(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f);
 
 /// What the re-check knows of one member at one gain vector.
@@ -42,6 +50,8 @@ struct MemberMeasures {
 
 /// The closed loop, then the fine-grid peak from `f.initial_deviation`.
 /// Throws where the closed loop has no eigendecomposition.
+MemberMeasures MeasureMember(const OutputFeedbackLoop& loop, const Eigen::VectorXd& p, const Eigen::VectorXd& x0,
+                             const FormulationOptions& f);
 MemberMeasures MeasureMember(const DesignPlant& plant, const Vector8d& gains, const FormulationOptions& f);
 
 // The decay bound sigma and its measures, shared by the blocks and

@@ -23,12 +23,16 @@ namespace antenna {
 
 enum class ObjectiveSense { kMinimize, kMaximize };
 
-/// What an objective sees at one point (g, s).
+/// What an objective sees at one point (p, s).
 struct ObjectiveInput {
   const FormulationOptions& options;
-  const Vector8d& gains;  ///< g, report units
-  double slack;           ///< s (epigraph objectives; 0 otherwise)
-  double scale;           ///< ScaleAt of the start
+  const Eigen::VectorXd& parameters;  ///< p
+  /// g = G p, the structure's gains on the 8 states (report units; for a
+  /// structure with states, the low-frequency equivalent).
+  const Vector8d& gains;
+  const Eigen::MatrixXd& gain_map;    ///< G (8 x n_p)
+  double slack;                       ///< s (epigraph objectives; 0 otherwise)
+  double scale;                       ///< ScaleAt of the start
 };
 
 class DesignObjective {
@@ -53,14 +57,14 @@ class DesignObjective {
   /// The factor that makes the solver's f O(1) at the start; 1 by default.
   virtual double ScaleAt(const FormulationOptions&, const Vector8d& /*start_gains*/) const { return 1.0; }
   /// f (minimized, times in.scale) and, if grad is not null, its gradient
-  /// in (g, s): kBlockColumns entries (design/constraint_block.h), s last.
+  /// in (p, s): n_p + 1 entries, s last.
   virtual double Value(const ObjectiveInput& in, double* grad) const = 0;
-  /// s where the rows of `gains` are just met on the members in the
-  /// objective (epigraph objectives; torque_margin per member). Throws where
-  /// a closed loop has no eigendecomposition.
+  /// s where the rows of p are just met on the members in the objective
+  /// (epigraph objectives; torque_margin per member; each member's loop).
+  /// Throws where a closed loop has no eigendecomposition.
   virtual double TightSlack(const std::vector<FormulationMember>& /*members*/,
-                            const std::vector<double>& /*torque_margin*/, const FormulationOptions& /*options*/,
-                            const Vector8d& /*gains*/) const {
+                            const std::vector<MemberLoop>& /*loops*/, const std::vector<double>& /*torque_margin*/,
+                            const FormulationOptions& /*options*/, const Eigen::VectorXd& /*parameters*/) const {
     return 0.0;
   }
   /// The natural value of `gains` over the members (the re-check), from
@@ -80,8 +84,9 @@ class EpigraphObjective : public DesignObjective {
   double Value(const ObjectiveInput& in, double* grad) const override {
     const double sign = sense() == ObjectiveSense::kMaximize ? -1.0 : 1.0;
     if (grad) {
-      for (int j = 0; j < kBlockColumns; ++j) grad[j] = 0.0;
-      grad[kSlackColumn] = sign;
+      const Eigen::Index np = in.parameters.size();
+      for (Eigen::Index j = 0; j < np; ++j) grad[j] = 0.0;
+      grad[np] = sign;
     }
     return sign * in.slack;
   }

@@ -52,7 +52,7 @@ bool DesignJobInput::IsValid(std::string* error) const {
     }
     // A given start the structure cannot realise would be changed silently.
     if (initial_gains) {
-      const StaticGainStructure structure = MakeControllerStructure(formulation.controller, 1.0);
+      const GainStructure structure = MakeControllerStructure(formulation.controller, 1.0);
       const Vector8d off = *initial_gains - structure.Project(*initial_gains);
       for (int i = 0; i < 8; ++i) {
         if (off(i) != 0.0) {
@@ -173,7 +173,7 @@ DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& membe
   result.starts.resize(count);
   // Each start on the controller structure (for the state feedback the
   // start itself; for measured states the gains on the others set to 0).
-  const StaticGainStructure structure =
+  const GainStructure structure =
       MakeControllerStructure(formulation.controller, members.front().plant.normalization_kgm2);
   for (int k = 0; k < count; ++k) {
     result.starts[k].initial_gains = structure.Project(points[k].gains);
@@ -325,7 +325,7 @@ namespace {
 // The design's controller as its structure realises it (the summary's
 // `controller`); the gains are the structure's by construction.
 void SetController(const ControllerOptions& options, double normalization_kgm2, DesignJobResult* r) {
-  const StaticGainStructure structure = MakeControllerStructure(options, normalization_kgm2);
+  const GainStructure structure = MakeControllerStructure(options, normalization_kgm2);
   if ((structure.Project(r->gains_report) - r->gains_report).cwiseAbs().maxCoeff() >
       1e-12 * std::max(1.0, r->gains_report.cwiseAbs().maxCoeff())) {
     throw std::logic_error("design: the gains are not of the controller structure " + std::string(structure.name()));

@@ -17,13 +17,11 @@
 namespace antenna {
 namespace {
 
-constexpr int kEigenvalues = 8;
-
 class BandwidthBlock final : public ConstraintBlock {
  public:
   const char* name() const override { return "bandwidth"; }
   std::vector<std::string> keys() const override { return {"max_natural_frequency_rad_s"}; }
-  int Rows(const FormulationOptions&) const override { return kEigenvalues; }
+  int Rows(const FormulationOptions&, int loop_states) const override { return loop_states; }
 
   bool Evaluate(const BlockInput& in, double* c, double* jac) const override {
     const double w2 = in.options.max_natural_frequency_rad_s * in.options.max_natural_frequency_rad_s;
@@ -31,14 +29,15 @@ class BandwidthBlock final : public ConstraintBlock {
     std::vector<BlockRow> rows;
     for (Eigen::Index k = 0; k < l.size(); ++k) {
       if (l(k).imag() < 0.0) continue;  // its conjugate has the same row
-      BlockRow r = MakeBlockRow((std::norm(l(k)) - w2) / w2);
-      for (int j = 0; j < 8; ++j) {  // d|lambda|^2 = 2 Re(conj(lambda) d lambda)
+      BlockRow r = MakeBlockRow((std::norm(l(k)) - w2) / w2, in.columns());
+      for (int j = 0; j < static_cast<int>(in.parameters.size()); ++j) {  // d|lambda|^2 = 2 Re(conj(lambda) d lambda)
         r.gradient(j) = 2.0 * (std::conj(l(k)) * in.eigen.gradients(k, j)).real() / w2;
       }
       rows.push_back(std::move(r));
     }
-    if (static_cast<int>(rows.size()) > kEigenvalues) return false;
-    for (int row = WriteSortedRows(std::move(rows), c, jac); row < kEigenvalues; ++row) c[row] = -1.0;
+    const int total = static_cast<int>(l.size());
+    if (static_cast<int>(rows.size()) > total) return false;
+    for (int row = WriteSortedRows(std::move(rows), c, jac, in.columns()); row < total; ++row) c[row] = -1.0;
     return true;
   }
 

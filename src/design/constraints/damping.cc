@@ -14,8 +14,6 @@
 namespace antenna {
 namespace {
 
-constexpr int kModes = 4;
-
 class DampingBlock final : public ConstraintBlock {
  public:
   const char* name() const override { return "damping"; }
@@ -23,23 +21,27 @@ class DampingBlock final : public ConstraintBlock {
   std::vector<std::string> bound_keys() const override { return {"min_damping_ratio"}; }
   bool on_constraint_members() const override { return false; }
   bool can_be_epigraph() const override { return true; }
-  int Rows(const FormulationOptions&) const override { return kModes; }
+  // One row per oscillatory mode the loop can have (N / 2: 4 on the 4-DOF
+  // plant), by ascending frequency.
+  int Rows(const FormulationOptions&, int loop_states) const override { return loop_states / 2; }
 
   bool Evaluate(const BlockInput& in, double* c, double* jac) const override {
     const double beta_min = in.slack ? in.member.weight * *in.slack : in.options.min_damping_ratio;
     std::vector<BlockRow> rows;
-    for (int k = 0; k < kModes; ++k) {
-      BlockRow r = MakeBlockRow(beta_min - 1.0);
+    const int np = static_cast<int>(in.parameters.size());
+    const int modes = Rows(in.options, in.loop.loop.num_states());
+    for (int k = 0; k < modes; ++k) {
+      BlockRow r = MakeBlockRow(beta_min - 1.0, in.columns());
       if (k < static_cast<int>(in.oscillatory.size())) {
         const std::complex<double> l = in.eigen.analysis.eigenvalues(in.oscillatory[k]);
         r.value = beta_min - DampingRatio(l);
-        const Eigen::Matrix<double, 1, 8> db = DampingRatioGradient(l, in.eigen.gradients.row(in.oscillatory[k]));
-        for (int j = 0; j < 8; ++j) r.gradient(j) = -db(j);
+        const Eigen::RowVectorXd db = DampingRatioGradient(l, in.eigen.gradients.row(in.oscillatory[k]));
+        for (int j = 0; j < np; ++j) r.gradient(j) = -db(j);
       }
-      if (in.slack) r.gradient(kSlackColumn) = in.member.weight;  // d beta_min / ds = w
+      if (in.slack) r.gradient(np) = in.member.weight;  // d beta_min / ds = w
       rows.push_back(std::move(r));
     }
-    WriteSortedRows(std::move(rows), c, jac);
+    WriteSortedRows(std::move(rows), c, jac, in.columns());
     return true;
   }
 

@@ -24,22 +24,23 @@ class SmoothedDecayBlock final : public ConstraintBlock {
   std::vector<std::string> keys() const override { return {"min_decay_rate_per_s", "smoothing_epsilon_per_s"}; }
   std::vector<std::string> bound_keys() const override { return {"min_decay_rate_per_s"}; }
   bool can_be_epigraph() const override { return true; }
-  int Rows(const FormulationOptions&) const override { return 1; }
+  int Rows(const FormulationOptions&, int) const override { return 1; }
 
   bool Evaluate(const BlockInput& in, double* c, double* jac) const override {
     const FormulationMember& member = in.member;
     const double sigma = DecayBound(member, in.options, in.slack);
-    const Matrix8d a = member.plant.ClosedLoopMatrix(in.gains);
-    const SmoothedAbscissa s = SmoothedSpectralAbscissa(a, in.options.smoothing_epsilon_per_s, in.gradient);
+    const OutputFeedbackLoop& loop = in.loop.loop;
+    const SmoothedAbscissa s =
+        SmoothedSpectralAbscissa(loop.ClosedLoopMatrix(in.parameters), in.options.smoothing_epsilon_per_s, in.gradient);
     if (!s.ok) return false;
     c[0] = s.value + sigma;
     if (in.gradient && jac) {
-      // A_cl is affine in g: dA_cl/dg_q = u e_q^T, u its column-0 change.
-      const Vector8d u = member.plant.ClosedLoopMatrix(Vector8d::Unit(0)).col(0) -
-                         member.plant.ClosedLoopMatrix(Vector8d::Zero()).col(0);
-      const Vector8d d = s.gradient.transpose() * u;  // <G, u e_q^T> = (G^T u)_q
-      for (int q = 0; q < 8; ++q) jac[q] = d(q);
-      if (in.slack) jac[kSlackColumn] = member.weight;  // d sigma / ds = w
+      // dA_cl/dp_q = -s_n d M_q (d = E^-1 b, s_n the loop's normalisation):
+      // <G, -s_n d M_q> = -s_n (G^T d) . M_q.
+      const Eigen::RowVectorXd dp = -loop.scale * (s.gradient.transpose() * loop.InputResponse()).transpose() *
+                                    loop.m.transpose();
+      for (int q = 0; q < static_cast<int>(in.parameters.size()); ++q) jac[q] = dp(q);
+      if (in.slack) jac[in.slack_column()] = member.weight;  // d sigma / ds = w
     }
     return true;
   }

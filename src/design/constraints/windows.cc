@@ -20,7 +20,7 @@ class WindowsBlock final : public ConstraintBlock {
   const char* name() const override { return "windows"; }
   std::vector<std::string> keys() const override { return {"omega_windows_rad_s"}; }
   bool on_constraint_members() const override { return false; }
-  int Rows(const FormulationOptions&) const override { return 2 * kModes; }
+  int Rows(const FormulationOptions&, int) const override { return 2 * kModes; }
 
   bool Evaluate(const BlockInput& in, double* c, double* jac) const override {
     int row = 0;
@@ -37,9 +37,8 @@ class WindowsBlock final : public ConstraintBlock {
         const double sign = side == 0 ? -1.0 : 1.0;
         c[row] = side == 0 ? lo - l.imag() : l.imag() - hi;
         if (jac) {
-          for (int j = 0; j < 8; ++j) {
-            jac[static_cast<size_t>(row) * kBlockColumns + j] =
-                sign * in.eigen.gradients(in.oscillatory[k], j).imag();
+          for (int j = 0; j < static_cast<int>(in.parameters.size()); ++j) {
+            jac[static_cast<size_t>(row) * in.columns() + j] = sign * in.eigen.gradients(in.oscillatory[k], j).imag();
           }
         }
       }

@@ -12,7 +12,7 @@
 
 namespace antenna {
 
-StaticGainStructure MakeMeasuredStatesStructure(const ControllerOptions& options, double normalization_kgm2) {
+GainStructure MakeMeasuredStatesStructure(const ControllerOptions& options, double normalization_kgm2) {
   const std::vector<std::string>& names = DesignStateNames();
   const std::vector<std::string>& measured = options.measured_states;
   if (measured.empty() || measured.size() > names.size()) {
@@ -34,7 +34,8 @@ StaticGainStructure MakeMeasuredStatesStructure(const ControllerOptions& options
     parameter += std::to_string(j + 1);
     parameters.push_back(parameter);
   }
-  return StaticGainStructure("measured_states", c, measured, parameters, normalization_kgm2);
+  return GainStructure("measured_states", c, measured, parameters, normalization_kgm2,
+                       options.measurement_filter_rad_s);
 }
 
 }  // namespace antenna

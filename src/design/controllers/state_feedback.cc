@@ -7,11 +7,11 @@
 
 namespace antenna {
 
-StaticGainStructure MakeStateFeedbackStructure(const ControllerOptions& options, double normalization_kgm2) {
+GainStructure MakeStateFeedbackStructure(const ControllerOptions& options, double normalization_kgm2) {
   if (!options.measured_states.empty()) {
     throw std::invalid_argument("measured_states: only with controller: measured_states (state_feedback measures all 8)");
   }
-  return StateFeedbackStructure(normalization_kgm2);
+  return StateFeedbackStructure(normalization_kgm2, options.measurement_filter_rad_s);
 }
 
 }  // namespace antenna

@@ -28,12 +28,14 @@ class MaxDampingObjective final : public EpigraphObjective {
   // The least weighted damping ratio of the rows' modes (the first four
   // oscillatory modes by frequency; fewer: a mode that no longer oscillates
   // counts as 1).
-  double TightSlack(const std::vector<FormulationMember>& members, const std::vector<double>&,
-                    const FormulationOptions&, const Vector8d& gains) const override {
+  double TightSlack(const std::vector<FormulationMember>& members, const std::vector<MemberLoop>& loops,
+                    const std::vector<double>&, const FormulationOptions&, const Eigen::VectorXd& p) const override {
     double worst = std::numeric_limits<double>::infinity();
-    for (const FormulationMember& m : members) {
+    for (size_t k = 0; k < members.size(); ++k) {
+      const FormulationMember& m = members[k];
+      const OutputFeedbackLoop& loop = loops[k].loop;
       if (m.weight == 0.0) continue;  // a constraint member: not in the objective
-      const ModalAnalysis a = AnalyzeModes(m.plant.A(), m.plant.ClosedLoopB(gains));
+      const ModalAnalysis a = AnalyzeModes(loop.e, loop.ClosedLoopB(p));
       const std::vector<int> oscillatory = OscillatoryByFrequency(a);
       double least = oscillatory.size() < 4 ? 1.0 : std::numeric_limits<double>::infinity();
       for (size_t k = 0; k < oscillatory.size() && k < 4; ++k) {

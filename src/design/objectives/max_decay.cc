@@ -24,12 +24,14 @@ class MaxDecayObjective final : public EpigraphObjective {
   double slack_upper() const override { return 10.0; }
 
   // The slowest weighted decay.
-  double TightSlack(const std::vector<FormulationMember>& members, const std::vector<double>&,
-                    const FormulationOptions&, const Vector8d& gains) const override {
+  double TightSlack(const std::vector<FormulationMember>& members, const std::vector<MemberLoop>& loops,
+                    const std::vector<double>&, const FormulationOptions&, const Eigen::VectorXd& p) const override {
     double worst = std::numeric_limits<double>::infinity();
-    for (const FormulationMember& m : members) {
+    for (size_t k = 0; k < members.size(); ++k) {
+      const FormulationMember& m = members[k];
+      const OutputFeedbackLoop& loop = loops[k].loop;
       if (m.weight == 0.0) continue;  // a constraint member: not in the objective
-      const ModalAnalysis a = AnalyzeModes(m.plant.A(), m.plant.ClosedLoopB(gains));
+      const ModalAnalysis a = AnalyzeModes(loop.e, loop.ClosedLoopB(p));
       worst = std::min(worst, (-a.eigenvalues.real()).minCoeff() / m.weight);
     }
     return worst;

@@ -29,13 +29,15 @@ class MaxSmoothedDecayObjective final : public EpigraphObjective {
   double slack_upper() const override { return 10.0; }
 
   // The slowest weighted smoothed decay -alpha_eps / w.
-  double TightSlack(const std::vector<FormulationMember>& members, const std::vector<double>&,
-                    const FormulationOptions& options, const Vector8d& gains) const override {
+  double TightSlack(const std::vector<FormulationMember>& members, const std::vector<MemberLoop>& loops,
+                    const std::vector<double>&, const FormulationOptions& options, const Eigen::VectorXd& p) const override {
     double worst = std::numeric_limits<double>::infinity();
-    for (const FormulationMember& m : members) {
+    for (size_t k = 0; k < members.size(); ++k) {
+      const FormulationMember& m = members[k];
+      const OutputFeedbackLoop& loop = loops[k].loop;
       if (m.weight == 0.0) continue;
       const SmoothedAbscissa s =
-          SmoothedSpectralAbscissa(m.plant.ClosedLoopMatrix(gains), options.smoothing_epsilon_per_s, false);
+          SmoothedSpectralAbscissa(loop.ClosedLoopMatrix(p), options.smoothing_epsilon_per_s, false);
       if (!s.ok) throw std::runtime_error("the smoothed abscissa of the closed loop cannot be evaluated");
       worst = std::min(worst, -s.value / m.weight);
     }

@@ -32,10 +32,11 @@ class MinNormObjective final : public DesignObjective {
   double Value(const ObjectiveInput& in, double* grad) const override {
     const FormulationOptions& o = in.options;
     const Vector8d d = in.gains - o.reference_gains;
-    if (grad) {  // df/dg = scale W (g - g_ref); df/ds = 0
+    if (grad) {  // df/dp = G^T scale W (g - g_ref); df/ds = 0
       const Vector8d gd = in.scale * o.weights.cwiseProduct(d);
-      std::copy(gd.data(), gd.data() + 8, grad);
-      grad[kSlackColumn] = 0.0;
+      const Eigen::Index np = in.parameters.size();
+      for (Eigen::Index i = 0; i < np; ++i) grad[i] = in.gain_map.col(i).dot(gd);
+      grad[np] = 0.0;
     }
     return in.scale * 0.5 * d.dot(o.weights.cwiseProduct(d));
   }

@@ -27,18 +27,18 @@ class MinPeakTorqueObjective final : public EpigraphObjective {
 
   // The largest weighted peak on the formulation's grid, against the
   // member's torque margin.
-  double TightSlack(const std::vector<FormulationMember>& members, const std::vector<double>& torque_margin,
-                    const FormulationOptions& options, const Vector8d& gains) const override {
+  double TightSlack(const std::vector<FormulationMember>& members, const std::vector<MemberLoop>& loops,
+                    const std::vector<double>& torque_margin, const FormulationOptions& options,
+                    const Eigen::VectorXd& p) const override {
     double worst = 0.0;
     for (size_t k = 0; k < members.size(); ++k) {
       const FormulationMember& m = members[k];
       if (m.weight == 0.0) continue;  // a constraint member: not in the objective
       // Throws where the closed loop has no eigendecomposition (the torque
       // response needs one).
-      AnalyzeModes(m.plant.A(), m.plant.ClosedLoopB(gains));
-      FormulationOptions o = options;
-      o.initial_deviation = m.initial_deviation;
-      worst = std::max(worst, m.weight * ConstraintGridPeakTorque(m.plant, gains, o) /
+      const MemberLoop& loop = loops[k];
+      AnalyzeModes(loop.loop.e, loop.loop.ClosedLoopB(p));
+      worst = std::max(worst, m.weight * ConstraintGridPeakTorque(loop.loop, p, loop.initial_state, options) /
                                   (options.max_torque_Nm * torque_margin[k]));
     }
     return std::max(slack_lower(), worst);

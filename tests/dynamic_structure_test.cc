@@ -1,0 +1,181 @@
+// The design engine on a controller with states (design/formulation.h on
+// an output-feedback loop, design/output_feedback.h): the measured signals
+// through a first-order roll-off, then gains (GainStructure with
+// filter_rad_s). The formulation's Jacobians against central differences
+// on 9-, 10- and 16-state loops for every objective, and a max_decay
+// design checked by an independent route: the realised controller closed
+// around the 4-DOF plant as StateSpaceSystems (Feedback), its eigenvalues,
+// and its torque by the matrix exponential on a dense grid.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Dense>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "design/controller.h"
+#include "design/formulation.h"
+#include "design/formulation_registry.h"
+#include "design/solve_gain_problem.h"
+#include "linear/linearization.h"
+#include "linear/state_space.h"
+#include "model/antenna_model.h"
+#include "report_values.h"
+
+namespace antenna {
+namespace {
+
+DesignPlant Plant() {
+  const AntennaModel model(SystemParameters{}, ModelVariant::kConsistent);
+  return {Linearize(model, std::numbers::pi / 2), model.normalization_kgm2()};
+}
+
+Vector8d Tau2() {
+  const State x = testing_values::ReportTau2Deviation();
+  return Vector8d(x.data());
+}
+
+// The collocated design of problems/consistent/max-decay-collocated-30Nm.yaml
+// as the start (report units): g3 on th3 - alpha, g7 on the gimbal rate.
+Vector8d CollocatedStart() {
+  Vector8d g = Vector8d::Zero();
+  g(2) = 6.567059194034644e-05;
+  g(6) = 0.002994966770596132;
+  return g;
+}
+
+FormulationOptions Filtered(const std::string& objective, std::vector<std::string> measured, double corner) {
+  FormulationOptions o;
+  o.objective = objective;
+  if (!measured.empty()) {
+    o.controller.structure = "measured_states";
+    o.controller.measured_states = std::move(measured);
+  }
+  o.controller.measurement_filter_rad_s = corner;
+  o.initial_deviation = Tau2();
+  return o;
+}
+
+TEST(DynamicStructure, FormulationJacobiansEqualCentralDifferences) {
+  struct Case {
+    std::vector<std::string> measured;  // empty: all 8 (state_feedback)
+    Vector8d start;
+    int states;
+  };
+  Vector8d full = CollocatedStart();
+  full(0) = -0.05;
+  full(1) = 0.05;
+  full(4) = 0.01;
+  full(5) = 0.01;
+  const std::vector<Case> cases = {
+      {{"th3_minus_alpha_rad", "th3_rate_rad_s"}, CollocatedStart(), 10},
+      {{"th3_rate_rad_s"}, CollocatedStart(), 9},
+      {{}, full, 16},
+  };
+  for (const Case& k : cases) {
+    for (const std::string& objective : ObjectiveNames()) {
+      FormulationOptions o = Filtered(objective, k.measured, 20.0);
+      o.samples = 41;
+      o.horizon_s = 20.0;
+      const GainFormulation f(Plant(), o, k.start);
+      ASSERT_EQ(f.loop(0).loop.num_states(), k.states);
+      std::vector<double> x = f.StartingPoint();
+      for (double& v : x) v *= 1.01;  // off the start, where rows are not degenerate
+      const int n = f.num_variables(), m = f.num_constraints();
+      std::vector<double> c(m), jac(static_cast<size_t>(m) * n), cp(m), cm(m);
+      FormulationWorkspace w;
+      f.Constraints(x.data(), c.data(), jac.data(), &w);
+      ASSERT_FALSE(w.failed) << objective << " " << k.states;
+      std::vector<double> grad(n);
+      f.Objective(x.data(), grad.data());
+      for (int j = 0; j < n; ++j) {
+        const double h = 1e-6;
+        std::vector<double> xp = x, xm = x;
+        xp[j] += h;
+        xm[j] -= h;
+        f.Constraints(xp.data(), cp.data(), nullptr, &w);
+        f.Constraints(xm.data(), cm.data(), nullptr, &w);
+        for (int i = 0; i < m; ++i) {
+          // O(1) rows: central differences to h^2 f''' plus 1e-16 / h.
+          EXPECT_NEAR(jac[static_cast<size_t>(i) * n + j], (cp[i] - cm[i]) / (2 * h), 1e-5)
+              << objective << " " << k.states << " states, row " << i << " variable " << j;
+        }
+        const double fd = (f.Objective(xp.data(), nullptr) - f.Objective(xm.data(), nullptr)) / (2 * h);
+        EXPECT_NEAR(grad[j], fd, 1e-6 * std::max(1.0, std::abs(fd))) << objective;
+      }
+    }
+  }
+}
+
+TEST(DynamicStructure, MaxDecayOfARolledOffCollocatedControllerHoldsOnTheRealisedLoop) {
+  const DesignPlant plant = Plant();
+  FormulationOptions o = Filtered("max_decay", {"th3_minus_alpha_rad", "th3_rate_rad_s"}, 20.0);
+  o.max_torque_Nm = 30.0;
+  // A third of the report's tau2 deviation: the start's peak (74 Nm from
+  // all of it) then within 30 Nm, so that the start is feasible.
+  o.initial_deviation = Tau2() / 3.0;
+  const GainFormulation f(plant, o, CollocatedStart());
+  SolverOptions s;
+  s.max_time_s = 30.0;
+  const OptimizationResult r = SolveGainProblem(f, s);
+  ASSERT_EQ(r.x.size(), 3u);
+  const double decay = r.x[2];  // s [1/s]
+  const Eigen::VectorXd p = f.Parameters(r.x.data());
+  // The start's own decay (s just met at the start): the design must not be
+  // below it.
+  EXPECT_GE(decay, f.StartingPoint()[2] - 1e-9);
+
+  // Route 2: the realised controller (2 states) and the plant as systems.
+  const StateSpaceSystem k = f.structure().Realize(p);
+  ASSERT_EQ(k.num_states(), 2);
+  const StateSpaceSystem cl = Feedback(DesignPlantSystem(plant), k);
+  const Eigen::VectorXcd lambda = Eigen::EigenSolver<Eigen::MatrixXd>(cl.a).eigenvalues();
+  const double slowest = (-lambda.real()).minCoeff();
+  // The decay rows hold every eigenvalue at Re lambda <= -s up to the
+  // solver's tolerance (rows of O(1): 1e-7).
+  EXPECT_GE(slowest, decay - 1e-6) << "slowest decay " << slowest << ", designed " << decay;
+
+  // The torque from (z0, 0) by the matrix exponential every 0.005 s over
+  // the horizon: u = C_k x_k + D_k y, y the two measured states.
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(10);
+  x.head(8) = o.initial_deviation;
+  const Eigen::MatrixXd step = (cl.a * 0.005).exp();
+  double peak = 0.0;
+  for (int i = 0; i <= 24000; ++i) {
+    const double u = (k.c * x.tail(2))(0) + k.d(0, 0) * x(2) + k.d(0, 1) * x(6);
+    peak = std::max(peak, std::abs(u));
+    x = step * x;
+  }
+  // The local-reduction rows hold the exact peaks; the grid is within 1e-4
+  // of them, the solver's feasibility 1e-6 relative.
+  EXPECT_LE(peak, 30.0 * (1.0 + 1e-4)) << "peak " << peak;
+  // Measured: 0.02226 1/s (the static collocated design 0.03127 on the same
+  // state), 25.5 Nm, the KKT check satisfied.
+  EXPECT_TRUE(r.kkt.satisfied);
+}
+
+// A roll-off adds phase lag at the modes the gimbal damps: from the static
+// optimum, the best decay grows with the corner towards the static design's
+// (measured: 0.0101, 0.0272, 0.0302 1/s at 5, 50, 200 rad/s; static 0.0313).
+TEST(DynamicStructure, TheRollOffCostsDecayThatAFasterCornerGivesBack) {
+  const DesignPlant plant = Plant();
+  auto best = [&](double corner) {
+    FormulationOptions o = Filtered("max_decay", {"th3_minus_alpha_rad", "th3_rate_rad_s"}, corner);
+    o.initial_deviation = Tau2() / 3.0;
+    const GainFormulation f(plant, o, CollocatedStart());
+    const OptimizationResult r = SolveGainProblem(f, SolverOptions{});
+    EXPECT_TRUE(r.kkt.satisfied) << corner;
+    return r.x.back();
+  };
+  const double statics = best(0.0), slow = best(5.0), medium = best(50.0), fast = best(200.0);
+  EXPECT_LT(slow, medium);
+  EXPECT_LT(medium, fast);
+  EXPECT_LT(fast, statics + 1e-9);
+  // O(omega / omega_f) from the static design: 1 - 0.0302 / 0.0313 = 3.4 %.
+  EXPECT_GT(fast, 0.95 * statics);
+}
+
+}  // namespace
+}  // namespace antenna
