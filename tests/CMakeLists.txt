@@ -15,6 +15,7 @@ add_executable(antenna_tests
   state_space_test.cc
   output_feedback_test.cc
   dynamic_structure_test.cc
+  fe_design_test.cc
   formulation_test.cc
   golden_test.cc
   job_layer_test.cc

@@ -75,6 +75,25 @@ GainStructure::GainStructure(std::string name, Eigen::MatrixXd measurement, std:
   }
 }
 
+LinearParametrization GainStructure::Parametrization() const {
+  if (filter_rad_s_ > 0.0) {
+    return FilteredMeasurementParametrization(measurement_names_, filter_rad_s_, normalization_kgm2_);
+  }
+  const Eigen::Index n = measurement_.rows();
+  LinearParametrization k;
+  k.a_k = Eigen::MatrixXd::Zero(0, 0);
+  k.b_k = Eigen::MatrixXd::Zero(0, n);
+  k.p_y = Eigen::MatrixXd::Identity(n, n);
+  k.p_k = Eigen::MatrixXd::Zero(n, 0);
+  k.scale = normalization_kgm2_;
+  k.inputs = measurement_names_;
+  return k;
+}
+
+OutputFeedbackLoop GainStructure::Loop(const StateSpaceSystem& plant) const {
+  return ClosedLoopOf(plant, Parametrization());
+}
+
 OutputFeedbackLoop GainStructure::Loop(const DesignPlant& plant) const {
   if (filter_rad_s_ > 0.0) {
     return ClosedLoopOf(plant, FilteredMeasurementParametrization(measurement_names_, filter_rad_s_,
@@ -260,6 +279,43 @@ OutputFeedbackLoop ClosedLoopOf(const DesignPlant& plant, const LinearParametriz
   }
   loop.scale = k.scale;
   loop.states = DesignStateNames();
+  loop.states.insert(loop.states.end(), k.states.begin(), k.states.end());
+  return loop;
+}
+
+OutputFeedbackLoop ClosedLoopOf(const StateSpaceSystem& plant, const LinearParametrization& k) {
+  std::string error;
+  if (!plant.IsValid(&error)) throw std::invalid_argument("plant: " + error);
+  if (!k.IsValid(&error)) throw std::invalid_argument(error);
+  const int e = plant.InputIndex(kMotorTorqueName);
+  if (e < 0) throw std::invalid_argument(std::string("plant: no input ") + kMotorTorqueName);
+  const Eigen::Index ny = static_cast<Eigen::Index>(k.inputs.size());
+  Eigen::MatrixXd sc(ny, plant.num_states());  // S C: the measured rows
+  for (Eigen::Index i = 0; i < ny; ++i) {
+    const int o = plant.OutputIndex(k.inputs[static_cast<size_t>(i)]);
+    if (o < 0) throw std::invalid_argument("controller: input " + k.inputs[static_cast<size_t>(i)] + " is not a plant output");
+    if (plant.d(o, e) != 0.0) {
+      throw std::invalid_argument("controller: " + k.inputs[static_cast<size_t>(i)] +
+                                  " has a direct term in the motor torque (an output-feedback loop needs D = 0 there)");
+    }
+    sc.row(i) = plant.c.row(o);
+  }
+  const Eigen::Index np = plant.num_states(), nk = k.a_k.rows(), n = np + nk;
+  OutputFeedbackLoop loop;
+  loop.e = Eigen::MatrixXd::Identity(n, n);
+  loop.a0 = Eigen::MatrixXd::Zero(n, n);
+  loop.a0.topLeftCorner(np, np) = plant.a;
+  loop.b = Eigen::VectorXd::Zero(n);
+  loop.b.head(np) = plant.b.col(e);
+  loop.m.resize(k.num_parameters(), n);
+  loop.m.leftCols(np) = k.p_y * sc;
+  if (nk > 0) {  // no block at an offset of an empty matrix (UndefinedBehaviorSanitizer)
+    loop.a0.bottomLeftCorner(nk, np) = k.b_k * sc;
+    loop.a0.bottomRightCorner(nk, nk) = k.a_k;
+    loop.m.rightCols(nk) = k.p_k;
+  }
+  loop.scale = k.scale;
+  loop.states = plant.states;
   loop.states.insert(loop.states.end(), k.states.begin(), k.states.end());
   return loop;
 }

@@ -43,6 +43,24 @@ class ControllerStructure {
   virtual StateSpaceSystem Derivative(const Eigen::VectorXd& p, int i) const = 0;
 };
 
+/// A controller linear in its parameters with fixed dynamics (the form that
+/// design/output_feedback.h closes around a plant):
+///   x_k' = A_k x_k + B_k y,   u = -s p^T (P_y y + P_k x_k),
+/// y the signals named `inputs` (plant outputs), x_k named `states`.
+struct LinearParametrization {
+  Eigen::MatrixXd a_k;  ///< n_k x n_k
+  Eigen::MatrixXd b_k;  ///< n_k x n_y
+  Eigen::MatrixXd p_y;  ///< n_p x n_y
+  Eigen::MatrixXd p_k;  ///< n_p x n_k
+  double scale = 1.0;   ///< s (m L^3: p in the report's units)
+  std::vector<std::string> inputs, states;
+  int num_parameters() const { return static_cast<int>(p_y.rows()); }
+  /// Sizes consistent, names one each and distinct, entries finite, s > 0.
+  bool IsValid(std::string* error) const;
+  /// K(s; p) as a system: A_k, B_k, C_k = -s p^T P_k, D_k = -s p^T P_y.
+  StateSpaceSystem Realize(const Eigen::VectorXd& p) const;
+};
+
 /// A controller of measured signals y = C_y z of the 8 design states:
 /// u = -m L^3 p^T y, p in the report's units, so that the state gains
 /// (5.37) are g = C_y^T p. The state feedback is C_y = I; a set of measured
@@ -73,6 +91,13 @@ class GainStructure final : public ControllerStructure {
   /// without a filter the state feedback's loop with M = C_y, with one the
   /// plant and the n_y filter states (ClosedLoopOf).
   OutputFeedbackLoop Loop(const DesignPlant& plant) const;
+  /// The closed loop of a plant of any size whose outputs include the
+  /// measurements by name (ClosedLoopOf).
+  OutputFeedbackLoop Loop(const StateSpaceSystem& plant) const;
+  /// The structure as a controller linear in p: no states and P_y = I, or
+  /// the roll-off (FilteredMeasurementParametrization). Needs measurements
+  /// that are design states by name (rows of I).
+  LinearParametrization Parametrization() const;
   /// C_y^T (8 x n_y): g = C_y^T p.
   const Eigen::MatrixXd& gain_map() const { return gain_map_; }
   /// g = C_y^T p [report units]; throws for p of the wrong size.
@@ -107,24 +132,6 @@ StateSpaceSystem StateFeedbackController(const Vector8d& gains_si);
 /// controller) is ClosedLoopStateMatrix's loop; LoopAtInput gives L(s).
 StateSpaceSystem DesignPlantSystem(const DesignPlant& plant);
 
-/// A controller linear in its parameters with fixed dynamics (the form that
-/// design/output_feedback.h closes around a plant):
-///   x_k' = A_k x_k + B_k y,   u = -s p^T (P_y y + P_k x_k),
-/// y the signals named `inputs` (plant outputs), x_k named `states`.
-struct LinearParametrization {
-  Eigen::MatrixXd a_k;  ///< n_k x n_k
-  Eigen::MatrixXd b_k;  ///< n_k x n_y
-  Eigen::MatrixXd p_y;  ///< n_p x n_y
-  Eigen::MatrixXd p_k;  ///< n_p x n_k
-  double scale = 1.0;   ///< s (m L^3: p in the report's units)
-  std::vector<std::string> inputs, states;
-  int num_parameters() const { return static_cast<int>(p_y.rows()); }
-  /// Sizes consistent, names one each and distinct, entries finite, s > 0.
-  bool IsValid(std::string* error) const;
-  /// K(s; p) as a system: A_k, B_k, C_k = -s p^T P_k, D_k = -s p^T P_y.
-  StateSpaceSystem Realize(const Eigen::VectorXd& p) const;
-};
-
 /// Each measured state through its own first-order low-pass of corner
 /// omega_f [rad/s] (a sensor's bandwidth; the "filtering out the higher
 /// modes" of appendix C), then a gain each:
@@ -142,6 +149,15 @@ LinearParametrization FilteredMeasurementParametrization(const std::vector<std::
 /// M = [P_y S, P_k], s the controller's. Throws std::invalid_argument for
 /// a controller of signals that are not design states.
 OutputFeedbackLoop ClosedLoopOf(const DesignPlant& plant, const LinearParametrization& controller);
+
+/// The closed loop of a plant of any size (x' = A x + B u, y = C x + D u;
+/// the FE mast on r modes: fe/fe_analysis.h FeModalSystem) with a
+/// controller linear in its parameters: E = I, A0 = [[A, 0], [B_k S C,
+/// A_k]], b = [B_e; 0], M = [P_y S C, P_k] (S picks the measured outputs
+/// by name, e the motor torque input). Throws std::invalid_argument for
+/// signals that do not connect, or a measured output with a direct term in
+/// the torque (D S e != 0: not an output-feedback loop of this form).
+OutputFeedbackLoop ClosedLoopOf(const StateSpaceSystem& plant, const LinearParametrization& controller);
 
 /// The closed loop of the plant's first-order form A z' = B0 z + [0; b] u
 /// with a controller of some of the 8 states (its inputs named from

@@ -90,6 +90,37 @@ GainFormulation::GainFormulation(std::vector<FormulationMember> members, const F
       options_(options),
       structure_(MakeControllerStructure(options.controller,
                                          members_.empty() ? 1.0 : members_.front().plant.normalization_kgm2)) {
+  // Each member's loop with the structure, from (z0, 0).
+  for (const FormulationMember& m : members_) {
+    MemberLoop l{structure_.Loop(m.plant), Eigen::VectorXd(), true};
+    l.initial_state = Eigen::VectorXd::Zero(l.loop.num_states());
+    l.initial_state.head(8) = m.initial_deviation;
+    loops_.push_back(std::move(l));
+  }
+  Init(start_gains);
+}
+
+GainFormulation::GainFormulation(std::vector<SystemMember> members, double normalization_kgm2,
+                                 const FormulationOptions& options, const Vector8d& start_gains)
+    : options_(options), structure_(MakeControllerStructure(options.controller, normalization_kgm2)) {
+  for (const SystemMember& s : members) {
+    FormulationMember m;
+    m.plant.normalization_kgm2 = normalization_kgm2;
+    m.weight = s.weight;
+    m.constraint_decay_rate_per_s = s.constraint_decay_rate_per_s;
+    members_.push_back(m);
+    if (s.initial_state.size() != s.plant.num_states() || !s.initial_state.allFinite()) {
+      throw std::invalid_argument("members: each initial state must be finite and of the plant's size");
+    }
+    MemberLoop l{structure_.Loop(s.plant), Eigen::VectorXd(), false};
+    l.initial_state = Eigen::VectorXd::Zero(l.loop.num_states());
+    l.initial_state.head(s.plant.num_states()) = s.initial_state;
+    loops_.push_back(std::move(l));
+  }
+  Init(start_gains);
+}
+
+void GainFormulation::Init(const Vector8d& start_gains) {
   std::string error;
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
   objective_ = &ObjectiveNamed(options_.objective);
@@ -118,13 +149,6 @@ GainFormulation::GainFormulation(std::vector<FormulationMember> members, const F
   if (!performance && has_slack_) {
     throw std::invalid_argument(std::string("members: ") + objective_->name() +
                                 " needs a member with a weight above 0");
-  }
-  // Each member's loop with the structure, from (z0, 0).
-  for (const FormulationMember& m : members_) {
-    MemberLoop l{structure_.Loop(m.plant), Eigen::VectorXd()};
-    l.initial_state = Eigen::VectorXd::Zero(l.loop.num_states());
-    l.initial_state.head(8) = m.initial_deviation;
-    loops_.push_back(std::move(l));
   }
   for (const ConstraintBlock* b : blocks_) rows_per_member_ += b->Rows(options_, loops_.front().loop.num_states());
   num_constraints_ = rows_per_member_ * static_cast<int>(members_.size());
@@ -236,7 +260,7 @@ void GainFormulation::Evaluate(const double* x, bool gradient, FormulationWorksp
     const MemberLoop& loop = loops_[mi];
     LoopEigen ce;
     try {
-      if (loop.loop.num_states() == 8) {
+      if (loop.design_plant && loop.loop.num_states() == 8) {
         // A structure without states: the 8-state sensitivities (fixed
         // size), d lambda / dp = (d lambda / dg) C_y^T.
         ClosedLoopEigen fixed = ClosedLoopEigenSensitivities(member.plant, g);

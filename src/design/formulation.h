@@ -87,6 +87,15 @@ class GainFormulation {
   /// [0, 1e3], and for an epigraph objective at least one above 0.
   GainFormulation(std::vector<FormulationMember> members, const FormulationOptions& options,
                   const Vector8d& start_gains);
+  /// The same on plants of any size (SystemMember: the FE mast on r modes):
+  /// each member's loop is GainStructure::Loop of its system, from
+  /// (x0, 0); the structure's gains are in the report's units of
+  /// `normalization_kgm2` (m L^3), the start too. Throws
+  /// std::invalid_argument for a system the structure cannot close
+  /// (a measurement that is not an output) or an initial state of another
+  /// size.
+  GainFormulation(std::vector<SystemMember> members, double normalization_kgm2, const FormulationOptions& options,
+                  const Vector8d& start_gains);
 
   /// The structure's parameter count n_p, then s: n_p or n_p + 1.
   int num_variables() const { return num_parameters() + (has_slack_ ? 1 : 0); }
@@ -130,6 +139,8 @@ class GainFormulation {
   const std::vector<const ConstraintBlock*>& blocks() const { return blocks_; }
 
  private:
+  /// The rest of construction, once members_, loops_ and structure_ are set.
+  void Init(const Vector8d& start_gains);
   void Evaluate(const double* x, bool gradient, FormulationWorkspace* w) const;
   double TightSlack(const Eigen::VectorXd& parameters) const;
   /// out (n) = the (p, s) gradient `natural` (n_p + 1) scaled to x.

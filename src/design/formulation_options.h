@@ -15,6 +15,7 @@
 #include "core/enum_names.h"
 #include "design/closed_loop.h"
 #include "design/controller_options.h"
+#include "linear/state_space.h"
 
 namespace antenna {
 
@@ -123,6 +124,20 @@ struct FormulationMember {
 struct MemberLoop {
   OutputFeedbackLoop loop;
   Eigen::VectorXd initial_state;
+  /// The loop is the 4-DOF plant's (FormulationMember::plant): a structure
+  /// without states then takes the fixed-size 8-state sensitivities.
+  bool design_plant = true;
+};
+
+/// One model of a design on a plant of any size (the FE mast on r modes,
+/// fe/fe_analysis.h FeModalSystem): the motor torque one of its inputs, the
+/// structure's measurements among its outputs by name. Weight and
+/// constraint decay as FormulationMember's.
+struct SystemMember {
+  StateSpaceSystem plant;
+  Eigen::VectorXd initial_state;  ///< x0 of the plant (its states), e.g. after the slew
+  double weight = 1.0;
+  double constraint_decay_rate_per_s = 0.0;
 };
 
 }  // namespace antenna
