@@ -14,6 +14,7 @@
 #include "jobs/design_job.h"
 #include "linear/linearization.h"
 #include "model/antenna_model.h"
+#include "formulation_check.h"
 #include "report_values.h"
 
 namespace antenna {
@@ -140,23 +141,7 @@ TEST(ControllerStructure, FormulationOnMeasuredStatesChainsTheGainJacobian) {
       }
     }
     // Central differences of the rows and of the objective.
-    std::vector<double> grad(n), cp(m), cm(m);
-    part.Objective(x.data(), grad.data());
-    for (int j = 0; j < n; ++j) {
-      const double h = 1e-6;
-      std::vector<double> xp = x, xm = x;
-      xp[j] += h;
-      xm[j] -= h;
-      part.Constraints(xp.data(), cp.data(), nullptr, &w);
-      part.Constraints(xm.data(), cm.data(), nullptr, &w);
-      for (int r = 0; r < m; ++r) {
-        // O(1) rows: truncation h^2 f''' plus rounding 1e-16 / h.
-        EXPECT_NEAR(jac[static_cast<size_t>(r) * n + j], (cp[r] - cm[r]) / (2 * h), 1e-5)
-            << objective << " row " << r << " variable " << j;
-      }
-      const double fd = (part.Objective(xp.data(), nullptr) - part.Objective(xm.data(), nullptr)) / (2 * h);
-      EXPECT_NEAR(grad[j], fd, 1e-6 * std::max(1.0, std::abs(fd))) << objective;
-    }
+    ExpectDerivativesMatchCentralDifferences(part, x, objective);
   }
 }
 

@@ -19,6 +19,7 @@
 #include "design/formulation.h"
 #include "design/formulation_registry.h"
 #include "design/solve_gain_problem.h"
+#include "formulation_check.h"
 #include "linear/linearization.h"
 #include "linear/state_space.h"
 #include "model/antenna_model.h"
@@ -83,28 +84,7 @@ TEST(DynamicStructure, FormulationJacobiansEqualCentralDifferences) {
       ASSERT_EQ(f.loop(0).loop.num_states(), k.states);
       std::vector<double> x = f.StartingPoint();
       for (double& v : x) v *= 1.01;  // off the start, where rows are not degenerate
-      const int n = f.num_variables(), m = f.num_constraints();
-      std::vector<double> c(m), jac(static_cast<size_t>(m) * n), cp(m), cm(m);
-      FormulationWorkspace w;
-      f.Constraints(x.data(), c.data(), jac.data(), &w);
-      ASSERT_FALSE(w.failed) << objective << " " << k.states;
-      std::vector<double> grad(n);
-      f.Objective(x.data(), grad.data());
-      for (int j = 0; j < n; ++j) {
-        const double h = 1e-6;
-        std::vector<double> xp = x, xm = x;
-        xp[j] += h;
-        xm[j] -= h;
-        f.Constraints(xp.data(), cp.data(), nullptr, &w);
-        f.Constraints(xm.data(), cm.data(), nullptr, &w);
-        for (int i = 0; i < m; ++i) {
-          // O(1) rows: central differences to h^2 f''' plus 1e-16 / h.
-          EXPECT_NEAR(jac[static_cast<size_t>(i) * n + j], (cp[i] - cm[i]) / (2 * h), 1e-5)
-              << objective << " " << k.states << " states, row " << i << " variable " << j;
-        }
-        const double fd = (f.Objective(xp.data(), nullptr) - f.Objective(xm.data(), nullptr)) / (2 * h);
-        EXPECT_NEAR(grad[j], fd, 1e-6 * std::max(1.0, std::abs(fd))) << objective;
-      }
+      ExpectDerivativesMatchCentralDifferences(f, x, objective + ", " + std::to_string(k.states) + " states");
     }
   }
 }

@@ -12,6 +12,7 @@
 
 #include "design/closed_loop_response.h"
 #include "jobs/design_job.h"
+#include "formulation_check.h"
 #include "report_values.h"
 
 namespace antenna {
@@ -100,29 +101,7 @@ TEST(GainFormulation, ConstraintJacobiansEqualCentralDifferences) {
       const GainFormulation f(Plant(), o, start);
       std::vector<double> x = f.StartingPoint();
       for (double& v : x) v *= 1.01;  // off the start, where rows are not degenerate
-      const int n = f.num_variables(), m = f.num_constraints();
-      std::vector<double> c(m), jac(static_cast<size_t>(m) * n), cp(m), cm(m);
-      FormulationWorkspace w;
-      f.Constraints(x.data(), c.data(), jac.data(), &w);
-      std::vector<double> grad(n);
-      f.Objective(x.data(), grad.data());
-      for (int j = 0; j < n; ++j) {
-        const double h = 1e-6;
-        std::vector<double> xp = x, xm = x;
-        xp[j] += h;
-        xm[j] -= h;
-        f.Constraints(xp.data(), cp.data(), nullptr, &w);
-        f.Constraints(xm.data(), cm.data(), nullptr, &w);
-        for (int i = 0; i < m; ++i) {
-          // Rows are O(1) (logarithms, damping ratios, scaled torques); the
-          // central difference is accurate to about h^2 times the third
-          // derivative plus rounding 1e-16 / h.
-          EXPECT_NEAR(jac[static_cast<size_t>(i) * n + j], (cp[i] - cm[i]) / (2 * h), 1e-5)
-              << kind << " " << kTorqueConstraintNames.Name(torque) << " row " << i << " variable " << j;
-        }
-        const double fd = (f.Objective(xp.data(), nullptr) - f.Objective(xm.data(), nullptr)) / (2 * h);
-        EXPECT_NEAR(grad[j], fd, 1e-6 * std::max(1.0, std::abs(fd))) << kind;
-      }
+      ExpectDerivativesMatchCentralDifferences(f, x, kind + " " + kTorqueConstraintNames.Name(torque));
     }
   }
 }

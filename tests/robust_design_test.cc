@@ -24,6 +24,7 @@
 #include "jobs/montecarlo_job.h"
 #include "linear/eigen_analysis.h"
 #include "linear/linearization.h"
+#include "formulation_check.h"
 #include "report_values.h"
 
 namespace antenna {
@@ -69,26 +70,7 @@ TEST(RobustFormulation, JacobiansOfAMemberSetEqualCentralDifferences) {
     ASSERT_EQ(f.num_constraints(), 3 * f.rows_per_member());
     std::vector<double> x = f.StartingPoint();
     for (double& v : x) v *= 1.01;
-    const int n = f.num_variables(), m = f.num_constraints();
-    std::vector<double> c(m), jac(static_cast<size_t>(m) * n), cp(m), cm(m);
-    FormulationWorkspace w;
-    f.Constraints(x.data(), c.data(), jac.data(), &w);
-    for (int j = 0; j < n; ++j) {
-      const double h = 1e-6;
-      std::vector<double> xp = x, xm = x;
-      xp[j] += h;
-      xm[j] -= h;
-      f.Constraints(xp.data(), cp.data(), nullptr, &w);
-      f.Constraints(xm.data(), cm.data(), nullptr, &w);
-      for (int i = 0; i < m; ++i) {
-        // As in formulation_test.cc (h^2 truncation plus 1e-16 / h rounding),
-        // relative to the derivative: on the consistent EIGOP gains the
-        // product rows have derivatives up to 70 in the scaled variables.
-        const double d = jac[static_cast<size_t>(i) * n + j];
-        EXPECT_NEAR(d, (cp[i] - cm[i]) / (2 * h), 1e-5 * std::max(1.0, std::abs(d)))
-            << kind << " row " << i << " variable " << j;
-      }
-    }
+    ExpectDerivativesMatchCentralDifferences(f, x, kind);
   }
 }
 
