@@ -203,6 +203,53 @@ void BM_FeSlew(benchmark::State& state) {
 }
 BENCHMARK(BM_FeSlew)->Arg(8)->ArgName("beam_modes")->Unit(benchmark::kMillisecond);
 
+// One closed-loop evaluation with the Jacobian on a plant of any size
+// (design/formulation.h with a SystemMember): max_decay of the collocated
+// gains (th3 - alpha and the gimbal rate) on the modal model of r modes
+// (as BM_LoopMarginsModal's, 0.5 % damping), optionally through a 20 rad/s
+// roll-off (arg 1), from a made-up modal state; default options (local
+// reduction, 2401 samples, 40 peaks). Against the 4-DOF plant's
+// BM_FormulationConstraintsWithJacobian: what the loop of 2r (+2) states costs.
+void BM_SystemConstraintsWithJacobian(benchmark::State& state) {
+  const int r = static_cast<int>(state.range(0));
+  FeModalModel m;
+  m.omega2.resize(r);
+  m.input.resize(r);
+  m.sensors.resize(4, r);
+  for (int i = 0; i < r; ++i) {
+    m.omega2(i) = std::pow(0.5 * (i + 1), 2);
+    m.input(i) = 0.1 * std::cos(1.3 * i);
+    for (int j = 0; j < 4; ++j) m.sensors(j, i) = 0.3 * std::sin(0.7 * i + j);
+  }
+  m.damping = (2.0 * 0.005 * m.omega2.array().sqrt()).matrix().asDiagonal();
+  SystemMember member{FeModalSystem(m), Eigen::VectorXd::Zero(2 * r)};
+  for (int i = 0; i < r; ++i) member.initial_state(i) = 1e-3 / (1.0 + i);
+  FormulationOptions f;
+  f.objective = "max_decay";
+  f.controller.structure = "measured_states";
+  f.controller.measured_states = {"th3_minus_alpha_rad", "th3_rate_rad_s"};
+  f.controller.measurement_filter_rad_s = state.range(1) ? 20.0 : 0.0;
+  Vector8d g = Vector8d::Zero();
+  g(2) = 1.0;
+  g(6) = 1.0;
+  const GainFormulation form({member}, 1.0, f, g);
+  std::vector<double> x = form.StartingPoint();
+  std::vector<double> c(form.num_constraints()), jac(static_cast<size_t>(form.num_constraints()) * form.num_variables());
+  for (auto _ : state) {
+    FormulationWorkspace w;
+    form.Constraints(x.data(), c.data(), jac.data(), &w);
+    benchmark::DoNotOptimize(c);
+  }
+  state.counters["states"] = form.loop(0).loop.num_states();
+}
+BENCHMARK(BM_SystemConstraintsWithJacobian)
+    ->Args({4, 0})
+    ->Args({12, 0})
+    ->Args({12, 1})
+    ->Args({30, 0})
+    ->ArgNames({"modes", "rolloff"})
+    ->Unit(benchmark::kMicrosecond);
+
 // The loop margins at the motor (robust/loop_margins.h) on a modal model
 // of r modes (2r states; 0.5 % damping, the sizes of fe_modes' reduction:
 // r = 60 by default) with a state feedback through the 8 sensor outputs;

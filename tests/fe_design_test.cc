@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -16,7 +17,9 @@
 
 #include "design/controller.h"
 #include "design/formulation.h"
+#include "design/formulation_registry.h"
 #include "design/solve_gain_problem.h"
+#include "formulation_check.h"
 #include "fe/beam.h"
 #include "fe/fe_analysis.h"
 #include "fe/fe_maneuver.h"
@@ -79,8 +82,12 @@ Vector8d CollocatedStart() {
 // Measured: without a roll-off 0.02884 1/s at the 30 Nm limit (the 4-DOF
 // design, 0.03126 1/s on this loop, needs more than 30 Nm from the FE
 // slew's state); through a 20 rad/s roll-off 0.05019 1/s at 27.86 Nm, a
-// decay KKT point: the filter keeps the slew's higher-mode content out of
-// the torque. On 30 modes the slowest decays are 0.02884 and 0.05019.
+// decay KKT point. The roll-off's states start at 0 when the loop closes
+// (the formulation's convention, MemberLoop): u(0) = 0, a soft start. That,
+// not the filtering of the higher modes, is what lets the gains double: the
+// same gains with the filter state at y(0) (a filter that ran through the
+// slew) peak at 64.4 Nm. On 30 modes the slowest decays are 0.02884 and
+// 0.05019.
 TEST(FeDesign, CollocatedMaxDecayOnTheFeMastHoldsOnTheRealisedLoop) {
   const FeCase fe = MakeFeCase();
   const FeCase fine = MakeFeCase(30);
@@ -121,6 +128,19 @@ TEST(FeDesign, CollocatedMaxDecayOnTheFeMastHoldsOnTheRealisedLoop) {
       x = step * x;
     }
     EXPECT_LE(peak, 30.0 * (1.0 + 1e-4)) << corner;
+    if (nk > 0) {  // the filter state at y(0) instead of 0: the soft start gone
+      Eigen::VectorXd y0 = x;
+      y0.setZero();
+      y0.head(24) = fe.x0;
+      y0(24) = fe.plant.c.row(angle).dot(fe.x0);
+      y0(25) = fe.plant.c.row(rate).dot(fe.x0);
+      double tracked = 0.0;
+      for (int i = 0; i <= 60000; ++i) {
+        tracked = std::max(tracked, std::abs((k.c * y0.tail(nk))(0)));
+        y0 = step * y0;
+      }
+      EXPECT_GT(tracked, 2.0 * 30.0) << "measured 64.4 Nm";
+    }
     // The design on 12 modes holds on 30: the slowest mode is a low one.
     const Eigen::VectorXcd l30 = Eigen::EigenSolver<Eigen::MatrixXd>(Feedback(fine.plant, k).a).eigenvalues();
     EXPECT_NEAR((-l30.real()).minCoeff(), slowest, 1e-3 * slowest) << corner;
@@ -128,6 +148,52 @@ TEST(FeDesign, CollocatedMaxDecayOnTheFeMastHoldsOnTheRealisedLoop) {
   }
   ASSERT_EQ(decays.size(), 2u);
   EXPECT_GT(decays[1], 1.5 * decays[0]);
+}
+
+// The formulation's derivatives on an FE SystemMember (6 modes, 14 states
+// with the roll-off, every objective) against central differences, and a
+// set of plants of two sizes refused (its rows would not line up).
+TEST(FeDesign, SystemMemberJacobiansEqualCentralDifferencesAndSizesMustAgree) {
+  const FeCase fe = MakeFeCase(6);
+  for (const std::string& objective : {"min_norm", "max_decay", "min_peak_torque", "max_damping", "max_smoothed_decay"}) {
+    FormulationOptions o;
+    o.objective = objective;
+    o.controller.structure = "measured_states";
+    o.controller.measured_states = {"th3_minus_alpha_rad", "th3_rate_rad_s"};
+    o.controller.measurement_filter_rad_s = 20.0;
+    o.samples = 41;
+    o.horizon_s = 20.0;
+    const GainFormulation f({SystemMember{fe.plant, fe.x0}}, fe.normalization_kgm2, o, CollocatedStart());
+    std::vector<double> x = f.StartingPoint();
+    if (objective == "max_damping") {
+      // Its s at the start is where the damping rows are just met: none
+      // above 0, on all 7 of them (6 or more oscillatory modes; its tight s
+      // once counted 4).
+      std::vector<double> c(f.num_constraints());
+      FormulationWorkspace w;
+      f.Constraints(x.data(), c.data(), nullptr, &w);
+      const int first = ConstraintBlockNamed("decay").Rows(o, 14);
+      const int rows = ConstraintBlockNamed("damping").Rows(o, 14);
+      ASSERT_EQ(rows, 7);
+      EXPECT_LE(*std::max_element(c.begin() + first, c.begin() + first + rows), 1e-12);
+      EXPECT_GE(*std::max_element(c.begin() + first, c.begin() + first + rows), -1e-12);
+    }
+    for (double& v : x) v *= 1.01;
+    // The eigenvalues of an FE loop carry rounding of about 16 eps |A| with
+    // |A| ~ omega_max^2 (measured on 12 modes: 2.8e-10 at 166 rad/s, the
+    // difference quotient's error falling as 1/h from 1e-6 to 1e-2 of p);
+    // on 6 modes (58 rad/s) a step of 1e-5 and the rows' rounding at 1e-11
+    // relative (formulation_check.h).
+    ExpectDerivativesMatchCentralDifferences(f, x, objective, 1e-5, 1e-11);
+  }
+  FormulationOptions o;
+  o.objective = "max_decay";
+  o.controller.structure = "measured_states";
+  o.controller.measured_states = {"th3_minus_alpha_rad", "th3_rate_rad_s"};
+  const FeCase other = MakeFeCase(8);  // 16 states against 12
+  EXPECT_THROW(GainFormulation({SystemMember{fe.plant, fe.x0}, SystemMember{other.plant, other.x0}},
+                               fe.normalization_kgm2, o, CollocatedStart()),
+               std::invalid_argument);
 }
 
 }  // namespace

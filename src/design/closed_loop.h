@@ -40,7 +40,7 @@ struct DesignPlant {
   /// dB/dg_l = -m L^3 [0; b] e_l^T, the same for every l up to the column.
   Vector8d InputColumn() const { return system.FirstOrderInput(); }
   /// The state feedback u = -m L^3 g . z as an output-feedback loop
-  /// (design/output_feedback.h): E = A, A0 = B0, b = [0; b], M = m L^3 I,
+  /// (design/output_feedback.h): E = A, A0 = B0, b = [0; b], M = I, s = m L^3,
   /// p = g; the states named DesignStateNames().
   OutputFeedbackLoop StateFeedbackLoop() const;
 };

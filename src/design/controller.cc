@@ -76,6 +76,17 @@ GainStructure::GainStructure(std::string name, Eigen::MatrixXd measurement, std:
 }
 
 LinearParametrization GainStructure::Parametrization() const {
+  // Signals by name: C_y must be rows of I of the named design states (the
+  // filter's constructor checks it; without one, here).
+  const std::vector<std::string>& names = DesignStateNames();
+  for (Eigen::Index i = 0; i < measurement_.rows(); ++i) {
+    const auto it = std::find(names.begin(), names.end(), measurement_names_[static_cast<size_t>(i)]);
+    Eigen::RowVectorXd unit = Eigen::RowVectorXd::Zero(8);
+    if (it != names.end()) unit(it - names.begin()) = 1.0;
+    if (it == names.end() || measurement_.row(i) != unit) {
+      throw std::invalid_argument(name_ + ": a loop of a system needs each measurement to be a design state by name");
+    }
+  }
   if (filter_rad_s_ > 0.0) {
     return FilteredMeasurementParametrization(measurement_names_, filter_rad_s_, normalization_kgm2_);
   }

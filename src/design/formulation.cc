@@ -104,7 +104,13 @@ GainFormulation::GainFormulation(std::vector<SystemMember> members, double norma
                                  const FormulationOptions& options, const Vector8d& start_gains)
     : options_(options), structure_(MakeControllerStructure(options.controller, normalization_kgm2)) {
   for (const SystemMember& s : members) {
+    // The member's 4-DOF plant is not used (its loop is the system's): only
+    // its m L^3 is read; the matrices are zero, not left uninitialised.
     FormulationMember m;
+    m.plant.system.mass.setZero();
+    m.plant.system.damping.setZero();
+    m.plant.system.stiffness.setZero();
+    m.plant.system.input.setZero();
     m.plant.normalization_kgm2 = normalization_kgm2;
     m.weight = s.weight;
     m.constraint_decay_rate_per_s = s.constraint_decay_rate_per_s;
@@ -144,11 +150,25 @@ void GainFormulation::Init(const Vector8d& start_gains) {
       throw std::invalid_argument("members: constraint_decay_rate_per_s must be in [0, 10] 1/s");
     }
     if (!m.initial_deviation.allFinite()) throw std::invalid_argument("members: initial states must be finite");
+    // The structure's gains are in one m L^3 (the nominal model's): the
+    // fixed 8-state sensitivities use the member's own.
+    if (m.plant.normalization_kgm2 != members_.front().plant.normalization_kgm2) {
+      throw std::invalid_argument("members: every member's plant must use the nominal model's m L^3");
+    }
     performance = performance || m.weight > 0.0;
   }
   if (!performance && has_slack_) {
     throw std::invalid_argument(std::string("members: ") + objective_->name() +
                                 " needs a member with a weight above 0");
+  }
+  // Every member's rows are the same blocks on a loop of the same size
+  // (rows_per_member_ of each): a set of plants of one size.
+  for (const MemberLoop& l : loops_) {
+    if (l.loop.num_states() != loops_.front().loop.num_states()) {
+      throw std::invalid_argument("members: every plant must have the same number of states (" +
+                                  std::to_string(loops_.front().loop.num_states() ) + " and " +
+                                  std::to_string(l.loop.num_states()) + " with the controller)");
+    }
   }
   for (const ConstraintBlock* b : blocks_) rows_per_member_ += b->Rows(options_, loops_.front().loop.num_states());
   num_constraints_ = rows_per_member_ * static_cast<int>(members_.size());

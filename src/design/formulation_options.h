@@ -119,8 +119,12 @@ struct FormulationMember {
 };
 
 /// A member's closed loop with the formulation's controller structure
-/// (GainStructure::Loop) and its initial state (z0, 0): what the blocks
-/// and the objectives evaluate, built by GainFormulation once per member.
+/// (GainStructure::Loop) and its initial state (z0, 0): the controller's
+/// states start at 0 when the loop closes (a roll-off's u(0) = 0, a soft
+/// start; a filter that ran through the slew would start at y(0), and its
+/// torque peak can be twice as high: tests/fe_design_test.cc). What the
+/// blocks and the objectives evaluate, built by GainFormulation once per
+/// member.
 struct MemberLoop {
   OutputFeedbackLoop loop;
   Eigen::VectorXd initial_state;

@@ -51,6 +51,8 @@ Eigen::RowVectorXd OutputFeedbackLoop::MeasuredGains(const Eigen::VectorXd& p) c
 }
 
 LoopEigen LoopEigenSensitivities(const OutputFeedbackLoop& loop, const Eigen::VectorXd& p) {
+  std::string error;
+  if (!loop.IsValid(&error)) throw std::invalid_argument(error);
   LoopEigen out;
   out.analysis = AnalyzeModes(loop.e, loop.ClosedLoopB(p));
   const Eigen::Index n = out.analysis.eigenvalues.size();

@@ -5,13 +5,13 @@
 // linearly in its output, with fixed dynamics,
 //
 //   plant       E_p z' = A_p z + b_p u,   y = S z (the measured signals)
-//   controller  x_k' = A_k x_k + B_k y,   u = -p^T (P_y y + P_k x_k),
+//   controller  x_k' = A_k x_k + B_k y,   u = -s p^T (P_y y + P_k x_k),
 //
 // is a static output feedback on the state x = (z, x_k) of the two:
 //
 //   E x' = A0 x + b u,   u = -s p^T M x,
 //   E = diag(E_p, I),  A0 = [[A_p, 0], [B_k S, A_k]],  b = [b_p; 0],
-//   s M = [P_y S, P_k]                                 (n_p x N),
+//   M = [P_y S, P_k]                                   (n_p x N),
 //
 // with s the gain normalisation (m L^3 for the 4-DOF model: p in the
 // report's units) and M in the measured signals' own units.
@@ -30,6 +30,10 @@
 // The state feedback's loop evaluates in the same order of operations as
 // the 4-DOF routines did before loops existed (s b first, then p^T M = g),
 // so its numbers are the same to the last bit.
+//
+// The controller's states start where the caller puts them; the design
+// formulation starts them at 0 when the loop closes (MemberLoop: u(0) is
+// then P_y y(0) only, a soft start for a roll-off).
 //
 // A loop is a value: built once per model, evaluated at many p.
 

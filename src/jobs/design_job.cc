@@ -46,6 +46,11 @@ bool DesignJobInput::IsValid(std::string* error) const {
   if (!eigop.IsValid(&inner)) return fail(eigop_section + inner);
   if (method != "eigop") {
     if (!formulation.IsValid(&inner)) return fail("design." + inner);
+    // The job's starts, re-check, maneuver verification and margins take
+    // the 8 gains: a controller with states is designed by the library only.
+    if (formulation.controller.measurement_filter_rad_s != 0.0) {
+      return fail("design: a roll-off of the measurements (a controller with states) is not supported by the design job");
+    }
     if (!solver.IsValid(&inner)) return fail("design." + inner);
     if (initial_gains && (!initial_gains->allFinite() || initial_gains->cwiseAbs().maxCoeff() > kMaxGainReportUnits)) {
       return fail("design.initial_gains: each must be finite with |g| <= 10 (report units)");

@@ -1,8 +1,9 @@
 // decay: Re lambda_k + sigma <= 0 on all N closed-loop eigenvalues, as
 // the coefficients of one quadratic factor per pair y_i, y_j of the shifted
 // eigenvalues y = lambda + sigma (a conjugate pair, or two real eigenvalues
-// adjacent in value): 4 rows Re(y_i + y_j)/2 <= 0 and 4 rows
-// -Re(y_i y_j) <= 0, which hold together exactly when both roots have
+// adjacent in value): N/2 rows Re(y_i + y_j)/2 <= 0 and N/2 rows
+// -Re(y_i y_j) <= 0 (of an odd N the most negative real eigenvalue is its
+// own row Re y <= 0 among the first kind), which hold together exactly when both roots have
 // Re y <= 0 (Hurwitz for the quadratic), and are smooth where a pair
 // coalesces and turns real (where Re lambda itself has a square-root branch
 // point); a conjugate pair no longer gives two equal rows. Each kind of row

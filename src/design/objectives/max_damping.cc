@@ -25,9 +25,9 @@ class MaxDampingObjective final : public EpigraphObjective {
   double slack_lower() const override { return -1.0; }
   double slack_upper() const override { return 1.0; }
 
-  // The least weighted damping ratio of the rows' modes (the first four
-  // oscillatory modes by frequency; fewer: a mode that no longer oscillates
-  // counts as 1).
+  // The least weighted damping ratio of the rows' modes (the first N / 2
+  // oscillatory modes by frequency, 4 on the 4-DOF plant; fewer: a mode
+  // that no longer oscillates counts as 1).
   double TightSlack(const std::vector<FormulationMember>& members, const std::vector<MemberLoop>& loops,
                     const std::vector<double>&, const FormulationOptions&, const Eigen::VectorXd& p) const override {
     double worst = std::numeric_limits<double>::infinity();
@@ -37,9 +37,11 @@ class MaxDampingObjective final : public EpigraphObjective {
       if (m.weight == 0.0) continue;  // a constraint member: not in the objective
       const ModalAnalysis a = AnalyzeModes(loop.e, loop.ClosedLoopB(p));
       const std::vector<int> oscillatory = OscillatoryByFrequency(a);
-      double least = oscillatory.size() < 4 ? 1.0 : std::numeric_limits<double>::infinity();
-      for (size_t k = 0; k < oscillatory.size() && k < 4; ++k) {
-        least = std::min(least, DampingRatio(a.eigenvalues(oscillatory[k])));
+      // The damping block's rows: one per possible oscillatory mode (N / 2).
+      const size_t rows = static_cast<size_t>(loop.num_states() / 2);
+      double least = oscillatory.size() < rows ? 1.0 : std::numeric_limits<double>::infinity();
+      for (size_t j = 0; j < oscillatory.size() && j < rows; ++j) {
+        least = std::min(least, DampingRatio(a.eigenvalues(oscillatory[j])));
       }
       worst = std::min(worst, least / m.weight);
     }
