@@ -19,6 +19,7 @@
 #include "design/formulation.h"
 #include "design/formulation_registry.h"
 #include "design/solve_gain_problem.h"
+#include "jobs/design_job.h"
 #include "formulation_check.h"
 #include "linear/linearization.h"
 #include "linear/state_space.h"
@@ -155,6 +156,20 @@ TEST(DynamicStructure, TheRollOffCostsDecayThatAFasterCornerGivesBack) {
   EXPECT_LT(fast, statics + 1e-9);
   // O(omega / omega_f) from the static design: 1 - 0.0302 / 0.0313 = 3.4 %.
   EXPECT_GT(fast, 0.95 * statics);
+}
+
+// The design job takes 8 gains (its starts, re-check, maneuver and
+// margins): a controller with states is the library's only, and the job
+// says so rather than verify the static loop of another controller.
+TEST(DynamicStructure, TheDesignJobRefusesARollOff) {
+  DesignJobInput in;
+  in.method = "max_decay";
+  in.formulation.objective = "max_decay";
+  std::string error;
+  ASSERT_TRUE(in.IsValid(&error)) << error;
+  in.formulation.controller.measurement_filter_rad_s = 20.0;
+  EXPECT_FALSE(in.IsValid(&error));
+  EXPECT_NE(error.find("roll-off"), std::string::npos) << error;
 }
 
 }  // namespace
