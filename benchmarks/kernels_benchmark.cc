@@ -203,15 +203,9 @@ void BM_FeSlew(benchmark::State& state) {
 }
 BENCHMARK(BM_FeSlew)->Arg(8)->ArgName("beam_modes")->Unit(benchmark::kMillisecond);
 
-// One closed-loop evaluation with the Jacobian on a plant of any size
-// (design/formulation.h with a SystemMember): max_decay of the collocated
-// gains (th3 - alpha and the gimbal rate) on the modal model of r modes
-// (as BM_LoopMarginsModal's, 0.5 % damping), optionally through a 20 rad/s
-// roll-off (arg 1), from a made-up modal state; default options (local
-// reduction, 2401 samples, 40 peaks). Against the 4-DOF plant's
-// BM_FormulationConstraintsWithJacobian: what the loop of 2r (+2) states costs.
-void BM_SystemConstraintsWithJacobian(benchmark::State& state) {
-  const int r = static_cast<int>(state.range(0));
+// A modal model of r modes at 0.5, 1, 1.5, ... rad/s with 0.5 % damping and
+// made-up input and sensor rows: the sizes of fe_modes' reduction.
+FeModalModel SyntheticModalModel(int r) {
   FeModalModel m;
   m.omega2.resize(r);
   m.input.resize(r);
@@ -222,6 +216,19 @@ void BM_SystemConstraintsWithJacobian(benchmark::State& state) {
     for (int j = 0; j < 4; ++j) m.sensors(j, i) = 0.3 * std::sin(0.7 * i + j);
   }
   m.damping = (2.0 * 0.005 * m.omega2.array().sqrt()).matrix().asDiagonal();
+  return m;
+}
+
+// One closed-loop evaluation with the Jacobian on a plant of any size
+// (design/formulation.h with a SystemMember): max_decay of the collocated
+// gains (th3 - alpha and the gimbal rate) on the modal model of r modes
+// (as BM_LoopMarginsModal's, 0.5 % damping), optionally through a 20 rad/s
+// roll-off (arg 1), from a made-up modal state; default options (local
+// reduction, 2401 samples, 40 peaks). Against the 4-DOF plant's
+// BM_FormulationConstraintsWithJacobian: what the loop of 2r (+2) states costs.
+void BM_SystemConstraintsWithJacobian(benchmark::State& state) {
+  const int r = static_cast<int>(state.range(0));
+  const FeModalModel m = SyntheticModalModel(r);
   SystemMember member{FeModalSystem(m), Eigen::VectorXd::Zero(2 * r)};
   for (int i = 0; i < r; ++i) member.initial_state(i) = 1e-3 / (1.0 + i);
   FormulationOptions f;
@@ -257,16 +264,7 @@ BENCHMARK(BM_SystemConstraintsWithJacobian)
 // frequency one Hessenberg solve (TB05AD).
 void BM_LoopMarginsModal(benchmark::State& state) {
   const int r = static_cast<int>(state.range(0));
-  FeModalModel m;
-  m.omega2.resize(r);
-  m.input.resize(r);
-  m.sensors.resize(4, r);
-  for (int i = 0; i < r; ++i) {
-    m.omega2(i) = std::pow(0.5 * (i + 1), 2);
-    m.input(i) = 0.1 * std::cos(1.3 * i);
-    for (int j = 0; j < 4; ++j) m.sensors(j, i) = 0.3 * std::sin(0.7 * i + j);
-  }
-  m.damping = (2.0 * 0.005 * m.omega2.array().sqrt()).matrix().asDiagonal();
+  const FeModalModel m = SyntheticModalModel(r);
   Vector8d k;
   k << 0.2, 0.1, 0.3, 0.0, 0.4, 0.1, 0.5, 0.0;
   const StateSpaceSystem plant = FeModalSystem(m), controller = StateFeedbackController(k);

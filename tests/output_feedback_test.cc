@@ -23,20 +23,13 @@
 #include "linear/linearization.h"
 #include "linear/state_space.h"
 #include "model/antenna_model.h"
-#include "report_values.h"
+#include "design_plants.h"
 
 namespace antenna {
 namespace {
 
-DesignPlant Plant() {
-  const AntennaModel model(SystemParameters{}, ModelVariant::kConsistent);
-  return {Linearize(model, std::numbers::pi / 2), model.normalization_kgm2()};
-}
-
-Vector8d Tau2() {
-  const State x = testing_values::ReportTau2Deviation();
-  return Vector8d(x.data());
-}
+DesignPlant Plant() { return testing_values::ConsistentPlantAt90(); }
+Vector8d Tau2() { return testing_values::Tau2Design(); }
 
 // The collocated design of problems/consistent/max-decay-collocated-30Nm.yaml
 // (the gimbal angle and rate, report units) through a 20 rad/s roll-off: a

@@ -28,6 +28,36 @@ StateSpaceSystem StateFeedbackController(const Vector8d& gains_si) {
   return k;
 }
 
+namespace {
+
+// y = S z for controller inputs named from the design states, each once.
+Eigen::MatrixXd DesignStateSelection(const std::vector<std::string>& inputs) {
+  const std::vector<std::string>& names = DesignStateNames();
+  Eigen::MatrixXd s = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(inputs.size()), 8);
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const auto it = std::find(names.begin(), names.end(), inputs[i]);
+    if (it == names.end()) {
+      throw std::invalid_argument("controller: input " + inputs[i] + " is not one of the 8 design states");
+    }
+    const auto j = it - names.begin();
+    if (s.col(j).any()) throw std::invalid_argument("controller: " + *it + " is an input twice");
+    s(static_cast<Eigen::Index>(i), j) = 1.0;
+  }
+  return s;
+}
+
+// Whether C_y is the rows of I of the design states its measurements are
+// named after (the form whose measurements are signals by name).
+bool SelectsNamedStates(const Eigen::MatrixXd& c, const std::vector<std::string>& measurements) {
+  const std::vector<std::string>& names = DesignStateNames();
+  for (const std::string& m : measurements) {
+    if (std::find(names.begin(), names.end(), m) == names.end()) return false;
+  }
+  return c == DesignStateSelection(measurements);
+}
+
+}  // namespace
+
 GainStructure::GainStructure(std::string name, Eigen::MatrixXd measurement, std::vector<std::string> measurement_names,
                              std::vector<std::string> parameter_names, double normalization_kgm2, double filter_rad_s)
     : name_(std::move(name)),
@@ -63,14 +93,8 @@ GainStructure::GainStructure(std::string name, Eigen::MatrixXd measurement, std:
       throw std::invalid_argument(name_ + ": the roll-off corner must be 0 (none) or in (0, 1e4] rad/s");
     }
     // The filter's inputs are signals by name: C_y must select design states.
-    const std::vector<std::string>& names = DesignStateNames();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const auto it = std::find(names.begin(), names.end(), measurement_names_[static_cast<size_t>(i)]);
-      Eigen::RowVectorXd unit = Eigen::RowVectorXd::Zero(8);
-      if (it != names.end()) unit(it - names.begin()) = 1.0;
-      if (it == names.end() || measurement_.row(i) != unit) {
-        throw std::invalid_argument(name_ + ": a roll-off needs each measurement to be a design state by name");
-      }
+    if (!SelectsNamedStates(measurement_, measurement_names_)) {
+      throw std::invalid_argument(name_ + ": a roll-off needs each measurement to be a design state by name");
     }
   }
 }
@@ -78,14 +102,8 @@ GainStructure::GainStructure(std::string name, Eigen::MatrixXd measurement, std:
 LinearParametrization GainStructure::Parametrization() const {
   // Signals by name: C_y must be rows of I of the named design states (the
   // filter's constructor checks it; without one, here).
-  const std::vector<std::string>& names = DesignStateNames();
-  for (Eigen::Index i = 0; i < measurement_.rows(); ++i) {
-    const auto it = std::find(names.begin(), names.end(), measurement_names_[static_cast<size_t>(i)]);
-    Eigen::RowVectorXd unit = Eigen::RowVectorXd::Zero(8);
-    if (it != names.end()) unit(it - names.begin()) = 1.0;
-    if (it == names.end() || measurement_.row(i) != unit) {
-      throw std::invalid_argument(name_ + ": a loop of a system needs each measurement to be a design state by name");
-    }
+  if (!SelectsNamedStates(measurement_, measurement_names_)) {
+    throw std::invalid_argument(name_ + ": a loop of a system needs each measurement to be a design state by name");
   }
   if (filter_rad_s_ > 0.0) {
     return FilteredMeasurementParametrization(measurement_names_, filter_rad_s_, normalization_kgm2_);
@@ -249,25 +267,6 @@ LinearParametrization FilteredMeasurementParametrization(const std::vector<std::
   return k;
 }
 
-namespace {
-
-// y = S z for controller inputs named from the design states, each once.
-Eigen::MatrixXd DesignStateSelection(const std::vector<std::string>& inputs) {
-  const std::vector<std::string>& names = DesignStateNames();
-  Eigen::MatrixXd s = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(inputs.size()), 8);
-  for (size_t i = 0; i < inputs.size(); ++i) {
-    const auto it = std::find(names.begin(), names.end(), inputs[i]);
-    if (it == names.end()) {
-      throw std::invalid_argument("controller: input " + inputs[i] + " is not one of the 8 design states");
-    }
-    const auto j = it - names.begin();
-    if (s.col(j).any()) throw std::invalid_argument("controller: " + *it + " is an input twice");
-    s(static_cast<Eigen::Index>(i), j) = 1.0;
-  }
-  return s;
-}
-
-}  // namespace
 
 OutputFeedbackLoop ClosedLoopOf(const DesignPlant& plant, const LinearParametrization& k) {
   std::string error;
@@ -338,18 +337,7 @@ Eigen::MatrixXd ClosedLoopStateMatrix(const DesignPlant& plant, const StateSpace
     throw std::invalid_argument("controller: must give the motor torque, one output");
   }
   // y = S z: each input one of the design states, each state at most once.
-  const std::vector<std::string>& names = DesignStateNames();
-  Eigen::MatrixXd s = Eigen::MatrixXd::Zero(controller.num_inputs(), 8);
-  for (int i = 0; i < controller.num_inputs(); ++i) {
-    const auto it = std::find(names.begin(), names.end(), controller.inputs[static_cast<size_t>(i)]);
-    if (it == names.end()) {
-      throw std::invalid_argument("controller: input " + controller.inputs[static_cast<size_t>(i)] +
-                                  " is not one of the 8 design states");
-    }
-    const int j = static_cast<int>(it - names.begin());
-    if (s.col(j).any()) throw std::invalid_argument("controller: " + *it + " is an input twice");
-    s(i, j) = 1.0;
-  }
+  const Eigen::MatrixXd s = DesignStateSelection(controller.inputs);
   const int nk = controller.num_states();
   const Eigen::PartialPivLU<Eigen::MatrixXd> a(Eigen::MatrixXd(plant.A()));
   const Eigen::VectorXd input = plant.InputColumn();
