@@ -2,6 +2,7 @@
 add_library(antenna_core STATIC
   core/run_control.cc
   core/parallel_for.cc
+  core/option_schema.cc
   analysis/settling.cc
   model/parameters.cc
   model/cantilever.cc

@@ -23,6 +23,7 @@ add_executable(antenna_tests
   layering_test.cc
   linearization_test.cc
   nlp_solver_test.cc
+  option_schema_test.cc
   mast_identification_test.cc
   problem_test.cc
   reproduce_test.cc

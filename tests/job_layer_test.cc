@@ -87,7 +87,7 @@ TEST_F(JobLayer, SolverThatDidNoWorkIsNotASuccess) {
 
 TEST_F(JobLayer, HorizonsAndCountsHaveBounds) {
   ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.horizon_s=1e12",
-                 "design.horizon_s: must be in (0, 10000] s");
+                 "design.horizon_s: must be in (0, 1e4] s (found 1e12)");
   ExpectBadInput("run " + Problem(std::string(kManeuver) + "integrator: {max_steps: 1e12}\n"),
                  ":8: integrator.max_steps: the number 1e12 is out of range");
   ExpectBadInput("run " + Problem(std::string(kManeuver) + "integrator: {max_steps: 20000000}\n"),

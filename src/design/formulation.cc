@@ -11,6 +11,30 @@
 
 namespace antenna {
 
+const OptionSchema<FormulationOptions>& FormulationOptionSchema() {
+  using O = FormulationOptions;
+  static const OptionSchema<O> schema = {
+      NumberOption("min_damping_ratio", &O::min_damping_ratio, Open(0.0, 1.0), "",
+                   "beta_min: every mode's damping ratio at least this"),
+      NumberOption("min_decay_rate_per_s", &O::min_decay_rate_per_s, Closed(0.0, 10.0), "1/s",
+                   "sigma_min: every eigenvalue's Re lambda <= -sigma_min"),
+      NumberOption("max_torque_Nm", &O::max_torque_Nm, OpenClosed(0.0, 1e4), "Nm",
+                   "u_max: the limit on the torque's magnitude over the horizon (min_peak_torque: the scale of s)"),
+      NumberOption("horizon_s", &O::horizon_s, OpenClosed(0.0, O::kMaxHorizonS), "s",
+                   "T: the torque is constrained on [0, T]"),
+      IntegerOption("samples", &O::samples, 2, O::kMaxSamples,
+                    "torque samples on [0, T] (the coarse grid; the re-check looks 10 times finer)"),
+      NumberOption("gain_bound", &O::gain_bound, OpenClosed(0.0, 1e3), "",
+                   "the search box: each parameter within this times the start's largest gain"),
+      IntegerOption("max_peaks", &O::max_peaks, 1, 1000, "local reduction: at most this many peak rows"),
+      NumberOption("aggregation_rho", &O::aggregation_rho, Closed(1.0, 1e6), "",
+                   "rho of the aggregated torque row (two equal peaks held 100 log(2) / rho % below the limit)"),
+      NumberOption("smoothing_epsilon_per_s", &O::smoothing_epsilon_per_s, OpenClosed(0.0, 1.0), "1/s",
+                   "epsilon of the smoothed abscissa (max_smoothed_decay): smaller is nearer the abscissa"),
+  };
+  return schema;
+}
+
 bool FormulationOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& what) {
     if (error) *error = what;
@@ -22,24 +46,17 @@ bool FormulationOptions::IsValid(std::string* error) const {
     return fail("method: '" + objective + "' is not an optimization method (" + list + ")");
   }
   if (!controller.IsValid(error)) return false;
-  if (!(min_damping_ratio > 0.0 && min_damping_ratio < 1.0)) return fail("min_damping_ratio: must be in (0, 1)");
-  if (!(min_decay_rate_per_s >= 0.0 && min_decay_rate_per_s <= 10.0)) return fail("min_decay_rate_per_s: must be in [0, 10] 1/s");
-  if (!(max_torque_Nm > 0.0 && max_torque_Nm <= 1e4)) return fail("max_torque_Nm: must be in (0, 1e4] Nm");
-  if (!(horizon_s > 0.0 && horizon_s <= kMaxHorizonS)) return fail("horizon_s: must be in (0, 10000] s");
-  if (samples < 2 || samples > kMaxSamples) return fail("samples: must be between 2 and 20001");
+  if (!CheckOptions(FormulationOptionSchema(), *this, error)) return false;
   if (!(weights.array() > 0.0).all() || !(weights.array() <= 1e12).all()) return fail("weights: each must be in (0, 1e12]");
   if (!reference_gains.allFinite() || reference_gains.cwiseAbs().maxCoeff() > kMaxGainReportUnits) {
     return fail("reference_gains: each must be finite with |g| <= 10 (report units)");
   }
-  if (!(gain_bound > 0.0 && gain_bound <= 1e3)) return fail("gain_bound: must be in (0, 1000]");
   for (int k = 0; k < 4; ++k) {
     if (!(omega_min_rad_s[k] >= 0.0) || !(omega_max_rad_s[k] > omega_min_rad_s[k])) {
       return fail("omega_windows_rad_s: each window needs 0 <= lo < hi");
     }
   }
   if (!(torque_limit_factor > 0.0 && torque_limit_factor <= 1.0)) return fail("torque_limit_factor: must be in (0, 1]");
-  if (max_peaks < 1 || max_peaks > 1000) return fail("max_peaks: must be between 1 and 1000");
-  if (!(aggregation_rho >= 1.0 && aggregation_rho <= 1e6)) return fail("aggregation_rho: must be in [1, 1e6]");
   const std::vector<std::string> own = ObjectiveNamed(objective).blocks();
   const std::vector<std::string> known = ConstraintBlockNames();
   for (size_t i = 0; i < constraints.size(); ++i) {
@@ -56,9 +73,6 @@ bool FormulationOptions::IsValid(std::string* error) const {
         constraints.begin() + static_cast<std::ptrdiff_t>(i)) {
       return fail("constraints: " + b + " is listed twice");
     }
-  }
-  if (!(smoothing_epsilon_per_s > 0.0 && smoothing_epsilon_per_s <= 1.0)) {
-    return fail("smoothing_epsilon_per_s: must be in (0, 1] 1/s");
   }
   const bool bandwidth = std::find(constraints.begin(), constraints.end(), "bandwidth") != constraints.end();
   if (bandwidth && !(max_natural_frequency_rad_s > 0.0 && max_natural_frequency_rad_s <= 1e4)) {

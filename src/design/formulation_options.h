@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/enum_names.h"
+#include "core/option_schema.h"
 #include "design/closed_loop.h"
 #include "design/controller_options.h"
 #include "linear/state_space.h"
@@ -94,9 +95,16 @@ struct FormulationOptions {
 
   static constexpr double kMaxHorizonS = 1e4;  ///< bound on horizon_s
   static constexpr int kMaxSamples = 20001;    ///< bound on samples
-  /// Errors name the problem-file key (in `design:`) first.
+  /// Errors name the problem-file key (in `design:`) first: the schema's
+  /// bounds (FormulationOptionSchema), then the keys that depend on others.
   bool IsValid(std::string* error) const;
 };
+
+/// The scalar keys of `design:` that a formulation reads, with their ranges
+/// (core/option_schema.h): IsValid, the reader, the summary's options and
+/// the bounds table of design/inputs.md. Which of them a method reads is
+/// FormulationKeys.
+const OptionSchema<FormulationOptions>& FormulationOptionSchema();
 
 /// One model of a multi-model (robust) design. Its rows are the
 /// formulation's blocks on this plant, from its own post-maneuver state; the

@@ -11,17 +11,20 @@
 
 namespace antenna {
 
-bool KktOptions::IsValid(std::string* error) const {
-  auto check = [error](bool ok, const char* what) {
-    if (!ok && error) *error = what;
-    return ok;
+const OptionSchema<KktOptions>& KktOptionSchema() {
+  using O = KktOptions;
+  static const OptionSchema<O> schema = {
+      NumberOption("active_tolerance", &O::active_tolerance, Closed(0.0, 1.0), "",
+                   "a row with c >= -this, or a variable this near a bound (relative), is active"),
+      NumberOption("feasibility_tolerance", &O::feasibility_tolerance, Closed(0.0, 1.0), "",
+                   "a KKT point's largest row is at most this"),
+      NumberOption("stationarity_tolerance", &O::stationarity_tolerance, Open(0.0, 1.0), "",
+                   "a KKT point's stationarity residual (relative to the gradient) is at most this"),
   };
-  return check(active_tolerance >= 0.0 && std::isfinite(active_tolerance), "kkt: active_tolerance must be >= 0") &&
-         check(feasibility_tolerance >= 0.0 && std::isfinite(feasibility_tolerance),
-               "kkt: feasibility_tolerance must be >= 0") &&
-         check(stationarity_tolerance > 0.0 && stationarity_tolerance < 1.0,
-               "kkt: stationarity_tolerance must be in (0, 1)");
+  return schema;
 }
+
+bool KktOptions::IsValid(std::string* error) const { return CheckOptions(KktOptionSchema(), *this, error); }
 
 std::vector<double> NonNegativeLeastSquares(const std::vector<double>& a_column_major, int rows, int cols,
                                             const std::vector<double>& b_in) {

@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "core/option_schema.h"
+
 #include "design/nlp_solver.h"
 
 namespace antenna {
@@ -33,8 +35,11 @@ struct KktOptions {
   /// stationarity residual <= stationarity_tolerance.
   double feasibility_tolerance = 1e-6;
   double stationarity_tolerance = 1e-4;
+  /// Errors name the key (in `design.kkt:`) first.
   bool IsValid(std::string* error) const;
 };
+/// The keys of `design.kkt:` (core/option_schema.h).
+const OptionSchema<KktOptions>& KktOptionSchema();
 
 struct KktReport {
   bool evaluated = false;       ///< false: the functions could not be evaluated at x

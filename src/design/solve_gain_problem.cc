@@ -109,6 +109,20 @@ std::optional<TightPoint> Tight(const GainFormulation& f, const std::vector<doub
 
 }  // namespace
 
+const OptionSchema<SolverOptions>& SolverOptionSchema() {
+  using O = SolverOptions;
+  static const OptionSchema<O> schema = {
+      NumberOption("solver_tolerance", &O::relative_tolerance, Closed(1e-15, 0.1), "",
+                   "the solver's relative tolerance on x and f"),
+      IntegerOption("max_evaluations", &O::max_evaluations, 1, O::kMaxEvaluations,
+                    "per start (NLopt: evaluations; Ipopt: iterations), shared by the restarts"),
+      NumberOption("max_time_s", &O::max_time_s, OpenClosed(0.0, 1e5), "s", "per start: the solver's time cap"),
+      IntegerOption("max_restarts", &O::max_restarts, 0, 10, "restarts after a solver error that moved"),
+      IntegerOption("polish_steps", &O::polish_steps, 0, 1000, "trust-region polish runs after the solver"),
+  };
+  return schema;
+}
+
 bool SolverOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& what) {
     if (error) *error = what;
@@ -117,11 +131,9 @@ bool SolverOptions::IsValid(std::string* error) const {
   if (!IsDesignSolver(algorithm)) {
     return fail("solver: unknown algorithm '" + algorithm + "' (" + DesignSolverList() + ")");
   }
-  if (!(relative_tolerance >= 1e-15 && relative_tolerance <= 0.1)) return fail("solver_tolerance: must be in [1e-15, 0.1]");
-  if (max_evaluations < 1 || max_evaluations > kMaxEvaluations) return fail("max_evaluations: must be between 1 and 1000000");
-  if (!(max_time_s > 0.0 && max_time_s <= 1e5)) return fail("max_time_s: must be in (0, 1e5] s");
-  if (max_restarts < 0 || max_restarts > 10) return fail("max_restarts: must be between 0 and 10");
-  if (polish_steps < 0 || polish_steps > 1000) return fail("polish_steps: must be between 0 and 1000");
+  if (!CheckOptions(SolverOptionSchema(), *this, error)) return false;
+  std::string inner;
+  if (!kkt.IsValid(&inner)) return fail("kkt." + inner);
   return true;
 }
 

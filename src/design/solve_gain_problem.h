@@ -40,10 +40,12 @@ struct SolverOptions {
   const RunControl* control = nullptr;
 
   static constexpr int kMaxEvaluations = 1000000;  ///< bound on max_evaluations
-  /// Errors name the problem-file key (in `design:`) first: solver,
-  /// solver_tolerance, max_evaluations, max_time_s, max_restarts.
+  /// Errors name the problem-file key (in `design:`) first: solver, the
+  /// schema's keys (SolverOptionSchema), kkt.<key>.
   bool IsValid(std::string* error) const;
 };
+/// The solver's scalar keys of `design:` (core/option_schema.h).
+const OptionSchema<SolverOptions>& SolverOptionSchema();
 
 /// Result of SolveGainProblem.
 struct OptimizationResult {

@@ -30,6 +30,27 @@ const std::vector<std::string>& DesignMethodNames() {
   return names;
 }
 
+const OptionSchema<DesignVerificationInput>& DesignVerificationSchema() {
+  using O = DesignVerificationInput;
+  static const OptionSchema<O> schema = {
+      NumberOption("horizon_s", &O::horizon_s, OpenClosed(0.0, kMaxSimulatedTimeS), "s",
+                   "the nonlinear maneuver check simulates [0, T] after the slew"),
+      IntegerOption("output_points", &O::output_points, 2, kMaxOutputPoints, "samples of closed_loop.csv"),
+      NumberOption("saturation_Nm", &O::saturation_Nm, OpenClosed(0.0, kMaxTorqueNm), "Nm",
+                   "the nonlinear check clips the motor here"),
+  };
+  return schema;
+}
+
+const OptionSchema<DesignJobInput>& DesignStartsSchema() {
+  using O = DesignJobInput;
+  static const OptionSchema<O> schema = {
+      IntegerOption("starts", &O::starts, 1, O::kMaxStarts, "multi-start: the number of starts"),
+      IntegerOption("threads", &O::threads, 0, 64, "threads for the starts (Ipopt: one at a time)", "all cores"),
+  };
+  return schema;
+}
+
 bool DesignJobInput::IsValid(std::string* error) const {
   auto fail = [error](const std::string& what) {
     if (error) *error = what;
@@ -76,13 +97,9 @@ bool DesignJobInput::IsValid(std::string* error) const {
       return fail("verification.initial_state: each entry must be in [-10, 10] rad or rad/s");
     }
   }
-  if (!(v.horizon_s > 0.0 && v.horizon_s <= kMaxSimulatedTimeS)) return fail("verification.horizon_s: must be in (0, 1e5] s");
-  if (v.output_points < 2 || v.output_points > kMaxOutputPoints) {
-    return fail("verification.output_points: must be between 2 and 100000");
-  }
-  if (!(v.saturation_Nm > 0.0 && v.saturation_Nm <= kMaxTorqueNm)) return fail("verification.saturation_Nm: must be in (0, 1e4] Nm");
+  if (!CheckOptions(DesignVerificationSchema(), v, &inner)) return fail("verification." + inner);
   if (!v.integrator.IsValid(&inner)) return fail("integrator." + inner);
-  if (starts < 1 || starts > kMaxStarts) return fail("design.starts: must be between 1 and 256");
+  if (!CheckOptions(DesignStartsSchema(), *this, &inner)) return fail("design." + inner);
   if (robust) {
     if (method == "eigop") return fail("design.method: a robust design (models, uncertainty, robust) needs an optimization method, not eigop");
     if (!robust->IsValid(&inner)) return fail(inner);
@@ -90,7 +107,6 @@ bool DesignJobInput::IsValid(std::string* error) const {
       return fail("robust.member_state: own_maneuver needs verification.initial_state: own_maneuver (or member_state: nominal)");
     }
   }
-  if (threads < 0 || threads > 64) return fail("design.threads: must be between 0 (all cores) and 64");
   return true;
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/enum_names.h"
+#include "core/option_schema.h"
 #include "core/run_control.h"
 #include "design/closed_loop.h"
 #include "design/eigop.h"
@@ -63,6 +64,8 @@ struct DesignVerificationInput {
   double saturation_Nm = 30.0;  ///< the nonlinear check clips the motor here
   IntegratorOptions integrator;
 };
+/// The scalar keys of `verification:` (core/option_schema.h).
+const OptionSchema<DesignVerificationInput>& DesignVerificationSchema();
 
 struct DesignJobInput {
   double pitch_angle_rad = 1.5707963267948966;
@@ -95,6 +98,8 @@ struct DesignJobInput {
   /// integrator.*) first.
   bool IsValid(std::string* error) const;
 };
+/// The multi-start's keys of `design:` (core/option_schema.h): starts, threads.
+const OptionSchema<DesignJobInput>& DesignStartsSchema();
 
 /// One start of a multi-start design.
 struct DesignStart {

@@ -8,6 +8,7 @@
 #include "design/formulation_registry.h"
 #include "io/json_format.h"
 #include "kinds/problem.h"
+#include "kinds/option_reading.h"
 #include "kinds/problem_reading.h"
 #include "kinds/kind_support.h"
 #include "kinds/montecarlo_kind.h"
@@ -44,7 +45,7 @@ std::vector<KeyUse> MakeDesignKeys() {
   };
   for (const std::string& method : ObjectiveNames()) {
     for (const char* key : {"initial_gains", "eigop_start", "solver", "solver_tolerance", "max_evaluations",
-                            "max_restarts", "polish_steps", "max_time_s", "starts", "seed", "threads", "controller"}) {
+                            "max_restarts", "polish_steps", "max_time_s", "kkt", "starts", "seed", "threads", "controller"}) {
       use(key, method);
     }
     for (const std::string& key : FormulationKeys(ObjectiveNamed(method))) use(key, method);
@@ -486,6 +487,23 @@ RobustDesignOptions ReadRobust(YamlMap& top) {
   return o;
 }
 
+// The scalar options the job ran with, defaults included, from the same
+// schemas that read and checked them: design (the method's own keys only),
+// verification.
+json ResolvedOptionsJson(const DesignKind::Input& in) {
+  json design = json::object();
+  if (in.method != "eigop") {
+    design = OptionsJson(SolverOptionSchema(), in.solver);
+    design["solver"] = in.solver.algorithm;
+    design["kkt"] = OptionsJson(KktOptionSchema(), in.solver.kkt);
+    const std::vector<std::string> keys = FormulationKeys(ObjectiveNamed(in.method), in.formulation.constraints);
+    design.update(OptionsJson(FormulationOptionSchema(), in.formulation, &keys));
+    design.update(OptionsJson(DesignStartsSchema(), in));
+    design["seed"] = in.seed;
+  }
+  return {{"design", design}, {"verification", OptionsJson(DesignVerificationSchema(), in.verification)}};
+}
+
 }  // namespace
 
 DesignKind::Input DesignKind::Read(YamlMap& top) {
@@ -511,37 +529,26 @@ DesignKind::Input DesignKind::Read(YamlMap& top) {
       Validate(in.eigop, *start);
     }
     in.solver.algorithm = m.String("solver", in.solver.algorithm);
-    in.solver.relative_tolerance = m.Number("solver_tolerance", in.solver.relative_tolerance);
-    in.solver.max_evaluations = m.Integer("max_evaluations", in.solver.max_evaluations);
-    in.solver.max_restarts = m.Integer("max_restarts", in.solver.max_restarts);
-    in.solver.polish_steps = m.Integer("polish_steps", in.solver.polish_steps);
-    in.solver.max_time_s = m.Number("max_time_s", in.solver.max_time_s);
+    ReadOptions(m, SolverOptionSchema(), &in.solver);
+    if (std::optional<YamlMap> kkt = m.OptionalMap("kkt")) {
+      ReadOptions(*kkt, KktOptionSchema(), &in.solver.kkt);
+      kkt->RejectUnknownKeys();
+    }
     FormulationOptions& f = in.formulation;
-    f.min_damping_ratio = m.Number("min_damping_ratio", f.min_damping_ratio);
-    f.min_decay_rate_per_s = m.Number("min_decay_rate_per_s", f.min_decay_rate_per_s);
-    f.max_torque_Nm = m.Number("max_torque_Nm", f.max_torque_Nm);
-    f.horizon_s = m.Number("horizon_s", f.horizon_s);
-    f.samples = m.Integer("samples", f.samples);
+    ReadOptions(m, FormulationOptionSchema(), &f);
     if (m.Has("reference_gains")) f.reference_gains = ReadGains(m, "reference_gains");
-    f.gain_bound = m.Number("gain_bound", f.gain_bound);
     {
       std::vector<std::string> names;
       for (const auto& entry : kTorqueConstraintNames.entries) names.emplace_back(entry.second);
       f.torque_constraint = *kTorqueConstraintNames.Parse(
           m.Choice("torque_constraint", names, kTorqueConstraintNames.Name(f.torque_constraint)));
     }
-    f.max_peaks = m.Integer("max_peaks", f.max_peaks);
-    f.aggregation_rho = m.Number("aggregation_rho", f.aggregation_rho);
     f.objective = in.method;  // the objective's blocks decide which blocks may be added
     f.constraints = extra;
     f.controller = controller;
     f.max_natural_frequency_rad_s = m.Number("max_natural_frequency_rad_s", f.max_natural_frequency_rad_s);
-    f.smoothing_epsilon_per_s = m.Number("smoothing_epsilon_per_s", f.smoothing_epsilon_per_s);
-    in.starts = m.Integer("starts", in.starts);
-    {
-      in.seed = m.Seed("seed", static_cast<std::uint32_t>(in.seed));
-    }
-    in.threads = m.Integer("threads", in.threads);
+    ReadOptions(m, DesignStartsSchema(), &in);
+    in.seed = m.Seed("seed", static_cast<std::uint32_t>(in.seed));
     if (m.Has("weights")) f.weights = ReadGains(m, "weights");
     // omega_windows_rad_s: [lo1, hi1, ..., lo4, hi4]; 0 and 1e9 (or more) mean no bound.
     if (m.Has("omega_windows_rad_s")) {
@@ -565,9 +572,7 @@ DesignKind::Input DesignKind::Read(YamlMap& top) {
         ver.initial_deviation = ReadState(*v, "initial_state");
       }
     }
-    ver.horizon_s = v->Number("horizon_s", ver.horizon_s);
-    ver.output_points = v->Integer("output_points", ver.output_points);
-    ver.saturation_Nm = v->Number("saturation_Nm", ver.saturation_Nm);
+    ReadOptions(*v, DesignVerificationSchema(), &ver);
     v->RejectUnknownKeys();
   }
   if (top.Has("models") || top.Has("uncertainty") || top.Has("robust")) in.robust = ReadRobust(top);
@@ -582,6 +587,7 @@ JobOutcome DesignKind::Run(const Problem& problem, const Input& input, const Run
   const DesignJobResult r = RunDesignJob(model, in);
   JobOutcome out;
   out.summary = Summary(r);
+  out.summary["resolved_options"] = ResolvedOptionsJson(input);
   out.tables.emplace_back("closed_loop.csv", DesignCsv(r));
   if (r.verified) {
     out.plot_csv = "closed_loop.csv";
