@@ -91,7 +91,7 @@ TEST_F(JobLayer, HorizonsAndCountsHaveBounds) {
   ExpectBadInput("run " + Problem(std::string(kManeuver) + "integrator: {max_steps: 1e12}\n"),
                  ":8: integrator.max_steps: the number 1e12 is out of range");
   ExpectBadInput("run " + Problem(std::string(kManeuver) + "integrator: {max_steps: 20000000}\n"),
-                 "integrator.max_steps: must be between 1 and 10000000");
+                 "integrator.max_steps: must be between 1 and 1e7 (found 20000000)");
   ExpectBadInput("run " + kReport + "/pitch-maneuver.yaml --set maneuver.output_points=1000000000",
                  "maneuver.output_points: must be between 2 and 100000");
   ExpectBadInput("run " + kReport + "/eigop-10pct.yaml --set design.homotopy_steps=1000000",

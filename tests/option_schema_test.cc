@@ -19,6 +19,8 @@
 #include "design/formulation_registry.h"
 #include "design/solve_gain_problem.h"
 #include "jobs/design_job.h"
+#include "jobs/robust_design.h"
+#include "sim/integrator.h"
 
 namespace antenna {
 namespace {
@@ -109,6 +111,22 @@ TEST(OptionSchema, EveryFieldsEndsHoldInItsStructsIsValid) {
         return o.IsValid(e);
       },
       "verification.");
+  ExpectEndsHold(IntegratorOptionSchema(), IntegratorOptions{},
+                 [](const IntegratorOptions& o, std::string* e) { return o.IsValid(e); }, "");
+  // The robust options need an uncertainty box for a refinement; without
+  // one a refinement of 0 iterations and no check.
+  RobustDesignOptions robust;
+  robust.refinement_iterations = 0;
+  robust.check_samples = 0;
+  const auto robust_valid = [](const RobustDesignOptions& o, std::string* e) { return o.IsValid(e); };
+  ExpectEndsHold(RobustOptionSchema(), robust, robust_valid, "robust.");
+  OptionSchema<RobustDesignOptions> refinement = RobustRefinementSchema();
+  refinement.erase(refinement.begin());  // iterations > 0 needs a box: its ends below
+  ExpectEndsHold(refinement, robust, robust_valid, "robust.refinement.");
+  robust.refinement_iterations = -1;
+  std::string why;
+  EXPECT_FALSE(robust.IsValid(&why));
+  EXPECT_EQ(why, "robust.refinement.iterations: must be between 0 and 50");
   // The solver's kkt keys, from the job: design.kkt.<key>.
   DesignJobInput bad = job;
   bad.solver.kkt.stationarity_tolerance = 1.0;
@@ -139,7 +157,10 @@ TEST(OptionSchema, TheBoundsTableOfInputsMdIsTheSchemas) {
                                OptionTable(SolverOptionSchema(), SolverOptions{}, "design.") +
                                OptionTable(KktOptionSchema(), KktOptions{}, "design.kkt.") +
                                OptionTable(DesignStartsSchema(), DesignJobInput{}, "design.") +
-                               OptionTable(DesignVerificationSchema(), DesignVerificationInput{}, "verification.");
+                               OptionTable(DesignVerificationSchema(), DesignVerificationInput{}, "verification.") +
+                               OptionTable(IntegratorOptionSchema(), IntegratorOptions{}, "integrator.") +
+                               OptionTable(RobustOptionSchema(), RobustDesignOptions{}, "robust.") +
+                               OptionTable(RobustRefinementSchema(), RobustDesignOptions{}, "robust.refinement.");
   EXPECT_NE(text.str().find(expected), std::string::npos)
       << "design/inputs.md, section \"The design job's keys\", must hold these rows:\n"
       << expected;
@@ -170,6 +191,9 @@ TEST_F(OptionSchemaCli, TheSummaryHoldsTheResolvedOptionsAsRead) {
   EXPECT_EQ(d["max_torque_Nm"], 30.0);
   EXPECT_FALSE(d.contains("min_damping_ratio")) << "max_decay does not read it";
   EXPECT_EQ(s["resolved_options"]["verification"]["horizon_s"], 120.0);
+  EXPECT_EQ(s["resolved_options"]["integrator"]["rtol"], IntegratorOptions{}.relative_tolerance);
+  EXPECT_EQ(s["resolved_options"]["integrator"]["method"], "dop853");
+  EXPECT_FALSE(s["resolved_options"].contains("robust"));
   // A bad kkt value: the line error of its key, nothing written.
   const auto bad = dir_ / "bad";
   EXPECT_EQ(Antenna("run " + kSource + "/problems/consistent/max-decay-collocated-30Nm.yaml --no-plots --quiet " +

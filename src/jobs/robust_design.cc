@@ -19,11 +19,40 @@
 
 namespace antenna {
 
+const OptionSchema<RobustDesignOptions>& RobustOptionSchema() {
+  using O = RobustDesignOptions;
+  static const OptionSchema<O> schema = {
+      NumberOption("min_decay_rate_per_s", &O::min_decay_rate_per_s, Closed(0.0, 10.0), "1/s",
+                   "objective nominal: the decay every constraint member keeps"),
+      NumberOption("nominal_weight", &O::nominal_weight, OpenClosed(0.0, 1e3), "", "w of the nominal member"),
+  };
+  return schema;
+}
+
+const OptionSchema<RobustDesignOptions>& RobustRefinementSchema() {
+  using O = RobustDesignOptions;
+  static const OptionSchema<O> schema = {
+      IntegerOption("iterations", &O::refinement_iterations, 0, O::kMaxRefinementIterations,
+                    "worst-case searches of the uncertainty box (needs uncertainty:), each adding members"),
+      IntegerOption("search_samples", &O::search_samples, 1, O::kMaxSearchSamples,
+                    "the search pool: Latin-hypercube members of the box, searched at every iteration"),
+      IntegerOption("local_evaluations", &O::local_evaluations, 0, O::kMaxLocalEvaluations,
+                    "BOBYQA evaluations from the worst candidate"),
+      NumberOption("tolerance", &O::refinement_tolerance, OpenClosed(0.0, 1.0), "",
+                   "a member short of the set's promise by more than this (relative) is added"),
+      IntegerOption("starts", &O::refinement_starts, 1, 256, "starts of each redesign: the current gains, then the multi-start points"),
+      IntegerOption("members_per_iteration", &O::members_per_iteration, 1, 16,
+                    "members added per iteration: the worst found, then the next worst short by more than the tolerance"),
+  };
+  return schema;
+}
+
 bool RobustDesignOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& what) {
     if (error) *error = what;
     return false;
   };
+  std::string why;
   if (static_cast<int>(models.size()) > kMaxModels) return fail("models: at most 64 models");
   for (size_t i = 0; i < models.size(); ++i) {
     const ModelSetEntry& m = models[i];
@@ -34,10 +63,7 @@ bool RobustDesignOptions::IsValid(std::string* error) const {
       if (!std::isfinite(value)) return fail(key + "model." + name + ": must be finite");
     }
   }
-  if (!(nominal_weight > 0.0 && nominal_weight <= 1e3)) return fail("robust.nominal_weight: must be in (0, 1000]");
-  if (!(min_decay_rate_per_s >= 0.0 && min_decay_rate_per_s <= 10.0)) {
-    return fail("robust.min_decay_rate_per_s: must be in [0, 10] 1/s");
-  }
+  if (!CheckOptions(RobustOptionSchema(), *this, &why)) return fail("robust." + why);
   if (objective == RobustObjective::kNominal) {
     if (!include_nominal) return fail("robust.objective: nominal needs the nominal model in the set (include_nominal: true)");
     for (size_t i = 0; i < models.size(); ++i) {
@@ -46,7 +72,6 @@ bool RobustDesignOptions::IsValid(std::string* error) const {
       }
     }
   }
-  std::string why;
   if (uncertainty && !uncertainty->IsValid(&why)) return fail("uncertainty." + why);
   const std::int64_t set = (include_nominal ? 1 : 0) + static_cast<std::int64_t>(models.size()) +
                            (uncertainty ? uncertainty->Members() : 0);
@@ -56,22 +81,7 @@ bool RobustDesignOptions::IsValid(std::string* error) const {
                 std::to_string(refinement_iterations * members_per_iteration) +
                 " from the refinement) exceeds 256 members; use corners or fewer samples or refinements");
   }
-  if (refinement_iterations < 0 || refinement_iterations > kMaxRefinementIterations) {
-    return fail("robust.refinement.iterations: must be between 0 and 50");
-  }
-  if (search_samples < 1 || search_samples > kMaxSearchSamples) {
-    return fail("robust.refinement.search_samples: must be between 1 and 100000");
-  }
-  if (local_evaluations < 0 || local_evaluations > kMaxLocalEvaluations) {
-    return fail("robust.refinement.local_evaluations: must be between 0 and 10000");
-  }
-  if (!(refinement_tolerance > 0.0 && refinement_tolerance <= 1.0)) {
-    return fail("robust.refinement.tolerance: must be in (0, 1]");
-  }
-  if (refinement_starts < 1 || refinement_starts > 256) return fail("robust.refinement.starts: must be between 1 and 256");
-  if (members_per_iteration < 1 || members_per_iteration > 16) {
-    return fail("robust.refinement.members_per_iteration: must be between 1 and 16");
-  }
+  if (!CheckOptions(RobustRefinementSchema(), *this, &why)) return fail("robust.refinement." + why);
   if (check_samples < 0 || check_samples > UncertaintySpec::kMaxMembers) {
     return fail("robust.check.samples: must be between 0 and 1000000");
   }

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "core/enum_names.h"
+#include "core/option_schema.h"
 #include "design/recheck.h"
 #include "jobs/montecarlo_job.h"
 #include "model/antenna_model.h"
@@ -119,6 +120,10 @@ struct RobustDesignOptions {
   /// job runs.
   bool IsValid(std::string* error) const;
 };
+/// The scalar keys of `robust:` and of `robust.refinement:`
+/// (core/option_schema.h).
+const OptionSchema<RobustDesignOptions>& RobustOptionSchema();
+const OptionSchema<RobustDesignOptions>& RobustRefinementSchema();
 
 /// One member's closed loop at a gain vector, from its initial state.
 struct MemberEvaluation {

@@ -461,20 +461,14 @@ RobustDesignOptions ReadRobust(YamlMap& top) {
     std::vector<std::string> objectives;
     for (const auto& entry : kRobustObjectiveNames.entries) objectives.emplace_back(entry.second);
     o.objective = *kRobustObjectiveNames.Parse(r->Choice("objective", objectives, kRobustObjectiveNames.Name(o.objective)));
-    o.min_decay_rate_per_s = r->Number("min_decay_rate_per_s", o.min_decay_rate_per_s);
+    ReadOptions(*r, RobustOptionSchema(), &o);
     o.include_nominal = r->Boolean("include_nominal", o.include_nominal);
-    o.nominal_weight = r->Number("nominal_weight", o.nominal_weight);
     std::vector<std::string> states;
     for (const auto& entry : kMemberStateSourceNames.entries) states.emplace_back(entry.second);
     o.member_state = *kMemberStateSourceNames.Parse(
         r->Choice("member_state", states, kMemberStateSourceNames.Name(o.member_state)));
     if (std::optional<YamlMap> f = r->OptionalMap("refinement")) {
-      o.refinement_iterations = f->Integer("iterations", o.refinement_iterations);
-      o.search_samples = f->Integer("search_samples", o.search_samples);
-      o.local_evaluations = f->Integer("local_evaluations", o.local_evaluations);
-      o.refinement_tolerance = f->Number("tolerance", o.refinement_tolerance);
-      o.refinement_starts = f->Integer("starts", o.refinement_starts);
-      o.members_per_iteration = f->Integer("members_per_iteration", o.members_per_iteration);
+      ReadOptions(*f, RobustRefinementSchema(), &o);
       f->RejectUnknownKeys();
     }
     if (std::optional<YamlMap> c = r->OptionalMap("check")) {
@@ -501,7 +495,15 @@ json ResolvedOptionsJson(const DesignKind::Input& in) {
     design.update(OptionsJson(DesignStartsSchema(), in));
     design["seed"] = in.seed;
   }
-  return {{"design", design}, {"verification", OptionsJson(DesignVerificationSchema(), in.verification)}};
+  json out = {{"design", design},
+              {"verification", OptionsJson(DesignVerificationSchema(), in.verification)},
+              {"integrator", OptionsJson(IntegratorOptionSchema(), in.verification.integrator)}};
+  out["integrator"]["method"] = ToString(in.verification.integrator.method);
+  if (in.robust) {
+    out["robust"] = OptionsJson(RobustOptionSchema(), *in.robust);
+    out["robust"]["refinement"] = OptionsJson(RobustRefinementSchema(), *in.robust);
+  }
+  return out;
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "kinds/problem_reading.h"
 
+#include "kinds/option_reading.h"
+
 #include <numbers>
 #include <vector>
 
@@ -12,10 +14,7 @@ IntegratorOptions ReadIntegrator(YamlMap& top) {
   std::vector<std::string> methods;
   for (const auto& entry : kIntegratorMethodNames.entries) methods.emplace_back(entry.second);
   o.method = *kIntegratorMethodNames.Parse(m->Choice("method", methods, ToString(o.method)));
-  o.relative_tolerance = m->Number("rtol", o.relative_tolerance);
-  o.absolute_tolerance = m->Number("atol", o.absolute_tolerance);
-  o.max_steps = m->Integer("max_steps", o.max_steps);
-  o.initial_step_s = m->Number("initial_step_s", o.initial_step_s);
+  ReadOptions(*m, IntegratorOptionSchema(), &o);
   m->RejectUnknownKeys();
   Validate(o, *m);
   return o;

@@ -12,16 +12,21 @@ namespace antenna {
 
 namespace odeint = boost::numeric::odeint;
 
-bool IntegratorOptions::IsValid(std::string* error) const {
-  auto fail = [error](const char* what) {
-    if (error) *error = what;
-    return false;
+const OptionSchema<IntegratorOptions>& IntegratorOptionSchema() {
+  using O = IntegratorOptions;
+  static const OptionSchema<O> schema = {
+      NumberOption("rtol", &O::relative_tolerance, ClosedOpen(1e-15, 1.0), "",
+                   "relative error per step (the error of x_i within atol + rtol times its size)"),
+      NumberOption("atol", &O::absolute_tolerance, ClosedOpen(1e-300, 1.0), "", "absolute error per step"),
+      IntegerOption("max_steps", &O::max_steps, 1, O::kMaxMaxSteps,
+                    "steps allowed between two output times (more ends max_steps)"),
+      NumberOption("initial_step_s", &O::initial_step_s, OpenClosed(0.0, 1e3), "s", "the first step"),
   };
-  if (!(relative_tolerance >= 1e-15 && relative_tolerance < 1.0)) return fail("rtol: must be in [1e-15, 1)");
-  if (!(absolute_tolerance >= 1e-300 && absolute_tolerance < 1.0)) return fail("atol: must be in [1e-300, 1)");
-  if (max_steps < 1 || max_steps > kMaxMaxSteps) return fail("max_steps: must be between 1 and 10000000");
-  if (!(initial_step_s > 0.0 && initial_step_s <= 1e3)) return fail("initial_step_s: must be in (0, 1000] s");
-  return true;
+  return schema;
+}
+
+bool IntegratorOptions::IsValid(std::string* error) const {
+  return CheckOptions(IntegratorOptionSchema(), *this, error);
 }
 
 std::vector<double> OutputTimes(double t0, double t_end, int points,

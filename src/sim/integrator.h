@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/enum_names.h"
+#include "core/option_schema.h"
 #include "core/run_control.h"
 
 namespace antenna {
@@ -66,9 +67,12 @@ struct IntegratorOptions {
   const RunControl* control = nullptr;
 
   static constexpr int kMaxMaxSteps = 10000000;  ///< bound on max_steps
-  /// Errors name the problem-file key first ("rtol: must be in (0, 1)").
+  /// Errors name the problem-file key first ("rtol: must be in [1e-15, 1)"):
+  /// IntegratorOptionSchema's bounds.
   bool IsValid(std::string* error) const;
 };
+/// The scalar keys of `integrator:` (core/option_schema.h).
+const OptionSchema<IntegratorOptions>& IntegratorOptionSchema();
 
 struct IntegrationStats {
   long steps = 0;
