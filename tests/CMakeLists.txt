@@ -28,6 +28,7 @@ add_executable(antenna_tests
   problem_test.cc
   reproduce_test.cc
   robust_test.cc
+  rounding_test.cc
   robust_design_test.cc
   slew_test.cc
   simulation_test.cc

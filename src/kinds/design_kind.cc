@@ -342,6 +342,17 @@ json Summary(const DesignJobResult& r) {
     j["starts"] = starts;
     j["best_start"] = r.best_start;
     if (r.has_gains) {
+      // The converged starts that reached the design's objective (to 1e-6
+      // of it): one alone says the answer hangs on that start's path and
+      // moves with rounding (design/gain-design.md, "Rounding").
+      int reached = 0;
+      for (const DesignStart& st : r.starts) {
+        if (st.termination == DesignTermination::kConverged &&
+            std::abs(st.objective - r.objective) <= 1e-6 * std::abs(r.objective)) {
+          ++reached;
+        }
+      }
+      j["best_reached_by_starts"] = reached;
       j["objective"] = r.objective;
       j["objective_at_start"] = r.objective_at_start;
       j["objective_unit"] = ObjectiveNamed(r.method).unit();
