@@ -151,18 +151,74 @@ TEST(DynamicStructure, TheRollOffCostsDecayThatAFasterCornerGivesBack) {
   EXPECT_GT(fast, 0.95 * statics);
 }
 
-// The design job takes 8 gains (its starts, re-check, maneuver and
-// margins): a controller with states is the library's only, and the job
-// says so rather than verify the static loop of another controller.
-TEST(DynamicStructure, TheDesignJobRefusesARollOff) {
+// The design job on a controller with states: the collocated max_decay
+// through a 20 rad/s roll-off from the own maneuver's state. Its starts,
+// re-check, closed loop, margins and both maneuver checks are of the
+// realised controller (2 filter states, from 0 when the loop closes).
+TEST(DynamicStructure, TheDesignJobDesignsAndVerifiesARollOff) {
+  const AntennaModel model(SystemParameters{}, ModelVariant::kConsistent);
   DesignJobInput in;
   in.method = "max_decay";
   in.formulation.objective = "max_decay";
+  in.formulation.controller.structure = "measured_states";
+  in.formulation.controller.measured_states = {"th3_minus_alpha_rad", "th3_rate_rad_s"};
+  in.formulation.controller.measurement_filter_rad_s = 20.0;
+  in.verification.from_own_maneuver = true;
+  in.starts = 4;
+  const DesignJobResult r = RunDesignJob(model, in);
+  ASSERT_TRUE(r.success) << r.message;
+  ASSERT_EQ(r.controller.num_states(), 2);
+  // 8 plant and 2 filter eigenvalues, the slowest the objective.
+  ASSERT_EQ(r.closed_loop.eigenvalues.size(), 10u);
+  EXPECT_NEAR(r.closed_loop.slowest_decay_rate_per_s, r.objective, 1e-12);
+  // Route 2: the realised controller and the plant as systems.
+  const DesignPlant plant{Linearize(model, in.pitch_angle_rad), model.normalization_kgm2()};
+  const StateSpaceSystem cl = Feedback(DesignPlantSystem(plant), r.controller);
+  const Eigen::VectorXcd lambda = Eigen::EigenSolver<Eigen::MatrixXd>(cl.a).eigenvalues();
+  EXPECT_NEAR((-lambda.real()).minCoeff(), r.objective, 1e-9);
+  // Measured: 0.02226 1/s, as the library's design from a third of tau2
+  // (the torque is not active: 16.6 Nm).
+  EXPECT_NEAR(r.objective, 0.02226, 1e-4);
+  // The linear maneuver check (the plant and the controller's states
+  // integrated together by DOP853) against the loop's matrix exponential
+  // at every output time: two routes to u(t).
+  const IntegrationResult& traj = r.linear.simulation.integration;
+  ASSERT_TRUE(traj.completed());
+  ASSERT_EQ(r.linear.simulation.controller_states.size(), traj.t.size());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(10);
+  for (int i = 0; i < 8; ++i) x(i) = r.initial_deviation[i];
+  double worst = 0.0, peak = 0.0;
+  for (size_t i = 0; i < traj.t.size(); ++i) {
+    const Eigen::VectorXd xt = (cl.a * traj.t[i]).exp() * x;
+    const double u = (r.controller.c * xt.tail(2))(0) + r.controller.d(0, 0) * xt(2) + r.controller.d(0, 1) * xt(6);
+    worst = std::max(worst, std::abs(u - r.linear.simulation.torque_Nm[i]));
+    peak = std::max(peak, std::abs(u));
+  }
+  // rtol 1e-11 per step over 120 s: measured 2.5e-8 Nm of 16.6.
+  EXPECT_LT(worst, 1e-7 * peak) << worst;
+  // The nonlinear check: the 0.2 mrad deviations make it the linear one to
+  // second order (measured: 2e-7 Nm apart in the peak).
+  EXPECT_NEAR(r.nonlinear.peak_torque_Nm, r.linear.peak_torque_Nm, 1e-4 * r.linear.peak_torque_Nm);
+  // The margins are the realised controller's at the motor.
+  ASSERT_TRUE(r.margins.has_value());
+  EXPECT_TRUE(r.margins->closed_loop_stable);
+  EXPECT_GT(20.0 * std::log10(r.margins->disk_gain_margin), 6.0);  // measured 9.5 dB
+}
+
+// A robust design's set, refinement and dense check take gains: it refuses
+// a roll-off rather than check another controller.
+TEST(DynamicStructure, ARobustDesignRefusesARollOff) {
+  DesignJobInput in;
+  in.method = "max_decay";
+  in.formulation.objective = "max_decay";
+  in.formulation.controller.measurement_filter_rad_s = 20.0;
   std::string error;
   ASSERT_TRUE(in.IsValid(&error)) << error;
-  in.formulation.controller.measurement_filter_rad_s = 20.0;
+  in.robust = RobustDesignOptions{};
+  in.robust->refinement_iterations = 0;
+  in.robust->check_samples = 0;
   EXPECT_FALSE(in.IsValid(&error));
-  EXPECT_NE(error.find("roll-off"), std::string::npos) << error;
+  EXPECT_EQ(error.rfind("design.measurement_filter_rad_s: a robust design", 0), 0u) << error;
 }
 
 }  // namespace

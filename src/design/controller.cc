@@ -352,3 +352,16 @@ Eigen::MatrixXd ClosedLoopStateMatrix(const DesignPlant& plant, const StateSpace
 }
 
 }  // namespace antenna
+
+namespace antenna {
+
+ControllerDynamics MotorControllerOf(const StateSpaceSystem& controller) {
+  if (controller.num_states() < 1) {
+    throw std::invalid_argument("MotorControllerOf: a controller without states is the motor's state feedback");
+  }
+  if (controller.num_outputs() != 1) throw std::invalid_argument("MotorControllerOf: one output, the torque");
+  const Eigen::MatrixXd s = DesignStateSelection(controller.inputs);
+  return {controller.a, controller.b * s, controller.c, controller.d * s};
+}
+
+}  // namespace antenna

@@ -22,6 +22,7 @@
 #include "design/closed_loop.h"
 #include "design/output_feedback.h"
 #include "linear/state_space.h"
+#include "sim/simulation.h"
 
 namespace antenna {
 
@@ -166,6 +167,13 @@ OutputFeedbackLoop ClosedLoopOf(const StateSpaceSystem& plant, const LinearParam
 ///   [[A^-1 (B0 + [0; b] D_k S), A^-1 [0; b] C_k], [B_k S, A_k]].
 /// Throws std::invalid_argument for a controller of other signals.
 Eigen::MatrixXd ClosedLoopStateMatrix(const DesignPlant& plant, const StateSpaceSystem& controller);
+
+/// A controller with states of some of the 8 design states (inputs named
+/// from DesignStateNames(), one output, the torque [Nm]) as the motor's
+/// law of the simulations (sim/simulation.h): b and d on all 8 deviations,
+/// b S and d S. Throws std::invalid_argument for a controller without
+/// states (the motor's gain_si is that) or of other signals.
+ControllerDynamics MotorControllerOf(const StateSpaceSystem& controller);
 
 }  // namespace antenna
 

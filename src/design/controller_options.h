@@ -18,10 +18,10 @@ struct ControllerOptions {
   /// the others are 0.
   std::vector<std::string> measured_states;
   /// A first-order roll-off of every measured signal at this corner
-  /// [rad/s] (GainStructure), 0 for none: a controller with states. Set by
-  /// library callers only: the design job cannot yet verify a controller
-  /// with states (its maneuver, margins and re-check take gains), so it is
-  /// not a problem-file key.
+  /// [rad/s] (GainStructure), 0 for none: a controller with states
+  /// (design.measurement_filter_rad_s, 0 or in (0, 1e4]). Its states start
+  /// at 0 when the loop closes: in the design's loop, the re-check and the
+  /// maneuver verification alike.
   double measurement_filter_rad_s = 0.0;
   /// The structure is registered and its options build it (the messages
   /// are the structure's own).

@@ -7,13 +7,39 @@
 // objective by its own unit (DesignObjective::Recheck). The design job
 // calls it for every start and for the design.
 
+#include <optional>
 #include <vector>
 
 #include "design/closed_loop.h"
 #include "design/formulation_options.h"
 #include "design/member_measures.h"
+#include "design/output_feedback.h"
 
 namespace antenna {
+
+/// The loop of a controller with states (a roll-off, ControllerOptions::
+/// measurement_filter_rad_s > 0) closed around `plant` at `gains` (the
+/// structure's parameters p = Parameters(gains)), from (z0, 0): the
+/// controller's states start at 0 when the loop closes (MemberLoop). Null
+/// for a structure without states, which the 4-DOF routines take at the
+/// gains directly (the same loop; the goldens to the last bit).
+struct StructureLoop {
+  OutputFeedbackLoop loop;
+  Eigen::VectorXd p;
+  Eigen::VectorXd x0;
+};
+std::optional<StructureLoop> LoopWithStates(const DesignPlant& plant, const Vector8d& gains, const Vector8d& z0,
+                                            const ControllerOptions& controller);
+/// The re-check's measures of one member with the formulation's structure:
+/// on LoopWithStates where it has states, else MeasureMember(plant, ...).
+MemberMeasures MeasureDesignMember(const FormulationMember& member, const Vector8d& gains,
+                                   const FormulationOptions& f);
+/// FinePeakTorque of one member with the formulation's structure, the same way.
+double DesignFinePeakTorque(const FormulationMember& member, const Vector8d& gains, const FormulationOptions& f);
+/// The closed loop of the design with its structure: 8 + n_k eigenvalues
+/// with a roll-off.
+ClosedLoopReport AnalyzeDesignClosedLoop(const DesignPlant& plant, const Vector8d& gains,
+                                         const ControllerOptions& controller);
 
 /// The largest violation of the formulation's blocks at one member, each in
 /// its natural unit (Nm, 1/s, rad/s, damping ratio), and the instability

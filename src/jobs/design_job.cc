@@ -67,10 +67,11 @@ bool DesignJobInput::IsValid(std::string* error) const {
   if (!eigop.IsValid(&inner)) return fail(eigop_section + inner);
   if (method != "eigop") {
     if (!formulation.IsValid(&inner)) return fail("design." + inner);
-    // The job's starts, re-check, maneuver verification and margins take
-    // the 8 gains: a controller with states is designed by the library only.
-    if (formulation.controller.measurement_filter_rad_s != 0.0) {
-      return fail("design: a roll-off of the measurements (a controller with states) is not supported by the design job");
+    // A robust design's set, refinement and dense check take the 8 gains
+    // of a controller without states.
+    if (formulation.controller.measurement_filter_rad_s != 0.0 && robust) {
+      return fail("design.measurement_filter_rad_s: a robust design (models, uncertainty, robust) takes a controller "
+                  "without states (leave the roll-off out)");
     }
     if (!solver.IsValid(&inner)) return fail("design." + inner);
     if (initial_gains && (!initial_gains->allFinite() || initial_gains->cwiseAbs().maxCoeff() > kMaxGainReportUnits)) {
@@ -132,9 +133,16 @@ std::optional<State> DesignPostManeuverState(const AntennaModel& model, const De
 
 namespace {
 
-// The margins and L(j w) of a stable design.
+// The margins and L(j w) of a stable design (a controller with states: of
+// its realisation, r->controller, closed around the plant as systems).
 void AddLoopMargins(const DesignPlant& plant, DesignJobResult* r) {
   if (!r->closed_loop.stable) return;
+  if (r->controller.num_states() > 0) {
+    const StateSpaceSystem system = DesignPlantSystem(plant);
+    r->margins = ComputeLoopMargins(system, r->controller);
+    r->loop_response = LoopFrequencyResponse(system, r->controller);
+    return;
+  }
   r->margins = ComputeLoopMargins(plant, r->gains_report);
   r->loop_response = LoopFrequencyResponse(plant, r->gains_report);
 }
@@ -151,7 +159,11 @@ void VerifyDesign(const AntennaModel& model, const DesignJobInput& in, const For
   check.output_points = in.verification.output_points;
   check.integrator = in.verification.integrator;
   check.integrator.control = in.control;
-  check.gains_si = r->gains_si;
+  if (r->controller.num_states() > 0) {
+    check.controller = MotorControllerOf(r->controller);  // its states from 0 (MemberLoop)
+  } else {
+    check.gains_si = r->gains_si;
+  }
   check.plant = ResponseJobInput::Plant::kLinear;
   r->linear = RunResponseJob(model, check);
   check.plant = ResponseJobInput::Plant::kNonlinear;
@@ -207,7 +219,7 @@ DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& membe
     for (const FormulationMember& m : members) {
       FormulationOptions o = f;
       o.initial_deviation = m.initial_deviation;
-      const double p = FinePeakTorque(m.plant, g, o);
+      const double p = DesignFinePeakTorque(m, g, o);
       if (!(p <= peak)) peak = p;
     }
     return peak;
@@ -372,7 +384,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
     const DesignPlant plant{Linearize(model, in.pitch_angle_rad), model.normalization_kgm2()};
     r.gains_si = model.normalization_kgm2() * r.gains_report;
     SetController(in.formulation.controller, model.normalization_kgm2(), &r);
-    r.closed_loop = AnalyzeClosedLoop(plant, r.gains_report);
+    r.closed_loop = AnalyzeDesignClosedLoop(plant, r.gains_report, in.formulation.controller);
     AddLoopMargins(plant, &r);
     FormulationOptions f = in.formulation;
     f.objective = ObjectiveNamed(in.method).name();
@@ -468,8 +480,9 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
   }
   r.design_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.gains_si = model.normalization_kgm2() * r.gains_report;
-  SetController(formulation ? formulation->controller : ControllerOptions{}, model.normalization_kgm2(), &r);
-  r.closed_loop = AnalyzeClosedLoop(plant, r.gains_report);
+  const ControllerOptions controller = formulation ? formulation->controller : ControllerOptions{};
+  SetController(controller, model.normalization_kgm2(), &r);
+  r.closed_loop = AnalyzeDesignClosedLoop(plant, r.gains_report, controller);
   AddLoopMargins(plant, &r);
 
   // The re-check (design/recheck.h, computed for every start), never the

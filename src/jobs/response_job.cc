@@ -30,6 +30,8 @@ bool ResponseJobInput::IsValid(std::string* error) const {
   if (!(saturation_Nm > 0.0)) return fail("response.saturation_Nm: must be positive");
   if (std::isfinite(saturation_Nm) && saturation_Nm > kMaxTorqueNm) return fail("response.saturation_Nm: must be at most 1e4 Nm");
   if (gains_si && !gains_si->allFinite()) return fail("response.gains.values: must be finite");
+  if (controller && gains_si) return fail("response: a controller with states or gains, not both");
+  if (controller && !controller->IsValid(error)) return false;
   std::string inner;
   if (!integrator.IsValid(&inner)) return fail("integrator." + inner);
   return true;
@@ -67,6 +69,10 @@ ResponseJobResult RunResponseJob(const AntennaModel& model, const ResponseJobInp
   if (in.gains_si) {
     motor.feedback = true;
     motor.gain_si = *in.gains_si;
+  }
+  if (in.controller) {
+    motor.feedback = true;
+    motor.controller = in.controller;
   }
   SimulationSetup setup;
   setup.t_end_s = in.horizon_s;

@@ -31,6 +31,9 @@ struct ResponseJobInput {
   double horizon_s = 120.0;
   int output_points = 1201;
   std::optional<Vector8d> gains_si;  ///< u = -k . z; unset: open loop
+  /// A controller with states instead of gains_si (set by the design job,
+  /// not from a problem file), its states from 0 at t = 0.
+  std::optional<ControllerDynamics> controller;
   /// As a problem file gives them (response.gains); the kind converts them
   /// to gains_si with GainsInSi before the job runs.
   std::optional<Vector8d> gains;

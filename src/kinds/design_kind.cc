@@ -45,7 +45,8 @@ std::vector<KeyUse> MakeDesignKeys() {
   };
   for (const std::string& method : ObjectiveNames()) {
     for (const char* key : {"initial_gains", "eigop_start", "solver", "solver_tolerance", "max_evaluations",
-                            "max_restarts", "polish_steps", "max_time_s", "kkt", "starts", "seed", "threads", "controller"}) {
+                            "max_restarts", "polish_steps", "max_time_s", "kkt", "starts", "seed", "threads", "controller",
+                            "measurement_filter_rad_s"}) {
       use(key, method);
     }
     for (const std::string& key : FormulationKeys(ObjectiveNamed(method))) use(key, method);
@@ -532,6 +533,7 @@ DesignKind::Input DesignKind::Read(YamlMap& top) {
   }
   RejectKeysOfOtherMethods(m, in.method, extra, controller.structure);
   if (m.Has("measured_states")) controller.measured_states = m.Choices("measured_states", DesignStateNames());
+  controller.measurement_filter_rad_s = m.Number("measurement_filter_rad_s", controller.measurement_filter_rad_s);
   in.pitch_angle_rad = ReadAngleDeg(m, "pitch_angle_deg", 90.0);
   if (in.method == "eigop") {
     ReadEigop(m, &in.eigop);

@@ -17,7 +17,8 @@ void Finish(SimulationResult* r, const MotorLaw& motor,
             const std::function<double(const State&)>& energy) {
   for (size_t i = 0; i < r->integration.t.size(); ++i) {
     bool clipped = false;
-    r->torque_Nm.push_back(motor.Torque(r->integration.t[i], r->integration.x[i], &clipped));
+    const double* xk = r->controller_states.empty() ? nullptr : r->controller_states[i].data();
+    r->torque_Nm.push_back(motor.Torque(r->integration.t[i], r->integration.x[i], &clipped, xk));
     r->saturated = r->saturated || clipped;
     r->energy_J.push_back(energy(r->integration.x[i]));
   }
@@ -25,13 +26,35 @@ void Finish(SimulationResult* r, const MotorLaw& motor,
 
 }  // namespace
 
-double MotorLaw::Torque(double t, const State& x, bool* clipped) const {
+bool ControllerDynamics::IsValid(std::string* error) const {
+  const int n = states();
+  const bool sizes = n >= 1 && a.cols() == n && b.rows() == n && b.cols() == 8 && c.rows() == 1 && c.cols() == n &&
+                     d.rows() == 1 && d.cols() == 8;
+  if (!sizes) {
+    if (error) *error = "controller: a is n x n (n >= 1), b n x 8, c 1 x n, d 1 x 8";
+    return false;
+  }
+  if (!a.allFinite() || !b.allFinite() || !c.allFinite() || !d.allFinite()) {
+    if (error) *error = "controller: every entry must be finite";
+    return false;
+  }
+  return true;
+}
+
+double MotorLaw::Torque(double t, const State& x, bool* clipped, const double* controller_state) const {
   double u = profile.TorqueAt(t);
   if (feedback && t >= feedback_start_s) {
     Vector8d dz;
     for (int i = 0; i < 8; ++i) dz(i) = x[i];
     dz(2) -= reference_pitch_rad;
-    u -= gain_si.dot(dz);
+    if (controller) {
+      u += (controller->d * dz)(0);
+      if (controller_state) {
+        u += (controller->c * Eigen::Map<const Eigen::VectorXd>(controller_state, controller->states()))(0);
+      }
+    } else {
+      u -= gain_si.dot(dz);
+    }
   }
   const double limited = std::clamp(u, -saturation_Nm, saturation_Nm);
   if (clipped) *clipped = limited != u;
@@ -70,18 +93,63 @@ template <class Accelerations>
 SimulationResult Run(const Accelerations& accelerations, const MotorLaw& motor,
                      const SimulationSetup& setup,
                      const std::function<double(const State&)>& energy) {
-  const OdeSystem system = [&](const State& x, State& dxdt, double t) {
-    const Eigen::Vector4d qdd = accelerations(x, t);
+  const std::vector<double>& breaks = motor.profile.switch_times_s;
+  SimulationResult r;
+  if (!(motor.feedback && motor.controller)) {
+    const OdeSystem system = [&](const State& x, State& dxdt, double t) {
+      const Eigen::Vector4d qdd = accelerations(x, motor.Torque(t, x));
+      for (int i = 0; i < 4; ++i) {
+        dxdt[i] = x[4 + i];
+        dxdt[4 + i] = qdd(i);
+      }
+    };
+    r.integration = Integrate(system, setup.x0,
+                              OutputTimes(setup.t0_s, setup.t_end_s, setup.output_points, breaks),
+                              breaks, setup.integrator);
+    Finish(&r, motor, energy);
+    return r;
+  }
+  // A controller with states: the joint state (x, x_k), x_k(t0) = 0; the
+  // controller's states rest until the feedback starts (a breakpoint).
+  const ControllerDynamics& k = *motor.controller;
+  const int nk = k.states();
+  std::vector<double> joint_breaks = breaks;
+  if (std::isfinite(motor.feedback_start_s)) joint_breaks.push_back(motor.feedback_start_s);
+  std::sort(joint_breaks.begin(), joint_breaks.end());
+  joint_breaks.erase(std::unique(joint_breaks.begin(), joint_breaks.end()), joint_breaks.end());
+  const DynamicOdeSystem system = [&](const DynamicState& xj, DynamicState& dxdt, double t) {
+    State x;
+    std::copy(xj.begin(), xj.begin() + 8, x.begin());
+    const Eigen::Vector4d qdd = accelerations(x, motor.Torque(t, x, nullptr, xj.data() + 8));
     for (int i = 0; i < 4; ++i) {
       dxdt[i] = x[4 + i];
       dxdt[4 + i] = qdd(i);
     }
+    Eigen::Map<Eigen::VectorXd> dxk(dxdt.data() + 8, nk);
+    if (t >= motor.feedback_start_s) {
+      Vector8d dz;
+      for (int i = 0; i < 8; ++i) dz(i) = x[i];
+      dz(2) -= motor.reference_pitch_rad;
+      dxk = k.a * Eigen::Map<const Eigen::VectorXd>(xj.data() + 8, nk) + k.b * dz;
+    } else {
+      dxk.setZero();
+    }
   };
-  const std::vector<double>& breaks = motor.profile.switch_times_s;
-  SimulationResult r;
-  r.integration = Integrate(system, setup.x0,
-                            OutputTimes(setup.t0_s, setup.t_end_s, setup.output_points, breaks),
-                            breaks, setup.integrator);
+  DynamicState x0(8 + nk, 0.0);
+  std::copy(setup.x0.begin(), setup.x0.end(), x0.begin());
+  const DynamicIntegrationResult joint =
+      Integrate(system, x0, OutputTimes(setup.t0_s, setup.t_end_s, setup.output_points, joint_breaks), joint_breaks,
+                setup.integrator);
+  r.integration.t = joint.t;
+  r.integration.stats = joint.stats;
+  r.integration.termination = joint.termination;
+  r.integration.message = joint.message;
+  for (const DynamicState& xj : joint.x) {
+    State x;
+    std::copy(xj.begin(), xj.begin() + 8, x.begin());
+    r.integration.x.push_back(x);
+    r.controller_states.push_back(Eigen::Map<const Eigen::VectorXd>(xj.data() + 8, nk));
+  }
   Finish(&r, motor, energy);
   return r;
 }
@@ -97,10 +165,10 @@ SimulationResult SimulateNonlinear(const AntennaModel& model, const MotorLaw& mo
   // M(q) (dynamics/mass_matrix_series.h): the Jet path's result to rounding,
   // at a fraction of its cost (design/performance.md).
   const MassMatrixSeries series(model);
+  if (motor.controller && !motor.controller->IsValid(&error)) throw std::invalid_argument(error);
   return Run(
-      [&](const State& x, double t) {
-        return SeriesAccelerations(model, series, Q(x), Qd(x), motor.Torque(t, x),
-                                   setup.gimbal_rest_rad);
+      [&](const State& x, double u) {
+        return SeriesAccelerations(model, series, Q(x), Qd(x), u, setup.gimbal_rest_rad);
       },
       motor, setup,
       [&](const State& x) { return MechanicalEnergy(model, Q(x), Qd(x), setup.gimbal_rest_rad); });
@@ -116,9 +184,10 @@ SimulationResult SimulateLinear(const LinearizedSystem& sys, const MotorLaw& mot
   const Eigen::LLT<Eigen::Matrix4d> llt(sys.mass);
   const Eigen::Matrix4d minv_k = llt.solve(sys.stiffness), minv_c = llt.solve(sys.damping);
   const Eigen::Vector4d minv_b = llt.solve(sys.input);
+  if (motor.controller && !motor.controller->IsValid(&error)) throw std::invalid_argument(error);
   return Run(
-      [&](const State& x, double t) -> Eigen::Vector4d {
-        return -minv_k * Q(x) - minv_c * Qd(x) + minv_b * motor.Torque(t, x);
+      [&](const State& x, double u) -> Eigen::Vector4d {
+        return -minv_k * Q(x) - minv_c * Qd(x) + minv_b * u;
       },
       motor, setup,
       [&](const State& x) {

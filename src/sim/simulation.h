@@ -6,6 +6,7 @@
 // constant pitch angle (IVPC).
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,9 +28,26 @@ inline constexpr double kMaxInitialStateMagnitude = 10.0;  ///< |x_i| [rad, rad/
 
 using Vector8d = Eigen::Matrix<double, 8, 1>;
 
+/// A feedback controller with states, from the deviations z = x - x_ref
+/// (the 8 design states) to the motor torque: x_k' = a x_k + b z,
+/// u_fb = c x_k + d z (the realised controller of design/controller.h with
+/// its measurement selection folded into b and d). Its states start at 0
+/// when the feedback starts and stay 0 before (the convention of the
+/// design's loop, MemberLoop in design/formulation_options.h).
+struct ControllerDynamics {
+  Eigen::MatrixXd a;  ///< n_k x n_k
+  Eigen::MatrixXd b;  ///< n_k x 8
+  Eigen::MatrixXd c;  ///< 1 x n_k
+  Eigen::MatrixXd d;  ///< 1 x 8
+  int states() const { return static_cast<int>(a.rows()); }
+  /// Sizes consistent, at least one state, every entry finite.
+  bool IsValid(std::string* error) const;
+};
+
 /// The gimbal motor: an open-loop profile, plus optionally full-state
 /// feedback u = -k . (x - x_ref) with x_ref = (0, 0, reference_pitch, 0, 0...)
-/// (5.30), clipped to |u| <= saturation_Nm.
+/// (5.30), or a controller with states (`controller`, then `gain_si` is
+/// not used), clipped to |u| <= saturation_Nm.
 struct MotorLaw {
   TorqueProfile profile;
   bool feedback = false;
@@ -41,9 +59,14 @@ struct MotorLaw {
   /// switch time of the profile (an integration breakpoint).
   double feedback_start_s = -std::numeric_limits<double>::infinity();
 
+  /// With feedback: a controller with states instead of gain_si.
+  std::optional<ControllerDynamics> controller;
+
   /// The torque at time t for the state x (absolute coordinates);
-  /// `*clipped` is set if the saturation limited it.
-  double Torque(double t, const State& x, bool* clipped = nullptr) const;
+  /// `*clipped` is set if the saturation limited it. With a controller,
+  /// `controller_state` is its x_k (null: 0).
+  double Torque(double t, const State& x, bool* clipped = nullptr,
+                const double* controller_state = nullptr) const;
 };
 
 /// The report's normalised gains (5.37) to SI: k = m L^3 g, so that
@@ -62,7 +85,10 @@ struct SimulationSetup {
 };
 
 struct SimulationResult {
-  IntegrationResult integration;
+  IntegrationResult integration;  ///< the plant's 8 states
+  /// The controller's states at each output time (MotorLaw::controller;
+  /// empty without one).
+  std::vector<Eigen::VectorXd> controller_states;
   std::vector<double> torque_Nm;  ///< motor torque at each output time
   std::vector<double> energy_J;   ///< T + V at each output time
   bool saturated = false;         ///< the clipping was active at an output time
