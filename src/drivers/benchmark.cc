@@ -262,6 +262,8 @@ OutputFiles BenchmarkFiles(const nlohmann::json& rows, const BenchmarkOptions& o
      << "re-check passed) / starts, the spread is the range of their objectives, one start is the "
      << "median design time of one start in the last repetition, the wall time is the whole "
      << "multi-start design (starts run on all cores, Ipopt one at a time).\n\n"
+     << "The design engine's targets, each measured with the reason where it is not met: "
+     << "results/targets.md.\n\n"
      << "| problem | method | solver | success | termination | starts | objective | spread over starts | "
         "iterations | evaluations | violation | slowest decay [1/s] | peak torque [Nm] | one start [s] | "
         "wall median [s] | [min, max] | peak memory [MB] |\n"
