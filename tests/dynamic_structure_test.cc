@@ -205,6 +205,35 @@ TEST(DynamicStructure, TheDesignJobDesignsAndVerifiesARollOff) {
   EXPECT_GT(20.0 * std::log10(r.margins->disk_gain_margin), 6.0);  // measured 9.5 dB
 }
 
+// A frequency window on a loop with a roll-off: the re-check counts the
+// oscillatory modes only (the filter's real poles have no frequency), as
+// the window rows do. Before, its first window compared with a filter
+// pole's 0 rad/s and every such design ended recheck_failed.
+TEST(DynamicStructure, AWindowHoldsOnTheOscillatoryModesOfALoopWithARollOff) {
+  const AntennaModel model(SystemParameters{}, ModelVariant::kConsistent);
+  DesignJobInput in;
+  in.method = "max_damping";
+  in.formulation.objective = "max_damping";
+  in.formulation.controller.structure = "measured_states";
+  in.formulation.controller.measured_states = {"th3_minus_alpha_rad", "th3_rate_rad_s"};
+  in.formulation.controller.measurement_filter_rad_s = 20.0;
+  in.formulation.samples = 1201;
+  in.formulation.omega_min_rad_s[0] = 0.3;
+  in.verification.from_own_maneuver = true;
+  in.starts = 2;
+  const DesignJobResult r = RunDesignJob(model, in);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_LE(r.constraint_violation, 1e-6);
+  // The lowest oscillatory mode at its window's edge (measured 0.3000000000055 rad/s).
+  double lowest = 1e300;
+  for (size_t k = 0; k < r.closed_loop.omega_rad_s.size(); ++k) {
+    if (r.closed_loop.damping_ratios[k] < 1.0 && r.closed_loop.omega_rad_s[k] > 0.0) {
+      lowest = std::min(lowest, r.closed_loop.omega_rad_s[k]);
+    }
+  }
+  EXPECT_GE(lowest, 0.3 - 1e-6);
+}
+
 // A robust design's set, refinement and dense check take gains: it refuses
 // a roll-off rather than check another controller.
 TEST(DynamicStructure, ARobustDesignRefusesARollOff) {

@@ -93,7 +93,7 @@ TEST_F(JobLayer, HorizonsAndCountsHaveBounds) {
   ExpectBadInput("run " + Problem(std::string(kManeuver) + "integrator: {max_steps: 20000000}\n"),
                  "integrator.max_steps: must be between 1 and 1e7 (found 20000000)");
   ExpectBadInput("run " + kReport + "/pitch-maneuver.yaml --set maneuver.output_points=1000000000",
-                 "maneuver.output_points: must be between 2 and 100000");
+                 "maneuver.output_points: must be between 2 and 1e5 (found 1000000000)");
   ExpectBadInput("run " + kReport + "/eigop-10pct.yaml --set design.homotopy_steps=1000000",
                  "design.homotopy_steps: must be between 1 and 1000");
   ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.samples=10000000",
@@ -119,11 +119,32 @@ TEST_F(JobLayer, DesignEngineKeysHaveBounds) {
       {"min-peak-torque-10pct", "design.min_decay_rate_per_s=-1", "design.min_decay_rate_per_s: must be in [0, 10] 1/s"},
       {"max-decay-30Nm", "design.min_decay_rate_per_s=0.1", "design.min_decay_rate_per_s: not used by method max_decay"},
       {"max-decay-30Nm", "design.aggregation_rho=0.5", "design.aggregation_rho: must be in [1, 1e6]"},
+      {"max-decay-30Nm", "design.measurement_filter_rad_s=-1",
+       "design.measurement_filter_rad_s: must be 0 (none) or in (0, 1e4] rad/s"},
+      {"eigop-10pct", "design.measurement_filter_rad_s=20", "design.measurement_filter_rad_s: not used by method eigop"},
       {"max-decay-30Nm", "design.seed=-1", "design.seed: a seed must be a whole number in [0, 2^31 - 1], found -1"},
   };
   for (const Case& c : cases) {
     ExpectBadInput("run " + kReport + "/" + c.problem + ".yaml --set " + c.set, c.message);
   }
+}
+
+// The roll-off problem reaches the job as a controller with states: the
+// summary's controller has its 2 filter states, the closed loop 10
+// eigenvalues, the gains say they are not a state feedback, and the
+// resolved options carry the corner.
+TEST_F(JobLayer, TheRollOffProblemIsAControllerWithStates) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(Antenna("run " + kSource + "/problems/consistent/max-decay-collocated-rolloff-30Nm.yaml --no-plots --quiet "
+                    "--set design.starts=2 --out " + out.string()),
+            0)
+      << Err();
+  const nlohmann::json s = Summary(out);
+  EXPECT_EQ(s["controller"]["states"].size(), 2u) << s["controller"].dump();
+  EXPECT_EQ(s["closed_loop"]["eigenvalues"].size(), 10u);
+  EXPECT_TRUE(s["gains"].contains("meaning"));
+  EXPECT_EQ(s["resolved_options"]["design"]["measurement_filter_rad_s"], 20.0);
+  EXPECT_TRUE(s["success"].get<bool>());
 }
 
 TEST_F(JobLayer, LargeProblemFileIsRejectedBeforeParsing) {

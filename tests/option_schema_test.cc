@@ -19,6 +19,10 @@
 #include "design/formulation_registry.h"
 #include "design/solve_gain_problem.h"
 #include "jobs/design_job.h"
+#include "design/slew_design.h"
+#include "jobs/maneuver_job.h"
+#include "jobs/montecarlo_job.h"
+#include "jobs/response_job.h"
 #include "jobs/robust_design.h"
 #include "sim/integrator.h"
 
@@ -61,6 +65,8 @@ void ExpectEndsHold(const OptionSchema<Options>& schema, const Options& defaults
       Options o = defaults;
       if (f.integer) {
         o.*f.integer = static_cast<int>(v);
+      } else if (f.optional) {
+        o.*f.optional = v;
       } else {
         o.*f.number = v;
       }
@@ -127,6 +133,40 @@ TEST(OptionSchema, EveryFieldsEndsHoldInItsStructsIsValid) {
   std::string why;
   EXPECT_FALSE(robust.IsValid(&why));
   EXPECT_EQ(why, "robust.refinement.iterations: must be between 0 and 50");
+  // The other kinds' schemas, each through its struct's IsValid.
+  ExpectEndsHold(SlewDesignOptionSchema(), SlewDesignOptions{},
+                 [](const SlewDesignOptions& o, std::string* e) { return o.IsValid(e); }, "design.");
+  ExpectEndsHold(ManeuverOptionSchema(), ManeuverJobInput{},
+                 [](const ManeuverJobInput& o, std::string* e) { return o.IsValid(e); }, "maneuver.");
+  ExpectEndsHold(ResponseOptionSchema(), ResponseJobInput{},
+                 [](const ResponseJobInput& o, std::string* e) { return o.IsValid(e); }, "response.");
+  ExpectEndsHold(MemberSimulationSchema(), MemberSimulationOptions{},
+                 [](const MemberSimulationOptions& o, std::string* e) { return o.IsValid(e); },
+                 "montecarlo.simulation.");
+  MonteCarloJobInput mc;
+  mc.uncertainty.parameters.push_back(UncertainParameter{});
+  mc.uncertainty.parameters.back().key = "mast.base_stiffness_Nm_per_rad";
+  mc.uncertainty.parameters.back().a = 0.9;
+  mc.uncertainty.parameters.back().b = 1.1;
+  mc.simulation = MemberSimulationOptions{};  // the peak requirement needs it
+  {
+    std::string e;
+    ASSERT_TRUE(mc.IsValid(&e)) << e;
+  }
+  ExpectEndsHold(MonteCarloSchema(), mc, [](const MonteCarloJobInput& o, std::string* e) { return o.IsValid(e); },
+                 "montecarlo.");
+  MonteCarloRequirement require;
+  require.stable_fraction = 0.5;
+  require.min_decay_rate_per_s = 0.01;
+  require.max_peak_torque_Nm = 30.0;
+  ExpectEndsHold(
+      MonteCarloRequirementSchema(), require,
+      [mc](const MonteCarloRequirement& r, std::string* e) {
+        MonteCarloJobInput o = mc;
+        o.require = r;
+        return o.IsValid(e);
+      },
+      "montecarlo.require.");
   // The solver's kkt keys, from the job: design.kkt.<key>.
   DesignJobInput bad = job;
   bad.solver.kkt.stationarity_tolerance = 1.0;
@@ -160,7 +200,13 @@ TEST(OptionSchema, TheBoundsTableOfInputsMdIsTheSchemas) {
                                OptionTable(DesignVerificationSchema(), DesignVerificationInput{}, "verification.") +
                                OptionTable(IntegratorOptionSchema(), IntegratorOptions{}, "integrator.") +
                                OptionTable(RobustOptionSchema(), RobustDesignOptions{}, "robust.") +
-                               OptionTable(RobustRefinementSchema(), RobustDesignOptions{}, "robust.refinement.");
+                               OptionTable(RobustRefinementSchema(), RobustDesignOptions{}, "robust.refinement.") +
+                               OptionTable(ManeuverOptionSchema(), ManeuverJobInput{}, "maneuver.") +
+                               OptionTable(ResponseOptionSchema(), ResponseJobInput{}, "response.") +
+                               OptionTable(MonteCarloSchema(), MonteCarloJobInput{}, "montecarlo.") +
+                               OptionTable(MemberSimulationSchema(), MemberSimulationOptions{}, "montecarlo.simulation.") +
+                               OptionTable(MonteCarloRequirementSchema(), MonteCarloRequirement{}, "montecarlo.require.") +
+                               OptionTable(SlewDesignOptionSchema(), SlewDesignOptions{}, "design.", " (slew_design)");
   EXPECT_NE(text.str().find(expected), std::string::npos)
       << "design/inputs.md, section \"The design job's keys\", must hold these rows:\n"
       << expected;

@@ -373,7 +373,7 @@ TEST(MonteCarlo, BadInputIsOneLineAtItsKey) {
             std::string::npos);
   EXPECT_NE(ErrorOf(with("sampling: random", "sampling: random\n  grid_points: 3")).find("belongs to grid sampling"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(with("  gains:", "  threads: 1000\n  gains:")).find("montecarlo.threads: must be between 0 and 256"),
+  EXPECT_NE(ErrorOf(with("  gains:", "  threads: 1000\n  gains:")).find("montecarlo.threads: must be between 0 (all cores) and 256"),
             std::string::npos);
 }
 

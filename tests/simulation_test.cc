@@ -231,6 +231,73 @@ TEST(Simulation, SaturationClipsTheMotorTorque) {
   EXPECT_FALSE(RunResponseJob(model, in).saturated);
 }
 
+// A controller with states in the motor law (the roll-off designs'
+// maneuver checks): a first-order filter of every state at omega_f, then
+// the report's gains, u = -k^T x_k. A fast filter (1e4 rad/s) is the
+// static feedback to O(1/omega_f); the filter's states rest at 0 until the
+// feedback starts at the slew's last switch; a start that is not a switch
+// time is refused (the states would switch on inside a step).
+TEST(Simulation, AControllerWithStatesIsItsStaticFeedbackWhenFastAndRestsUntilItStarts) {
+  const AntennaModel model(SystemParameters{}, ModelVariant::kReport1992);
+  const Vector8d k = GainsToSi(testing_values::ReportGainVector(), model.normalization_kgm2());
+  const auto filter = [&](double omega) {
+    ControllerDynamics c;
+    c.a = -omega * Eigen::MatrixXd::Identity(8, 8);
+    c.b = omega * Eigen::MatrixXd::Identity(8, 8);
+    c.c = -k.transpose();
+    c.d = Eigen::MatrixXd::Zero(1, 8);
+    return c;
+  };
+  ResponseJobInput in;
+  in.initial_deviation = ReportTau2Deviation();
+  in.horizon_s = 20.0;
+  in.output_points = 201;
+  in.gains_si = k;
+  const ResponseJobResult fixed = RunResponseJob(model, in);
+  in.gains_si.reset();
+  in.controller = filter(1e4);
+  const ResponseJobResult fast = RunResponseJob(model, in);
+  ASSERT_TRUE(fast.completed());
+  ASSERT_EQ(fast.simulation.controller_states.size(), fast.simulation.integration.t.size());
+  // The filter state lags z by 1/omega_f = 1e-4 s (and starts at 0: u(0) =
+  // 0, then the static torque within a few 1e-4 s).
+  double worst = 0.0;
+  for (size_t i = 1; i < fixed.simulation.torque_Nm.size(); ++i) {
+    worst = std::max(worst, std::abs(fixed.simulation.torque_Nm[i] - fast.simulation.torque_Nm[i]));
+  }
+  EXPECT_EQ(fast.simulation.torque_Nm[0], 0.0);
+  EXPECT_LT(worst, 1e-2 * fixed.peak_torque_Nm) << worst;
+
+  // A slew, then the filtered feedback from its last switch.
+  MotorLaw motor;
+  motor.profile = BangBangProfile(30.0, model.RigidAntennaInertia(), M_PI / 2);
+  motor.feedback = true;
+  motor.controller = filter(20.0);
+  motor.reference_pitch_rad = M_PI / 2;
+  motor.feedback_start_s = motor.profile.switch_times_s.back();
+  SimulationSetup setup;
+  setup.t_end_s = motor.feedback_start_s + 5.0;
+  setup.output_points = 101;
+  const SimulationResult r = SimulateNonlinear(model, motor, setup);
+  ASSERT_TRUE(r.integration.completed());
+  bool after = false;
+  for (size_t i = 0; i < r.integration.t.size(); ++i) {
+    if (r.integration.t[i] < motor.feedback_start_s) {
+      EXPECT_EQ(r.controller_states[i].cwiseAbs().maxCoeff(), 0.0) << r.integration.t[i];
+    } else if (r.integration.t[i] == motor.feedback_start_s) {
+      // The step into the switch evaluates its last stage at the switch
+      // time, where the feedback is on (right-continuous, as the profile's
+      // torque): measured 4e-13, against 1e-4 rad of the states there.
+      EXPECT_LT(r.controller_states[i].cwiseAbs().maxCoeff(), 1e-11);
+    } else {
+      after = after || r.controller_states[i].cwiseAbs().maxCoeff() > 0.0;
+    }
+  }
+  EXPECT_TRUE(after);
+  motor.feedback_start_s += 0.1;  // not a switch time
+  EXPECT_THROW(SimulateNonlinear(model, motor, setup), std::invalid_argument);
+}
+
 TEST(Simulation, RejectsBadSetups) {
   const AntennaModel model(SystemParameters{}, ModelVariant::kConsistent);
   SimulationSetup s;

@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,18 +55,25 @@ std::string RangeText(const OptionRange& range, bool integer, const std::string&
 /// "1 .. 256" ("0 (all cores) .. 64").
 std::string RangeCell(const OptionRange& range, bool integer, const std::string& unit);
 
-/// One key of an options struct `Options`: a double or an int member.
+/// One key of an options struct `Options`: a double, an int, or an
+/// optional double member (absent: no value, nothing to check or write).
 template <class Options>
 struct OptionField {
   const char* key = "";              ///< the problem-file key, relative to its section
   double Options::*number = nullptr;  ///< a number [unit] ...
-  int Options::*integer = nullptr;    ///< ... or a whole number
+  int Options::*integer = nullptr;    ///< ... or a whole number ...
+  std::optional<double> Options::*optional = nullptr;  ///< ... or a number that may be absent
   OptionRange range;
   const char* unit = "";
   const char* meaning = "";  ///< one line: what the option is (the bounds table)
 
   bool is_integer() const { return integer != nullptr; }
-  double Get(const Options& o) const { return integer ? static_cast<double>(o.*integer) : o.*number; }
+  /// The value `o` holds; none for an absent optional.
+  std::optional<double> Value(const Options& o) const {
+    if (integer) return static_cast<double>(o.*integer);
+    if (optional) return o.*optional;
+    return o.*number;
+  }
   /// "key: must be in (0, 1e4] s"; what CheckOptions reports.
   std::string Requirement() const {
     return std::string(key) + ": must be " + (integer ? "" : "in ") + RangeText(range, is_integer(), unit);
@@ -81,6 +89,19 @@ OptionField<Options> NumberOption(const char* key, double Options::*member, Opti
   OptionField<Options> f;
   f.key = key;
   f.number = member;
+  f.range = range;
+  f.unit = unit;
+  f.meaning = meaning;
+  return f;
+}
+/// A number that may be absent (std::optional<double>): checked and written
+/// only when present.
+template <class Options>
+OptionField<Options> OptionalNumberOption(const char* key, std::optional<double> Options::*member, OptionRange range,
+                                          const char* unit, const char* meaning) {
+  OptionField<Options> f;
+  f.key = key;
+  f.optional = member;
   f.range = range;
   f.unit = unit;
   f.meaning = meaning;
@@ -113,7 +134,8 @@ const OptionField<Options>* FindOption(const OptionSchema<Options>& schema, cons
 template <class Options>
 bool CheckOptions(const OptionSchema<Options>& schema, const Options& options, std::string* error) {
   for (const OptionField<Options>& f : schema) {
-    if (!f.range.Contains(f.Get(options))) {
+    const std::optional<double> v = f.Value(options);
+    if (v && !f.range.Contains(*v)) {
       if (error) *error = f.Requirement();
       return false;
     }
@@ -123,13 +145,15 @@ bool CheckOptions(const OptionSchema<Options>& schema, const Options& options, s
 
 /// The rows of the bounds table for `schema`, keys under `section`
 /// ("design."): | `key` | range | default | meaning |, one per field, in
-/// schema order, the defaults those of `defaults`.
+/// schema order, the defaults those of `defaults`; `kind` (" (slew_design)")
+/// after the key where two kinds share a section's name.
 template <class Options>
-std::string OptionTable(const OptionSchema<Options>& schema, const Options& defaults, const std::string& section) {
+std::string OptionTable(const OptionSchema<Options>& schema, const Options& defaults, const std::string& section,
+                        const std::string& kind = "") {
   std::string rows;
   for (const OptionField<Options>& f : schema) {
-    rows += "| `" + section + f.key + "` | " + RangeCell(f.range, f.is_integer(), f.unit) + " | " +
-            FormatBound(f.Get(defaults)) + " | " + f.meaning + " |\n";
+    rows += "| `" + section + f.key + "`" + kind + " | " + RangeCell(f.range, f.is_integer(), f.unit) + " | " +
+            (f.Value(defaults) ? FormatBound(*f.Value(defaults)) : std::string("none")) + " | " + f.meaning + " |\n";
   }
   return rows;
 }

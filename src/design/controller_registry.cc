@@ -63,6 +63,12 @@ GainStructure MakeControllerStructure(const ControllerOptions& options, double n
 }
 
 bool ControllerOptions::IsValid(std::string* error) const {
+  // The roll-off's own key first (GainStructure's message would name the structure).
+  const double w = measurement_filter_rad_s;
+  if (!(w == 0.0 || (w > 0.0 && w <= 1e4))) {
+    if (error) *error = "measurement_filter_rad_s: must be 0 (none) or in (0, 1e4] rad/s";
+    return false;
+  }
   try {
     MakeControllerStructure(*this, 1.0);
   } catch (const std::invalid_argument& e) {

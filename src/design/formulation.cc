@@ -15,9 +15,9 @@ const OptionSchema<FormulationOptions>& FormulationOptionSchema() {
   using O = FormulationOptions;
   static const OptionSchema<O> schema = {
       NumberOption("min_damping_ratio", &O::min_damping_ratio, Open(0.0, 1.0), "",
-                   "beta_min: every mode's damping ratio at least this"),
+                   "beta_min (min_norm, min_peak_torque): every mode's damping ratio at least this"),
       NumberOption("min_decay_rate_per_s", &O::min_decay_rate_per_s, Closed(0.0, 10.0), "1/s",
-                   "sigma_min: every eigenvalue's Re lambda <= -sigma_min"),
+                   "sigma_min (min_norm, min_peak_torque, max_damping): every eigenvalue's Re lambda <= -sigma_min"),
       NumberOption("max_torque_Nm", &O::max_torque_Nm, OpenClosed(0.0, 1e4), "Nm",
                    "u_max: the limit on the torque's magnitude over the horizon (min_peak_torque: the scale of s)"),
       NumberOption("horizon_s", &O::horizon_s, OpenClosed(0.0, O::kMaxHorizonS), "s",
@@ -26,9 +26,9 @@ const OptionSchema<FormulationOptions>& FormulationOptionSchema() {
                     "torque samples on [0, T] (the coarse grid; the re-check looks 10 times finer)"),
       NumberOption("gain_bound", &O::gain_bound, OpenClosed(0.0, 1e3), "",
                    "the search box: each parameter within this times the start's largest gain"),
-      IntegerOption("max_peaks", &O::max_peaks, 1, 1000, "local reduction: at most this many peak rows"),
+      IntegerOption("max_peaks", &O::max_peaks, 1, 1000, "torque_constraint local_reduction and aggregated: at most this many peak rows"),
       NumberOption("aggregation_rho", &O::aggregation_rho, Closed(1.0, 1e6), "",
-                   "rho of the aggregated torque row (two equal peaks held 100 log(2) / rho % below the limit)"),
+                   "torque_constraint aggregated: rho of its one row (two equal peaks held 100 log(2) / rho % below the limit)"),
       NumberOption("smoothing_epsilon_per_s", &O::smoothing_epsilon_per_s, OpenClosed(0.0, 1.0), "1/s",
                    "epsilon of the smoothed abscissa (max_smoothed_decay): smaller is nearer the abscissa"),
   };

@@ -16,26 +16,34 @@
 
 namespace antenna {
 
+const OptionSchema<SlewDesignOptions>& SlewDesignOptionSchema() {
+  using O = SlewDesignOptions;
+  static const OptionSchema<O> schema = {
+      IntegerOption("switches", &O::switches, 0, kMaxSwitchFractions,
+                    "symmetric switch fractions of the slew (0: the bang-bang)"),
+      IntegerOption("starts", &O::starts, 1, O::kMaxStarts, "COBYLA starts: start 0 evenly spaced, the others random"),
+      NumberOption("window_s", &O::window_s, OpenClosed(0.0, 1000.0), "s", "the pointing error is held after the slew for this long"),
+      NumberOption("margin", &O::margin, OpenClosed(0.0, 1.0), "", "the pointing error at most margin times the band"),
+      IntegerOption("max_evaluations", &O::max_evaluations, 10, 100000, "per start and phase"),
+      NumberOption("output_step_s", &O::output_step_s, OpenClosed(0.0, 1.0), "s", "sampling of the pointing error"),
+      IntegerOption("threads", &O::threads, 0, 64, "threads for the starts", "all cores"),
+  };
+  return schema;
+}
+
 bool SlewDesignOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& m) {
     if (error) *error = m;
     return false;
   };
-  if (switches < 0 || switches > kMaxSwitchFractions)
-    return fail("design.switches: must be between 0 and " + std::to_string(kMaxSwitchFractions));
-  if (starts < 1 || starts > kMaxStarts) return fail("design.starts: must be between 1 and " + std::to_string(kMaxStarts));
-  if (!(window_s > 0.0 && window_s <= 1000.0)) return fail("design.window_s: must be in (0, 1000] s");
-  if (!(margin > 0.0 && margin <= 1.0)) return fail("design.margin: must be in (0, 1]");
-  if (max_evaluations < 10 || max_evaluations > 100000) return fail("design.max_evaluations: must be between 10 and 100000");
-  if (!(output_step_s > 0.0 && output_step_s <= 1.0)) return fail("design.output_step_s: must be in (0, 1] s");
+  std::string inner;
+  if (!CheckOptions(SlewDesignOptionSchema(), *this, &inner)) return fail("design." + inner);
   if (stiffness_scalings.size() > static_cast<size_t>(kMaxStiffnessScalings))
     return fail("design.stiffness_scalings: at most " + std::to_string(kMaxStiffnessScalings) + " scalings");
   for (double f : stiffness_scalings)
     if (!(f >= 0.1 && f <= 10.0)) return fail("design.stiffness_scalings: each must be in [0.1, 10]");
-  if (threads < 0 || threads > 64) return fail("design.threads: must be between 0 (all cores) and 64");
   if (robust_correction && stiffness_scalings.empty())
     return fail("design.robust_correction: has no effect without design.stiffness_scalings (the models it corrects over)");
-  std::string inner;
   if (!integrator.IsValid(&inner)) return fail("design.integrator." + inner);
   return true;
 }

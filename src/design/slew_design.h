@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "core/enum_names.h"
+#include "core/option_schema.h"
 #include "core/run_control.h"
 #include "sim/slew.h"
 #include "model/antenna_model.h"
@@ -65,6 +66,8 @@ struct SlewDesignOptions {
   /// Errors name the problem-file key first (design.*).
   bool IsValid(std::string* error) const;
 };
+/// The scalar keys of the slew design's `design:` (core/option_schema.h).
+const OptionSchema<SlewDesignOptions>& SlewDesignOptionSchema();
 
 enum class SlewDesignTermination { kConverged, kInfeasible, kSolverFailed, kTimeLimit };
 inline constexpr EnumNames<SlewDesignTermination, 4> kSlewDesignTerminationNames{{{

@@ -23,6 +23,16 @@ TorqueProfile MakeProfile(const ProfileSpec& spec, double inertia) {
   return {};
 }
 
+const OptionSchema<ManeuverJobInput>& ManeuverOptionSchema() {
+  using O = ManeuverJobInput;
+  static const OptionSchema<O> schema = {
+      NumberOption("free_time_s", &O::free_time_s, Closed(0.0, kMaxSimulatedTimeS), "s",
+                   "simulated after the profile's last switch"),
+      IntegerOption("output_points", &O::output_points, 2, kMaxOutputPoints, "samples of maneuver.csv"),
+  };
+  return schema;
+}
+
 bool ManeuverJobInput::IsValid(std::string* error) const {
   auto fail = [error](const std::string& what) {
     if (error) *error = what;
@@ -60,9 +70,9 @@ bool ManeuverJobInput::IsValid(std::string* error) const {
       break;
     }
   }
-  if (!(free_time_s >= 0.0 && free_time_s <= kMaxSimulatedTimeS)) return fail("maneuver.free_time_s: must be in [0, 1e5] s");
+  std::string inner;
+  if (!CheckOptions(ManeuverOptionSchema(), *this, &inner)) return fail("maneuver." + inner);
   if (end_s > kMaxSimulatedTimeS) return fail("maneuver.profile: the profile may last at most 1e5 s");
-  if (output_points < 2 || output_points > kMaxOutputPoints) return fail("maneuver.output_points: must be between 2 and 100000");
   for (double v : initial_state) {
     if (!(std::abs(v) <= kMaxInitialStateMagnitude)) {
       return fail("maneuver.initial_state: each entry must be in [-10, 10] rad or rad/s");
@@ -76,7 +86,6 @@ bool ManeuverJobInput::IsValid(std::string* error) const {
     return fail("maneuver.appendix_b.theta1_amplitude_rad: must be in (0, 1] rad");
   if (given_period_s && !(*given_period_s > 0.0 && *given_period_s <= 1e5))
     return fail("maneuver.appendix_b.period_s: must be in (0, 1e5] s");
-  std::string inner;
   if (!integrator.IsValid(&inner)) return fail("integrator." + inner);
   return true;
 }

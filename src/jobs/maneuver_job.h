@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/option_schema.h"
 #include "model/antenna_model.h"
 #include "sim/appendix_checks.h"
 #include "sim/rigid_body_loads.h"
@@ -46,6 +47,8 @@ struct ManeuverJobInput {
   /// Errors name the problem-file key (maneuver.*, integrator.*) first.
   bool IsValid(std::string* error) const;
 };
+/// The scalar keys of `maneuver:` (core/option_schema.h).
+const OptionSchema<ManeuverJobInput>& ManeuverOptionSchema();
 
 /// Largest deviations over the run (for the summary).
 struct ManeuverPeaks {

@@ -15,19 +15,48 @@
 
 namespace antenna {
 
+const OptionSchema<MemberSimulationOptions>& MemberSimulationSchema() {
+  using O = MemberSimulationOptions;
+  static const OptionSchema<O> schema = {
+      NumberOption("horizon_s", &O::horizon_s, OpenClosed(0.0, kMaxSimulatedTimeS), "s",
+                   "each member's maneuver, then the closed loop for this long"),
+      IntegerOption("output_points", &O::output_points, 2, kMaxOutputPoints, "samples of each member's run"),
+      NumberOption("saturation_Nm", &O::saturation_Nm, OpenClosed(0.0, kMaxTorqueNm), "Nm",
+                   "the motor clips here"),
+  };
+  return schema;
+}
+
+const OptionSchema<MonteCarloJobInput>& MonteCarloSchema() {
+  using O = MonteCarloJobInput;
+  static const OptionSchema<O> schema = {
+      NumberOption("stability_floor_per_s", &O::stability_floor_per_s, Closed(0.0, 1.0), "1/s",
+                   "a member is stable if its slowest decay rate exceeds this"),
+      IntegerOption("threads", &O::threads, 0, O::kMaxThreads, "threads for the members", "all cores"),
+  };
+  return schema;
+}
+
+const OptionSchema<MonteCarloRequirement>& MonteCarloRequirementSchema() {
+  using O = MonteCarloRequirement;
+  static const OptionSchema<O> schema = {
+      OptionalNumberOption("stable_fraction", &O::stable_fraction, OpenClosed(0.0, 1.0), "",
+                           "at least this fraction of the members stable"),
+      OptionalNumberOption("min_decay_rate_per_s", &O::min_decay_rate_per_s, Closed(0.0, 10.0), "1/s",
+                           "every member's slowest decay at least this"),
+      OptionalNumberOption("max_peak_torque_Nm", &O::max_peak_torque_Nm, OpenClosed(0.0, kMaxTorqueNm), "Nm",
+                           "every simulated member's peak torque at most this (needs simulation)"),
+  };
+  return schema;
+}
+
 bool MemberSimulationOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& what) {
     if (error) *error = what;
     return false;
   };
-  if (!(horizon_s > 0.0 && horizon_s <= kMaxSimulatedTimeS)) return fail("montecarlo.simulation.horizon_s: must be in (0, 1e5] s");
-  if (output_points < 2 || output_points > kMaxOutputPoints) {
-    return fail("montecarlo.simulation.output_points: must be between 2 and 100000");
-  }
-  if (!(saturation_Nm > 0.0 && saturation_Nm <= kMaxTorqueNm)) {
-    return fail("montecarlo.simulation.saturation_Nm: must be in (0, 1e4] Nm");
-  }
   std::string inner;
+  if (!CheckOptions(MemberSimulationSchema(), *this, &inner)) return fail("montecarlo.simulation." + inner);
   if (!integrator.IsValid(&inner)) return fail("integrator." + inner);
   return true;
 }
@@ -41,18 +70,12 @@ bool MonteCarloJobInput::IsValid(std::string* error) const {
     return fail("montecarlo.pitch_angle_deg: must be finite, |alpha| <= 360 deg");
   }
   if (!gains.allFinite()) return fail("montecarlo.gains.values: must be finite");
-  if (!(stability_floor_per_s >= 0.0 && stability_floor_per_s <= 1.0))
-    return fail("montecarlo.stability_floor_per_s: must be in [0, 1] 1/s");
-  if (require.stable_fraction && !(*require.stable_fraction > 0.0 && *require.stable_fraction <= 1.0))
-    return fail("montecarlo.require.stable_fraction: must be in (0, 1]");
-  if (require.min_decay_rate_per_s && !(*require.min_decay_rate_per_s >= 0.0 && *require.min_decay_rate_per_s <= 10.0))
-    return fail("montecarlo.require.min_decay_rate_per_s: must be in [0, 10] 1/s");
-  if (require.max_peak_torque_Nm) {
-    if (!(*require.max_peak_torque_Nm > 0.0 && *require.max_peak_torque_Nm <= kMaxTorqueNm))
-      return fail("montecarlo.require.max_peak_torque_Nm: must be in (0, 1e4] Nm");
-    if (!simulation) return fail("montecarlo.require.max_peak_torque_Nm: needs montecarlo.simulation (the peaks come from it)");
+  std::string inner;
+  if (!CheckOptions(MonteCarloSchema(), *this, &inner)) return fail("montecarlo." + inner);
+  if (!CheckOptions(MonteCarloRequirementSchema(), require, &inner)) return fail("montecarlo.require." + inner);
+  if (require.max_peak_torque_Nm && !simulation) {
+    return fail("montecarlo.require.max_peak_torque_Nm: needs montecarlo.simulation (the peaks come from it)");
   }
-  if (threads < 0 || threads > kMaxThreads) return fail("montecarlo.threads: must be between 0 and 256 (0: all cores)");
   if (first_member < 0 || (end_member >= 0 && end_member < first_member)) {
     return fail("montecarlo: the member slice must have 0 <= first <= end");
   }

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/enum_names.h"
+#include "core/option_schema.h"
 #include "core/run_control.h"
 #include "design/closed_loop.h"
 #include "jobs/response_job.h"
@@ -65,6 +66,11 @@ struct MemberSimulationOptions {
   bool IsValid(std::string* error) const;
 };
 
+/// The scalar keys of `montecarlo.simulation:`, `montecarlo:` and
+/// `montecarlo.require:` (core/option_schema.h).
+const OptionSchema<MemberSimulationOptions>& MemberSimulationSchema();
+const OptionSchema<MonteCarloRequirement>& MonteCarloRequirementSchema();
+
 struct MonteCarloJobInput {
   double pitch_angle_rad = 1.5707963267948966;
   /// Unset: eigenvalues only.
@@ -91,6 +97,7 @@ struct MonteCarloJobInput {
   /// parameter) is checked when the job runs (JobInputError).
   bool IsValid(std::string* error) const;
 };
+const OptionSchema<MonteCarloJobInput>& MonteCarloSchema();
 
 /// One member's closed loop.
 struct MemberOutcome {

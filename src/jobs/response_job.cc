@@ -12,6 +12,15 @@
 
 namespace antenna {
 
+const OptionSchema<ResponseJobInput>& ResponseOptionSchema() {
+  using O = ResponseJobInput;
+  static const OptionSchema<O> schema = {
+      NumberOption("horizon_s", &O::horizon_s, OpenClosed(0.0, kMaxSimulatedTimeS), "s", "the simulated time"),
+      IntegerOption("output_points", &O::output_points, 2, kMaxOutputPoints, "samples of response.csv"),
+  };
+  return schema;
+}
+
 bool ResponseJobInput::IsValid(std::string* error) const {
   auto fail = [error](const std::string& what) {
     if (error) *error = what;
@@ -25,14 +34,13 @@ bool ResponseJobInput::IsValid(std::string* error) const {
       return fail("response.initial_state: each entry must be in [-10, 10] rad or rad/s");
     }
   }
-  if (!(horizon_s > 0.0 && horizon_s <= kMaxSimulatedTimeS)) return fail("response.horizon_s: must be in (0, 1e5] s");
-  if (output_points < 2 || output_points > kMaxOutputPoints) return fail("response.output_points: must be between 2 and 100000");
+  std::string inner;
+  if (!CheckOptions(ResponseOptionSchema(), *this, &inner)) return fail("response." + inner);
   if (!(saturation_Nm > 0.0)) return fail("response.saturation_Nm: must be positive");
   if (std::isfinite(saturation_Nm) && saturation_Nm > kMaxTorqueNm) return fail("response.saturation_Nm: must be at most 1e4 Nm");
   if (gains_si && !gains_si->allFinite()) return fail("response.gains.values: must be finite");
   if (controller && gains_si) return fail("response: a controller with states or gains, not both");
-  if (controller && !controller->IsValid(error)) return false;
-  std::string inner;
+  if (controller && !controller->IsValid(&inner)) return fail("response." + inner);
   if (!integrator.IsValid(&inner)) return fail("integrator." + inner);
   return true;
 }

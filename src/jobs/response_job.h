@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/option_schema.h"
 #include "analysis/settling.h"
 #include "core/enum_names.h"
 #include "design/closed_loop.h"
@@ -45,6 +46,8 @@ struct ResponseJobInput {
   /// The gains' bound depends on the model: CheckGains.
   bool IsValid(std::string* error) const;
 };
+/// The scalar keys of `response:` (core/option_schema.h).
+const OptionSchema<ResponseJobInput>& ResponseOptionSchema();
 
 /// The gains in SI for `model`; false (with the reason) if any exceeds
 /// kMaxGainReportUnits in report units, e.g. SI gains labelled report.

@@ -345,7 +345,8 @@ json Summary(const DesignJobResult& r) {
     if (r.has_gains) {
       // The converged starts that reached the design's objective (to 1e-6
       // of it): one alone says the answer hangs on that start's path and
-      // moves with rounding (design/gain-design.md, "Rounding").
+      // moves with rounding (design/gain-design.md, "Rounding"); 0 when no
+      // start converged (the design is then the best feasible point).
       int reached = 0;
       for (const DesignStart& st : r.starts) {
         if (st.termination == DesignTermination::kConverged &&
@@ -362,6 +363,13 @@ json Summary(const DesignJobResult& r) {
   if (!r.has_gains) return j;  // no design: nothing else to say
   j["gains"]["report_units"] = VectorJson(r.gains_report);
   j["gains"]["si"] = VectorJson(r.gains_si);
+  if (r.controller.num_states() > 0) {
+    // Not a state feedback to paste elsewhere: the gains act on the
+    // filtered measurements; the controller is `controller`.
+    j["gains"]["meaning"] =
+        "the parameters of a controller with states (its gains on the filtered measurements, its DC gains); "
+        "u = -g^T z is not this controller: use `controller`";
+  }
   j["controller"] = ControllerJson(r.controller_structure, r.controller);
   // The post-maneuver state (th3 - alpha) the design and its verification start from.
   j["post_maneuver_state"] = StateJson(r.initial_deviation);
@@ -506,6 +514,14 @@ json ResolvedOptionsJson(const DesignKind::Input& in) {
     design.update(OptionsJson(FormulationOptionSchema(), in.formulation, &keys));
     design.update(OptionsJson(DesignStartsSchema(), in));
     design["seed"] = in.seed;
+    const ControllerOptions& c = in.formulation.controller;
+    design["controller"] = c.structure;
+    if (!c.measured_states.empty()) design["measured_states"] = c.measured_states;
+    design["measurement_filter_rad_s"] = c.measurement_filter_rad_s;
+    design["torque_constraint"] = kTorqueConstraintNames.Name(in.formulation.torque_constraint);
+    if (std::isfinite(in.formulation.max_natural_frequency_rad_s)) {
+      design["max_natural_frequency_rad_s"] = in.formulation.max_natural_frequency_rad_s;
+    }
   }
   json out = {{"design", design},
               {"verification", OptionsJson(DesignVerificationSchema(), in.verification)},

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "io/json_format.h"
+#include "kinds/option_reading.h"
 #include "kinds/problem.h"
 #include "kinds/problem_reading.h"
 #include "kinds/kind_support.h"
@@ -140,8 +141,7 @@ ManeuverKind::Input ManeuverKind::Read(YamlMap& top) {
     }
   }
   prof.RejectUnknownKeys();
-  in.free_time_s = m.Number("free_time_s", in.free_time_s);
-  in.output_points = m.Integer("output_points", in.output_points);
+  ReadOptions(m, ManeuverOptionSchema(), &in);
   if (m.Has("initial_state")) in.initial_state = ReadState(m, "initial_state");
   if (auto b = m.OptionalMap("appendix_b")) {
     in.shuttle_inertia_kgm2 = b->Number("shuttle_inertia_kgm2", in.shuttle_inertia_kgm2);
@@ -161,6 +161,8 @@ JobOutcome ManeuverKind::Run(const Problem& problem, const Input& input, const R
   const ManeuverJobResult r = RunManeuverJob(model, in);
   JobOutcome out;
   out.summary = Summary(r, in.integrator);
+  out.summary["resolved_options"] = {{"maneuver", OptionsJson(ManeuverOptionSchema(), in)},
+                                     {"integrator", OptionsJson(IntegratorOptionSchema(), in.integrator)}};
   out.tables.emplace_back("maneuver.csv", ManeuverCsv(r));
   out.plot_csv = "maneuver.csv";
   out.plots = Plots();

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "io/json_format.h"
+#include "kinds/option_reading.h"
 #include "kinds/problem.h"
 #include "kinds/problem_reading.h"
 #include "kinds/kind_support.h"
@@ -155,12 +156,9 @@ MonteCarloKind::Input MonteCarloKind::Read(YamlMap& top) {
   in.gain_units = *kGainUnitNames.Parse(g.Choice("units", units));
   in.gains = ReadGains(g, "values");
   g.RejectUnknownKeys();
-  in.threads = m.Integer("threads", in.threads);
-  in.stability_floor_per_s = m.Number("stability_floor_per_s", in.stability_floor_per_s);
+  ReadOptions(m, MonteCarloSchema(), &in);
   if (std::optional<YamlMap> req = m.OptionalMap("require")) {
-    if (req->Has("stable_fraction")) in.require.stable_fraction = req->Number("stable_fraction");
-    if (req->Has("min_decay_rate_per_s")) in.require.min_decay_rate_per_s = req->Number("min_decay_rate_per_s");
-    if (req->Has("max_peak_torque_Nm")) in.require.max_peak_torque_Nm = req->Number("max_peak_torque_Nm");
+    ReadOptions(*req, MonteCarloRequirementSchema(), &in.require);
     req->RejectUnknownKeys();
     if (!in.require.any()) {
       m.Fail("require", "an empty requirement; give stable_fraction, min_decay_rate_per_s or max_peak_torque_Nm");
@@ -169,9 +167,7 @@ MonteCarloKind::Input MonteCarloKind::Read(YamlMap& top) {
   if (std::optional<YamlMap> sim = m.OptionalMap("simulation")) {
     MemberSimulationOptions o;
     o.integrator = ReadIntegrator(top);
-    o.horizon_s = sim->Number("horizon_s", o.horizon_s);
-    o.output_points = sim->Integer("output_points", o.output_points);
-    o.saturation_Nm = sim->Number("saturation_Nm", o.saturation_Nm);
+    ReadOptions(*sim, MemberSimulationSchema(), &o);
     sim->RejectUnknownKeys();
     in.simulation = o;
   }
@@ -280,6 +276,12 @@ JobOutcome MonteCarloOutcome(const Problem& problem, const MonteCarloJobInput& i
                              const MonteCarloExecution& execution) {
   JobOutcome out;
   json& j = out.summary;
+  j["resolved_options"]["montecarlo"] = OptionsJson(MonteCarloSchema(), input);
+  j["resolved_options"]["montecarlo"]["require"] = OptionsJson(MonteCarloRequirementSchema(), input.require);
+  if (input.simulation) {
+    j["resolved_options"]["montecarlo"]["simulation"] = OptionsJson(MemberSimulationSchema(), *input.simulation);
+    j["resolved_options"]["integrator"] = OptionsJson(IntegratorOptionSchema(), input.simulation->integrator);
+  }
   j["variant"] = ToString(r.variant);
   j["pitch_angle_rad"] = input.pitch_angle_rad;
   j["gains"]["units_given"] = kGainUnitNames.Name(input.gain_units);

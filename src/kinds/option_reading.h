@@ -25,6 +25,8 @@ void ReadOptions(YamlMap& map, const OptionSchema<Options>& schema, Options* opt
   for (const OptionField<Options>& f : schema) {
     if (f.integer) {
       options->*f.integer = map.Integer(f.key, options->*f.integer);
+    } else if (f.optional) {
+      if (map.Has(f.key)) options->*f.optional = map.Number(f.key);
     } else {
       options->*f.number = map.Number(f.key, options->*f.number);
     }
@@ -32,7 +34,7 @@ void ReadOptions(YamlMap& map, const OptionSchema<Options>& schema, Options* opt
 }
 
 /// {key: value} for every field of `schema` (`keys` non-null: only those it
-/// lists), the values as `options` holds them.
+/// lists), the values as `options` holds them (an absent optional: no key).
 template <class Options>
 nlohmann::json OptionsJson(const OptionSchema<Options>& schema, const Options& options,
                            const std::vector<std::string>* keys = nullptr) {
@@ -41,6 +43,8 @@ nlohmann::json OptionsJson(const OptionSchema<Options>& schema, const Options& o
     if (keys && std::find(keys->begin(), keys->end(), f.key) == keys->end()) continue;
     if (f.integer) {
       out[f.key] = options.*f.integer;
+    } else if (f.optional) {
+      if (options.*f.optional) out[f.key] = *(options.*f.optional);
     } else {
       out[f.key] = options.*f.number;
     }

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "io/json_format.h"
+#include "kinds/option_reading.h"
 #include "kinds/problem.h"
 #include "kinds/problem_reading.h"
 #include "kinds/kind_support.h"
@@ -80,8 +81,7 @@ ResponseKind::Input ResponseKind::Read(YamlMap& top) {
   in.plant = plant == "linear" ? ResponseJobInput::Plant::kLinear : ResponseJobInput::Plant::kNonlinear;
   in.pitch_angle_rad = ReadAngleDeg(m, "pitch_angle_deg", 90.0);
   in.initial_deviation = ReadState(m, "initial_state");  // required: a zero state is no response
-  in.horizon_s = m.Number("horizon_s", in.horizon_s);
-  in.output_points = m.Integer("output_points", in.output_points);
+  ReadOptions(m, ResponseOptionSchema(), &in);
   if (auto g = m.OptionalMap("gains")) {
     std::vector<std::string> units;
     for (const auto& entry : kGainUnitNames.entries) units.emplace_back(entry.second);
@@ -112,6 +112,8 @@ JobOutcome ResponseKind::Run(const Problem& problem, const Input& input, const R
   }
   const ResponseJobResult r = RunResponseJob(model, in);
   out.summary.update(Summary(r, in.integrator));
+  out.summary["resolved_options"] = {{"response", OptionsJson(ResponseOptionSchema(), in)},
+                                     {"integrator", OptionsJson(IntegratorOptionSchema(), in.integrator)}};
   out.tables.emplace_back("response.csv", ResponseCsv(r));
   out.plot_csv = "response.csv";
   out.plots = Plots();

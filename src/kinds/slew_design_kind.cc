@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "io/json_format.h"
+#include "kinds/option_reading.h"
 #include "kinds/problem.h"
 #include "kinds/problem_reading.h"
 #include "kinds/kind_support.h"
@@ -21,15 +22,9 @@ SlewDesignKind::Input SlewDesignKind::Read(YamlMap& top) {
   ReadSlewSection(m, &in.slew, false);
   if (auto d = top.OptionalMap("design")) {
     SlewDesignOptions& o = in.design;
-    o.switches = d->Integer("switches", o.switches);
-    o.starts = d->Integer("starts", o.starts);
+    ReadOptions(*d, SlewDesignOptionSchema(), &o);
     o.seed = d->Seed("seed", o.seed);
-    o.window_s = d->Number("window_s", o.window_s);
-    o.margin = d->Number("margin", o.margin);
-    o.max_evaluations = d->Integer("max_evaluations", o.max_evaluations);
-    o.output_step_s = d->Number("output_step_s", o.output_step_s);
     if (d->Has("stiffness_scalings")) o.stiffness_scalings = d->Numbers("stiffness_scalings");
-    o.threads = d->Integer("threads", o.threads);
     o.robust_correction = d->Boolean("robust_correction", o.robust_correction);
     if (d->Has("damping_candidates")) {
       std::vector<std::string> units;
@@ -137,6 +132,9 @@ JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const
     out.summary["controller"] = StateFeedbackJson(chosen.gains_si);
   }
   out.summary["design"] = design;
+  out.summary["resolved_options"]["design"] = OptionsJson(SlewDesignOptionSchema(), in.design);
+  out.summary["resolved_options"]["design"]["seed"] = in.design.seed;
+  out.summary["resolved_options"]["integrator"] = OptionsJson(IntegratorOptionSchema(), in.slew.integrator);
   char why[200];
   std::snprintf(why, sizeof why, "no start found a slew after which the dish stays within %.3g urad for %.3g s",
                 in.design.margin * in.slew.band_rad * 1e6, in.design.window_s);

@@ -113,10 +113,13 @@ SimulationResult Run(const Accelerations& accelerations, const MotorLaw& motor,
   // controller's states rest until the feedback starts (a breakpoint).
   const ControllerDynamics& k = *motor.controller;
   const int nk = k.states();
-  std::vector<double> joint_breaks = breaks;
-  if (std::isfinite(motor.feedback_start_s)) joint_breaks.push_back(motor.feedback_start_s);
-  std::sort(joint_breaks.begin(), joint_breaks.end());
-  joint_breaks.erase(std::unique(joint_breaks.begin(), joint_breaks.end()), joint_breaks.end());
+  // The controller's states switch on with the feedback: that must be an
+  // integration breakpoint (a switch time of the profile), or before t0.
+  if (motor.feedback_start_s > setup.t0_s &&
+      std::find(breaks.begin(), breaks.end(), motor.feedback_start_s) == breaks.end()) {
+    throw std::invalid_argument(
+        "MotorLaw: a controller with states starts its feedback at a switch time of the profile or before t0");
+  }
   const DynamicOdeSystem system = [&](const DynamicState& xj, DynamicState& dxdt, double t) {
     State x;
     std::copy(xj.begin(), xj.begin() + 8, x.begin());
@@ -138,7 +141,7 @@ SimulationResult Run(const Accelerations& accelerations, const MotorLaw& motor,
   DynamicState x0(8 + nk, 0.0);
   std::copy(setup.x0.begin(), setup.x0.end(), x0.begin());
   const DynamicIntegrationResult joint =
-      Integrate(system, x0, OutputTimes(setup.t0_s, setup.t_end_s, setup.output_points, joint_breaks), joint_breaks,
+      Integrate(system, x0, OutputTimes(setup.t0_s, setup.t_end_s, setup.output_points, breaks), breaks,
                 setup.integrator);
   r.integration.t = joint.t;
   r.integration.stats = joint.stats;
