@@ -25,6 +25,7 @@
 #include "jobs/response_job.h"
 #include "jobs/robust_design.h"
 #include "sim/integrator.h"
+#include "sim/slew.h"
 
 namespace antenna {
 namespace {
@@ -167,6 +168,8 @@ TEST(OptionSchema, EveryFieldsEndsHoldInItsStructsIsValid) {
         return o.IsValid(e);
       },
       "montecarlo.require.");
+  ExpectEndsHold(SlewOptionSchema(), SlewOptions{}, [](const SlewOptions& o, std::string* e) { return o.IsValid(e); },
+                 "slew.");
   // The solver's kkt keys, from the job: design.kkt.<key>.
   DesignJobInput bad = job;
   bad.solver.kkt.stationarity_tolerance = 1.0;
@@ -206,7 +209,8 @@ TEST(OptionSchema, TheBoundsTableOfInputsMdIsTheSchemas) {
                                OptionTable(MonteCarloSchema(), MonteCarloJobInput{}, "montecarlo.") +
                                OptionTable(MemberSimulationSchema(), MemberSimulationOptions{}, "montecarlo.simulation.") +
                                OptionTable(MonteCarloRequirementSchema(), MonteCarloRequirement{}, "montecarlo.require.") +
-                               OptionTable(SlewDesignOptionSchema(), SlewDesignOptions{}, "design.", " (slew_design)");
+                               OptionTable(SlewDesignOptionSchema(), SlewDesignOptions{}, "design.", " (slew_design)") +
+                               OptionTable(SlewOptionSchema(), SlewOptions{}, "slew.");
   EXPECT_NE(text.str().find(expected), std::string::npos)
       << "design/inputs.md, section \"The design job's keys\", must hold these rows:\n"
       << expected;

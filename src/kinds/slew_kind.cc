@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "io/json_format.h"
+#include "kinds/option_reading.h"
 #include "kinds/problem.h"
 #include "kinds/problem_reading.h"
 #include "kinds/kind_support.h"
@@ -143,7 +144,7 @@ void ReadShaperKeys(YamlMap& p, SlewJobInput* in) {
 void ReadSlewSection(YamlMap& m, SlewJobInput* input, bool with_profile) {
   SlewJobInput& in = *input;
   in.angle_rad = ReadAngleDeg(m, "angle_deg", 90.0);
-  in.torque_Nm = m.Number("torque_Nm", in.torque_Nm);
+  ReadOptions(m, SlewOptionSchema(), static_cast<SlewOptions*>(&in));
   if (!with_profile) m.Reject("profile", "the design finds the profile");
   if (auto p = with_profile ? m.OptionalMap("profile") : std::nullopt) {
     std::vector<std::string> kinds;
@@ -180,8 +181,7 @@ void ReadSlewSection(YamlMap& m, SlewJobInput* input, bool with_profile) {
   }
   if (m.Has("stiffness_scalings")) in.stiffness_scalings = m.Numbers("stiffness_scalings");
   in.band_rad = 1e-6 * m.Number("band_urad", 1e6 * in.band_rad);
-  in.horizon_s = m.Number("horizon_s", in.horizon_s);
-  in.output_points = m.Integer("output_points", in.output_points);
+
   m.RejectUnknownKeys();
 }
 
@@ -242,6 +242,8 @@ JobOutcome SlewKind::Run(const Problem& problem, const Input& input, const RunCo
     throw JobInputError("slew", what);
   }
   out.summary.update(Summary(in, r));
+  out.summary["resolved_options"] = {{"slew", OptionsJson(SlewOptionSchema(), static_cast<const SlewOptions&>(in))},
+                                     {"integrator", OptionsJson(IntegratorOptionSchema(), in.integrator)}};
   AddSlewTables(r, &out);
   out.plot_csv = "slew.csv";
   out.plots = Plots(r);

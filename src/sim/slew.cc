@@ -11,13 +11,25 @@
 
 namespace antenna {
 
+const OptionSchema<SlewOptions>& SlewOptionSchema() {
+  using O = SlewOptions;
+  static const OptionSchema<O> schema = {
+      NumberOption("torque_Nm", &O::torque_Nm, OpenClosed(0.0, kMaxTorqueNm), "Nm", "the motor's limit"),
+      NumberOption("horizon_s", &O::horizon_s, OpenClosed(0.0, kMaxSlewHorizonS), "s",
+                   "simulated from the start of the slew (longer than the slew)"),
+      IntegerOption("output_points", &O::output_points, 2, kMaxOutputPoints, "the time to quiet's resolution"),
+  };
+  return schema;
+}
+
 bool SlewOptions::IsValid(std::string* error) const {
   auto fail = [&](const std::string& m) {
     if (error) *error = m;
     return false;
   };
   if (!(angle_rad > 0.0 && angle_rad <= 2.0 * std::numbers::pi)) return fail("slew.angle_deg: must be in (0, 360] deg");
-  if (!(torque_Nm > 0.0 && torque_Nm <= kMaxTorqueNm)) return fail("slew.torque_Nm: must be in (0, 1e4] Nm");
+  std::string inner;
+  if (!CheckOptions(SlewOptionSchema(), *this, &inner)) return fail("slew." + inner);
   if (coast_s && !(*coast_s >= 0.0 && *coast_s <= 1e4)) return fail("slew.profile.coast_s: must be in [0, 1e4] s");
   if (shaped_modes.size() > static_cast<size_t>(kMaxShapedModes))
     return fail("slew.profile.modes: at most " + std::to_string(kMaxShapedModes) + " modes");
@@ -46,9 +58,6 @@ bool SlewOptions::IsValid(std::string* error) const {
   for (double f : stiffness_scalings)
     if (!(f >= 0.1 && f <= 10.0)) return fail("slew.stiffness_scalings: each must be in [0.1, 10]");
   if (!(band_rad > 0.0 && band_rad <= 1.0)) return fail("slew.band_urad: must be in (0, 1e6] urad");
-  if (!(horizon_s > 0.0 && horizon_s <= kMaxSlewHorizonS)) return fail("slew.horizon_s: must be in (0, 1e4] s");
-  if (output_points < 2 || output_points > kMaxOutputPoints) return fail("slew.output_points: must be between 2 and 100000");
-  std::string inner;
   if (!integrator.IsValid(&inner)) return fail("integrator." + inner);
   return true;
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "analysis/settling.h"
+#include "core/option_schema.h"
 #include "core/enum_names.h"
 #include "model/antenna_model.h"
 #include "sim/input_shaping.h"
@@ -80,6 +81,9 @@ struct SlewOptions {
   /// Errors name the problem-file key (slew.*, integrator.*) first.
   bool IsValid(std::string* error) const;
 };
+/// The scalar keys of `slew:` in the file's units (core/option_schema.h);
+/// angle_deg and band_urad, converted on reading, are checked by IsValid.
+const OptionSchema<SlewOptions>& SlewOptionSchema();
 
 /// One re-simulation of the profile on a model with scaled stiffness. A
 /// case whose integration did not complete has its termination and message
