@@ -153,7 +153,7 @@ TEST_F(FeCli, BadInputIsOneLineAndExitCode2) {
   ExpectBadInput("  controllers:\n    - {name: a, designed_on: consistent, units: report, values: [5, 0, 0, 0, "
                  "0, 0, 0, 50]}\n",
                  "fe_modes.controllers[0].values");
-  ExpectBadInput("  structural_damping_ratio: 0.5\n", "fe_modes.structural_damping_ratio: must be between 0 and 0.2");
+  ExpectBadInput("  structural_damping_ratio: 0.5\n", "fe_modes.structural_damping_ratio: must be in [0, 0.2]");
 }
 
 TEST_F(FeCli, AnUnconvergedEigenSolutionIsAFailedResult) {

@@ -20,6 +20,7 @@
 #include "design/solve_gain_problem.h"
 #include "jobs/design_job.h"
 #include "design/slew_design.h"
+#include "jobs/fe_modes_job.h"
 #include "jobs/maneuver_job.h"
 #include "jobs/montecarlo_job.h"
 #include "jobs/response_job.h"
@@ -170,6 +171,34 @@ TEST(OptionSchema, EveryFieldsEndsHoldInItsStructsIsValid) {
       "montecarlo.require.");
   ExpectEndsHold(SlewOptionSchema(), SlewOptions{}, [](const SlewOptions& o, std::string* e) { return o.IsValid(e); },
                  "slew.");
+  const auto fe_valid = [](const FeModesJobInput& o, std::string* e) { return o.IsValid(e); };
+  FeModesJobInput fe;
+  fe.elements = 2000;  // modes + convergence_modes below the 2n + 2 coordinates at every end
+  fe.convergence_modes = 1;
+  fe.modes = 4;
+  ExpectEndsHold(FeModesSchema(), fe, fe_valid, "fe_modes.");
+  // One element cannot hold 4 modes (the coupled check says so): the mesh's
+  // ends from outside only.
+  for (int elements : {0, 2001}) {
+    FeModesJobInput o;
+    o.elements = elements;
+    std::string e;
+    EXPECT_FALSE(o.IsValid(&e));
+    EXPECT_EQ(e, "fe_modes.mesh." + FeMeshSchema()[0].Requirement());
+  }
+  // The response's bounds hold with a response (and a controller to run).
+  FeModesJobInput with_response;
+  with_response.response.enabled = true;
+  with_response.controllers.push_back(FeController{});
+  with_response.controllers.back().name = "c";
+  ExpectEndsHold(
+      FeResponseSchema(), with_response.response,
+      [with_response](const FeModesJobInput::Response& resp, std::string* e) {
+        FeModesJobInput o = with_response;
+        o.response = resp;
+        return o.IsValid(e);
+      },
+      "fe_modes.response.");
   // The solver's kkt keys, from the job: design.kkt.<key>.
   DesignJobInput bad = job;
   bad.solver.kkt.stationarity_tolerance = 1.0;
@@ -210,7 +239,10 @@ TEST(OptionSchema, TheBoundsTableOfInputsMdIsTheSchemas) {
                                OptionTable(MemberSimulationSchema(), MemberSimulationOptions{}, "montecarlo.simulation.") +
                                OptionTable(MonteCarloRequirementSchema(), MonteCarloRequirement{}, "montecarlo.require.") +
                                OptionTable(SlewDesignOptionSchema(), SlewDesignOptions{}, "design.", " (slew_design)") +
-                               OptionTable(SlewOptionSchema(), SlewOptions{}, "slew.");
+                               OptionTable(SlewOptionSchema(), SlewOptions{}, "slew.") +
+                               OptionTable(FeMeshSchema(), FeModesJobInput{}, "fe_modes.mesh.") +
+                               OptionTable(FeModesSchema(), FeModesJobInput{}, "fe_modes.") +
+                               OptionTable(FeResponseSchema(), FeModesJobInput::Response{}, "fe_modes.response.");
   EXPECT_NE(text.str().find(expected), std::string::npos)
       << "design/inputs.md, section \"The design job's keys\", must hold these rows:\n"
       << expected;

@@ -135,6 +135,37 @@ void Responses(const SystemParameters& p, const FeModesJobInput& in, const Anten
 
 }  // namespace
 
+const OptionSchema<FeModesJobInput>& FeMeshSchema() {
+  using O = FeModesJobInput;
+  static const OptionSchema<O> schema = {
+      IntegerOption("elements", &O::elements, 1, kMaxFeJobElements, "beam elements of the mast"),
+  };
+  return schema;
+}
+
+const OptionSchema<FeModesJobInput>& FeModesSchema() {
+  using O = FeModesJobInput;
+  static const OptionSchema<O> schema = {
+      IntegerOption("modes", &O::modes, 4, kMaxSparseModes, "FE modes computed and used", "the 4-DOF model's modes"),
+      IntegerOption("convergence_modes", &O::convergence_modes, 1, kMaxSparseModes,
+                    "extra modes for the Lanczos iteration's convergence"),
+      NumberOption("structural_damping_ratio", &O::structural_damping_ratio, Closed(0.0, 0.2), "",
+                   "modal damping of every FE mode"),
+  };
+  return schema;
+}
+
+const OptionSchema<FeModesJobInput::Response>& FeResponseSchema() {
+  using O = FeModesJobInput::Response;
+  static const OptionSchema<O> schema = {
+      NumberOption("saturation_Nm", &O::saturation_Nm, OpenClosed(0.0, kMaxTorqueNm), "Nm",
+                   "the motor's limit, also the slew torque"),
+      NumberOption("horizon_s", &O::horizon_s, OpenClosed(0.0, 1e4), "s", "simulated after the slew"),
+      IntegerOption("samples", &O::samples, 2, kMaxOutputPoints, "output samples of each response"),
+  };
+  return schema;
+}
+
 bool FeModesJobInput::IsValid(std::string* error) const {
   auto fail = [&](const std::string& m) {
     if (error) *error = m;
@@ -142,17 +173,13 @@ bool FeModesJobInput::IsValid(std::string* error) const {
   };
   if (!(std::abs(pitch_angle_rad) <= kMaxPitchAngleDeg * std::numbers::pi / 180.0))
     return fail("fe_modes.pitch_angle_deg: must be within +-" + std::to_string(static_cast<int>(kMaxPitchAngleDeg)));
-  if (elements < 1 || elements > kMaxFeJobElements)
-    return fail("fe_modes.mesh.elements: must be between 1 and " + std::to_string(kMaxFeJobElements));
+  std::string inner;
+  if (!CheckOptions(FeMeshSchema(), *this, &inner)) return fail("fe_modes.mesh." + inner);
   if (!(std::isfinite(bending_stiffness_Nm2) && bending_stiffness_Nm2 > 0.0))
     return fail("fe_modes.mesh.bending_stiffness_Nm2: must be positive");
   if (mass_per_length_kg_per_m && !(std::isfinite(*mass_per_length_kg_per_m) && *mass_per_length_kg_per_m > 0.0))
     return fail("fe_modes.mesh.mass_per_length_kg_per_m: must be positive");
-  if (modes < 4 || modes > kMaxSparseModes)
-    return fail("fe_modes.modes: must be between 4 (the 4-DOF model's modes) and " +
-                std::to_string(kMaxSparseModes));
-  if (convergence_modes < 1 || convergence_modes > kMaxSparseModes)
-    return fail("fe_modes.convergence_modes: must be between 1 and " + std::to_string(kMaxSparseModes));
+  if (!CheckOptions(FeModesSchema(), *this, &inner)) return fail("fe_modes." + inner);
   const long coordinates = 2L * elements + 2;
   if (modes + convergence_modes >= coordinates)
     return fail("fe_modes.modes: modes + convergence_modes = " + std::to_string(modes + convergence_modes) +
@@ -162,16 +189,9 @@ bool FeModesJobInput::IsValid(std::string* error) const {
   e.modes = modes + convergence_modes;
   std::string sub;
   if (e.modes <= kMaxSparseModes && !e.IsValid(&sub)) return fail("fe_modes." + sub);
-  if (!(structural_damping_ratio >= 0.0 && structural_damping_ratio <= 0.2))
-    return fail("fe_modes.structural_damping_ratio: must be between 0 and 0.2");
   if (response.enabled) {
     if (controllers.empty()) return fail("fe_modes.response.enabled: the response needs controllers");
-    if (!(response.saturation_Nm > 0.0 && response.saturation_Nm <= kMaxTorqueNm))
-      return fail("fe_modes.response.saturation_Nm: must be in (0, 1e4] Nm");
-    if (!(response.horizon_s > 0.0 && response.horizon_s <= 1e4))
-      return fail("fe_modes.response.horizon_s: must be in (0, 1e4] s");
-    if (response.samples < 2 || response.samples > kMaxOutputPoints)
-      return fail("fe_modes.response.samples: must be between 2 and 100000");
+    if (!CheckOptions(FeResponseSchema(), response, &inner)) return fail("fe_modes.response." + inner);
     if (response.maneuver_beam_modes < 1 || response.maneuver_beam_modes > kMaxManeuverBeamModes ||
         response.maneuver_beam_modes >= 2 * elements)
       return fail("fe_modes.response.maneuver_beam_modes: must be between 1 and " +

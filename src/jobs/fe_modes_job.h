@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/option_schema.h"
 #include "design/closed_loop.h"
 #include "fe/fe_analysis.h"
 #include "fe/fe_maneuver.h"
@@ -92,6 +93,11 @@ struct FeModesJobInput {
   /// Errors name the problem-file key (fe_modes.*) first.
   bool IsValid(std::string* error) const;
 };
+/// The scalar keys of `fe_modes.mesh:`, `fe_modes:` and `fe_modes.response:`
+/// (core/option_schema.h).
+const OptionSchema<FeModesJobInput>& FeMeshSchema();
+const OptionSchema<FeModesJobInput>& FeModesSchema();
+const OptionSchema<FeModesJobInput::Response>& FeResponseSchema();
 
 /// One row of table 2.2 on the FE mast.
 struct FeTipCase {

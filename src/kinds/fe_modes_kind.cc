@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "io/json_format.h"
+#include "kinds/option_reading.h"
 #include "kinds/problem.h"
 #include "kinds/problem_reading.h"
 #include "kinds/kind_support.h"
@@ -330,24 +331,20 @@ FeModesKind::Input FeModesKind::Read(YamlMap& top) {
   if (auto f = top.OptionalMap("fe_modes")) {
     in.pitch_angle_rad = ReadAngleDeg(*f, "pitch_angle_deg", 90.0);
     if (auto mesh = f->OptionalMap("mesh")) {
-      in.elements = mesh->Integer("elements", in.elements);
+      ReadOptions(*mesh, FeMeshSchema(), &in);
       in.bending_stiffness_Nm2 = mesh->Number("bending_stiffness_Nm2", in.bending_stiffness_Nm2);
       if (mesh->Has("mass_per_length_kg_per_m"))
         in.mass_per_length_kg_per_m = mesh->Number("mass_per_length_kg_per_m");
       mesh->RejectUnknownKeys();
     }
-    in.modes = f->Integer("modes", in.modes);
-    in.convergence_modes = f->Integer("convergence_modes", in.convergence_modes);
+    ReadOptions(*f, FeModesSchema(), &in);
     in.eigen.shift_rad2_per_s2 = f->Number("shift_rad2_per_s2", in.eigen.shift_rad2_per_s2);
     in.eigen.max_iterations = f->Integer("max_iterations", in.eigen.max_iterations);
     in.eigen.tolerance = f->Number("tolerance", in.eigen.tolerance);
-    in.structural_damping_ratio = f->Number("structural_damping_ratio", in.structural_damping_ratio);
     in.cantilever_check = f->Boolean("cantilever_check", in.cantilever_check);
     if (auto resp = f->OptionalMap("response")) {
       in.response.enabled = resp->Boolean("enabled", true);
-      in.response.saturation_Nm = resp->Number("saturation_Nm", in.response.saturation_Nm);
-      in.response.horizon_s = resp->Number("horizon_s", in.response.horizon_s);
-      in.response.samples = resp->Integer("samples", in.response.samples);
+      ReadOptions(*resp, FeResponseSchema(), &in.response);
       in.response.maneuver_beam_modes = resp->Integer("maneuver_beam_modes", in.response.maneuver_beam_modes);
       in.response.modes = resp->Integer("modes", in.response.modes);
       resp->RejectUnknownKeys();
@@ -383,6 +380,11 @@ JobOutcome FeModesKind::Run(const Problem& problem, const Input& input, const Ru
     return out;
   }
   out.summary = Summary(input, r);
+  out.summary["resolved_options"]["fe_modes"] = OptionsJson(FeModesSchema(), input);
+  out.summary["resolved_options"]["fe_modes"]["mesh"] = OptionsJson(FeMeshSchema(), input);
+  if (input.response.enabled) {
+    out.summary["resolved_options"]["fe_modes"]["response"] = OptionsJson(FeResponseSchema(), input.response);
+  }
   out.tables.emplace_back("frequencies.csv", FrequenciesCsv(input, r));
   out.tables.emplace_back("mode_shapes.csv", ModeShapesCsv(r));
   if (!r.controllers.empty()) out.tables.emplace_back("closed_loop.csv", ClosedLoopCsv(r));
