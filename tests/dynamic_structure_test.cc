@@ -225,13 +225,19 @@ TEST(DynamicStructure, AWindowHoldsOnTheOscillatoryModesOfALoopWithARollOff) {
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_LE(r.constraint_violation, 1e-6);
   // The lowest oscillatory mode at its window's edge (measured 0.3000000000055 rad/s).
-  double lowest = 1e300;
-  for (size_t k = 0; k < r.closed_loop.omega_rad_s.size(); ++k) {
-    if (r.closed_loop.damping_ratios[k] < 1.0 && r.closed_loop.omega_rad_s[k] > 0.0) {
-      lowest = std::min(lowest, r.closed_loop.omega_rad_s[k]);
-    }
-  }
-  EXPECT_GE(lowest, 0.3 - 1e-6);
+  ASSERT_FALSE(r.closed_loop.oscillatory_omega_rad_s.empty());
+  EXPECT_GE(r.closed_loop.oscillatory_omega_rad_s.front(), 0.3 - 1e-6);
+  // A window on a mode the loop no longer has (it turned real) misses its
+  // lower bound by all of it, in the re-check as in its row.
+  MemberMeasures m;
+  m.closed_loop.oscillatory_omega_rad_s = {0.5, 1.0, 2.0};
+  FormulationOptions o;
+  o.omega_min_rad_s[3] = 1.5;
+  const ConstraintBlock& windows = ConstraintBlockNamed("windows");
+  EXPECT_EQ(windows.Violation(m, o, FormulationMember{}), 1.5);
+  EXPECT_EQ(windows.RelativeShortfall(m, o), 1.0);
+  m.closed_loop.oscillatory_omega_rad_s.push_back(1.6);
+  EXPECT_LT(windows.Violation(m, o, FormulationMember{}), 0.0);
 }
 
 // A robust design's set, refinement and dense check take gains: it refuses

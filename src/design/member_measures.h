@@ -18,6 +18,10 @@ struct ClosedLoopReport {
   std::vector<std::complex<double>> eigenvalues;  ///< all N (8 for the state feedback), sorted
   std::vector<double> omega_rad_s;     ///< the modes (4 for the state feedback), ascending
   std::vector<double> damping_ratios;  ///< the modes (1 for a real mode)
+  /// Im lambda of the oscillatory modes by ascending frequency
+  /// (OscillatoryByFrequency: the blocks' "mode k"; a roll-off's real
+  /// filter poles and a mode that turned real are not among them).
+  std::vector<double> oscillatory_omega_rad_s;
   double slowest_decay_rate_per_s = 0.0;  ///< min over all eigenvalues of -Re
   bool stable = false;
 };

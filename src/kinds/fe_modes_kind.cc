@@ -369,7 +369,12 @@ JobOutcome FeModesKind::Run(const Problem& problem, const Input& input, const Ru
     throw JobInputError(e.key, e.what());
   }
   JobOutcome out;
+  json resolved;
+  resolved["fe_modes"] = OptionsJson(FeModesSchema(), input);
+  resolved["fe_modes"]["mesh"] = OptionsJson(FeMeshSchema(), input);
+  if (input.response.enabled) resolved["fe_modes"]["response"] = OptionsJson(FeResponseSchema(), input.response);
   if (!r.modes.success()) {
+    out.summary["resolved_options"] = resolved;
     out.summary["eigen_solution"] = {{"termination", ToString(r.modes.termination)},
                                      {"iterations", r.modes.iterations},
                                      {"operations", r.modes.operations}};
@@ -380,11 +385,7 @@ JobOutcome FeModesKind::Run(const Problem& problem, const Input& input, const Ru
     return out;
   }
   out.summary = Summary(input, r);
-  out.summary["resolved_options"]["fe_modes"] = OptionsJson(FeModesSchema(), input);
-  out.summary["resolved_options"]["fe_modes"]["mesh"] = OptionsJson(FeMeshSchema(), input);
-  if (input.response.enabled) {
-    out.summary["resolved_options"]["fe_modes"]["response"] = OptionsJson(FeResponseSchema(), input.response);
-  }
+  out.summary["resolved_options"] = resolved;
   out.tables.emplace_back("frequencies.csv", FrequenciesCsv(input, r));
   out.tables.emplace_back("mode_shapes.csv", ModeShapesCsv(r));
   if (!r.controllers.empty()) out.tables.emplace_back("closed_loop.csv", ClosedLoopCsv(r));

@@ -132,6 +132,7 @@ JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const
     out.summary["controller"] = StateFeedbackJson(chosen.gains_si);
   }
   out.summary["design"] = design;
+  out.summary["resolved_options"]["slew"] = OptionsJson(SlewOptionSchema(), static_cast<const SlewOptions&>(in.slew));
   out.summary["resolved_options"]["design"] = OptionsJson(SlewDesignOptionSchema(), in.design);
   out.summary["resolved_options"]["design"]["seed"] = in.design.seed;
   out.summary["resolved_options"]["integrator"] = OptionsJson(IntegratorOptionSchema(), in.slew.integrator);

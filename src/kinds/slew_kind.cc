@@ -181,7 +181,6 @@ void ReadSlewSection(YamlMap& m, SlewJobInput* input, bool with_profile) {
   }
   if (m.Has("stiffness_scalings")) in.stiffness_scalings = m.Numbers("stiffness_scalings");
   in.band_rad = 1e-6 * m.Number("band_urad", 1e6 * in.band_rad);
-
   m.RejectUnknownKeys();
 }
 

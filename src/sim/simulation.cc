@@ -115,7 +115,7 @@ SimulationResult Run(const Accelerations& accelerations, const MotorLaw& motor,
   const int nk = k.states();
   // The controller's states switch on with the feedback: that must be an
   // integration breakpoint (a switch time of the profile), or before t0.
-  if (motor.feedback_start_s > setup.t0_s &&
+  if (std::isfinite(motor.feedback_start_s) && motor.feedback_start_s > setup.t0_s &&
       std::find(breaks.begin(), breaks.end(), motor.feedback_start_s) == breaks.end()) {
     throw std::invalid_argument(
         "MotorLaw: a controller with states starts its feedback at a switch time of the profile or before t0");

@@ -56,7 +56,9 @@ struct MotorLaw {
   double saturation_Nm = std::numeric_limits<double>::infinity();
   /// The feedback acts from this time on (default: always); the profile's
   /// last switch time, for a slew followed by damping. It should be a
-  /// switch time of the profile (an integration breakpoint).
+  /// switch time of the profile (an integration breakpoint); with a
+  /// controller with states it must be one (or before the start, or
+  /// +infinity: never), else std::invalid_argument.
   double feedback_start_s = -std::numeric_limits<double>::infinity();
 
   /// With feedback: a controller with states instead of gain_si.

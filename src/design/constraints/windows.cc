@@ -47,24 +47,15 @@ class WindowsBlock final : public ConstraintBlock {
     return true;
   }
 
-  // The damped frequencies of the oscillatory modes, ascending: the k-th is
-  // Evaluate's in.oscillatory[k]. Real modes (a roll-off's filter poles, a
-  // mode that turned real) have no frequency and no window.
-  static std::vector<double> OscillatoryFrequencies(const ClosedLoopReport& cl) {
-    std::vector<double> w;
-    for (size_t k = 0; k < cl.omega_rad_s.size(); ++k) {
-      if (cl.damping_ratios[k] < 1.0 && cl.omega_rad_s[k] > 0.0) w.push_back(cl.omega_rad_s[k]);
-    }
-    std::sort(w.begin(), w.end());
-    return w;
-  }
-
   double Violation(const MemberMeasures& m, const FormulationOptions& options,
                    const FormulationMember&) const override {
+    // Mode k as the rows take it (OscillatoryByFrequency); a window whose
+    // mode is missing (it turned real) misses its lower bound by all of it,
+    // as its row does.
     double v = -1.0;
-    const std::vector<double> omega = OscillatoryFrequencies(m.closed_loop);
-    for (size_t k = 0; k < omega.size() && k < kModes; ++k) {
-      const double w = omega[k];
+    const std::vector<double>& omega = m.closed_loop.oscillatory_omega_rad_s;
+    for (size_t k = 0; k < kModes; ++k) {
+      const double w = k < omega.size() ? omega[k] : 0.0;
       v = std::max(v, options.omega_min_rad_s[k] - w);
       if (std::isfinite(options.omega_max_rad_s[k])) v = std::max(v, w - options.omega_max_rad_s[k]);
     }
@@ -73,9 +64,9 @@ class WindowsBlock final : public ConstraintBlock {
 
   double RelativeShortfall(const MemberMeasures& m, const FormulationOptions& options) const override {
     double s = -std::numeric_limits<double>::infinity();
-    const std::vector<double> omega = OscillatoryFrequencies(m.closed_loop);
-    for (size_t k = 0; k < omega.size() && k < kModes; ++k) {
-      const double w = omega[k], lo = options.omega_min_rad_s[k], hi = options.omega_max_rad_s[k];
+    const std::vector<double>& omega = m.closed_loop.oscillatory_omega_rad_s;
+    for (size_t k = 0; k < kModes; ++k) {
+      const double w = k < omega.size() ? omega[k] : 0.0, lo = options.omega_min_rad_s[k], hi = options.omega_max_rad_s[k];
       if (lo > 0.0) s = std::max(s, (lo - w) / lo);
       if (std::isfinite(hi)) s = std::max(s, (w - hi) / hi);
     }
