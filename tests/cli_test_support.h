@@ -18,18 +18,17 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "test_folder.h"
+
 namespace antenna::testing {
 
 class CliTest : public ::testing::Test {
  protected:
-  /// `prefix` names the test's folder: <tmp>/<prefix><test name>.
+  /// `prefix` names the test's folder (FreshTestFolder: unique to the process).
   explicit CliTest(std::string prefix) : prefix_(std::move(prefix)) {}
 
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           (prefix_ + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
+    dir_ = FreshTestFolder(prefix_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 

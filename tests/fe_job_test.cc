@@ -13,6 +13,7 @@
 #include "drivers/run_job.h"
 #include "kinds/problem.h"
 #include "jobs/fe_modes_job.h"
+#include "test_folder.h"
 
 namespace antenna {
 namespace {
@@ -111,10 +112,7 @@ TEST(FeModesJob, SlewResponsesRun) {
 class FeCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("antenna-fe-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = antenna::testing::FreshTestFolder("fe-cli-");
   }
   void TearDown() override { fs::remove_all(dir_); }
   // Runs a problem with `body` after the common head; returns the exit code.

@@ -9,6 +9,7 @@
 
 #include "io/yaml_reader.h"
 #include "drivers/run_job.h"
+#include "test_folder.h"
 
 namespace antenna {
 namespace {
@@ -18,10 +19,7 @@ namespace fs = std::filesystem;
 class ProblemFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("antenna-problem-test-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    dir_ = antenna::testing::FreshTestFolder("problem-test-");
   }
   void TearDown() override { fs::remove_all(dir_); }
 

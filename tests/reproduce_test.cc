@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "jobs/design_job.h"
+#include "test_folder.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -54,8 +55,7 @@ TEST(Reproduce, ConsistentProblemsRun) {
 }
 
 TEST(Reproduce, AWrongPublishedValueFails) {
-  const fs::path dir = fs::temp_directory_path() / "antenna-reproduce-test";
-  fs::create_directories(dir);
+  const fs::path dir = antenna::testing::FreshTestFolder("reproduce-");
   std::ofstream(dir / "case.yaml")
       << "name: t/case\nkind: modes\nvariant: report-1992\npublished:\n"
          "  - {quantity: 'mode 4', path: /modes/3/omega_rad_s, printed: '9.9372'}\n";
@@ -70,10 +70,7 @@ TEST(Reproduce, AWrongPublishedValueFails) {
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("antenna-cli-test-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = antenna::testing::FreshTestFolder("cli-test-");
   }
   void TearDown() override { fs::remove_all(dir_); }
   int Antenna(const std::string& args) {

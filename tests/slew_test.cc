@@ -16,6 +16,7 @@
 #include "jobs/slew_design_job.h"
 #include "jobs/slew_job.h"
 #include "sim/input_shaping.h"
+#include "test_folder.h"
 
 namespace antenna {
 namespace {
@@ -231,7 +232,7 @@ int RunCli(const fs::path& dir, const std::string& body, const std::string& kind
 }
 
 TEST(SlewJob, BadInputIsOneLineAndExitCode2) {
-  const fs::path dir = fs::temp_directory_path() / "antenna-slew-cli";
+  const fs::path dir = antenna::testing::FreshTestFolder("slew-cli-");
   for (const char* body : {"  profile: {type: bang_coast_bang, coast_s: -1}\n",
                            "  profile: {type: shaped, shaper: zv, modes: [7]}\n",
                            "  profile: {type: shaped, shaper: zv, modes: [3]}\n  horizon_s: 100\n",
