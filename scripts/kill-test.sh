@@ -3,7 +3,11 @@
 # output folder is always whole: either the previous complete folder or the
 # new complete one, never a mix, never a partial one; after SIGTERM also no
 # staging folder of that run and no gnuplot left; and at the end, after one
-# more complete run, no staging folder at all. Usage: scripts/kill-test.sh [KILLS]
+# more complete run, no staging folder at all. Then the catchable signals
+# (SIGTERM, SIGINT, SIGHUP in turn) at random moments of runs into a fresh
+# nested folder (new-K/deep/out): after each, either that folder is whole or
+# nothing of the run is left, no lock file and no parent folder the job
+# made. Usage: scripts/kill-test.sh [KILLS]
 # (default 50; ANTENNA=path/to/antenna, default build/src/antenna).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -71,4 +75,34 @@ done
 "$ANTENNA" run "$PROBLEM" --plots --quiet --out "$OUT" --set maneuver.output_points=301
 check_folder
 if ls -a "$WORK" | grep -q staging; then echo "kill-test: FAILED: a staging folder survived a complete run"; exit 1; fi
+if [[ -e "$WORK/.out.lock" ]]; then echo "kill-test: FAILED: a lock file survived a complete run"; exit 1; fi
+
+# The catchable signals into fresh nested folders: the run's parents, lock
+# and staging go with it (or its output is whole, if it committed first).
+committed=0 vanished=0
+signals=(TERM INT HUP)
+for i in $(seq 1 $(( KILLS / 2 ))); do
+  signal=${signals[$(( i % 3 ))]}
+  fresh="$WORK/new-$i"
+  "$ANTENNA" run "$PROBLEM" --plots --quiet --out "$fresh/deep/out" --set maneuver.output_points=301 \
+    2> "$WORK/stderr" &
+  pid=$!
+  delay_ms=$(( RANDOM * full_ms * 12 / 10 / 32768 ))
+  sleep "$(awk -v ms="$delay_ms" 'BEGIN { printf "%.3f", ms / 1000 }')"
+  kill -s "$signal" "$pid" 2>/dev/null || true
+  wait "$pid" 2>/dev/null || true
+  if [[ -e "$fresh/deep/out" ]]; then
+    OUT="$fresh/deep/out" check_folder || { echo "kill-test: FAILED: $fresh/deep/out not whole after SIG$signal"; exit 1; }
+    committed=$((committed + 1))
+    leftovers=$(ls -a "$fresh/deep" | grep -v -x -e . -e .. -e out || true)
+    if [[ -n "$leftovers" ]]; then
+      echo "kill-test: FAILED: left beside the output after SIG$signal at ${delay_ms} ms: $leftovers"; exit 1
+    fi
+  elif [[ -e "$fresh" ]]; then
+    echo "kill-test: FAILED: SIG$signal at ${delay_ms} ms left:"; find "$fresh"; cat "$WORK/stderr"; exit 1
+  else
+    vanished=$((vanished + 1))
+  fi
+done
 echo "kill-test: ${KILLS} kills, folder always whole (${kept} times the previous one, ${replaced} times the new one)"
+echo "kill-test: $(( KILLS / 2 )) SIGTERM/SIGINT/SIGHUP into fresh folders, nothing left (${vanished} times nothing, ${committed} times the whole output)"

@@ -20,6 +20,7 @@ add_executable(antenna_tests
   golden_test.cc
   job_layer_test.cc
   job_layer_reliability_test.cc
+  job_layer_round4_test.cc
   layering_test.cc
   linearization_test.cc
   nlp_solver_test.cc

@@ -237,9 +237,10 @@ TEST_F(Reliability, Item06AUserFolderWithTheStagingPrefixIsKept) {
   std::ofstream(dir_ / ".x.staging-mine" / "notes.txt") << "mine\n";
   fs::create_directories(dir_ / ".x.staging-12");  // a live pid's name (init: never ours)
   std::ofstream(dir_ / ".x.staging-12" / "notes.txt") << "mine too\n";
-  // A staging folder a killed run left: only the marker and files, dead pid.
+  // A staging folder a killed run left: only the marker (naming x) and
+  // files, dead pid.
   fs::create_directories(dir_ / ".x.staging-4194000");
-  std::ofstream(dir_ / ".x.staging-4194000" / ".antenna-output") << "{}\n";
+  std::ofstream(dir_ / ".x.staging-4194000" / ".antenna-output") << "{\"output_folder\": \"x\"}\n";
   std::ofstream(dir_ / ".x.staging-4194000" / "summary.json") << "{}\n";
   ASSERT_EQ(Antenna("run " + kReport + "/modes-free.yaml --quiet --out " + (dir_ / "x").string()), 0) << Err();
   EXPECT_EQ(Read(dir_ / ".x.staging-mine" / "notes.txt"), "mine\n");

@@ -24,7 +24,7 @@ ClosedLoopReport AnalyzeClosedLoop(const OutputFeedbackLoop& loop, const Eigen::
                                                                 : (m.kind == ModeKind::kReal ? 1.0 : 0.0));
   }
   for (int k : OscillatoryByFrequency(a)) r.oscillatory_omega_rad_s.push_back(a.eigenvalues(k).imag());
-  r.stable = r.slowest_decay_rate_per_s > 0.0;
+  r.stable = r.slowest_decay_rate_per_s > kStabilityFloorPerS;
   return r;
 }
 

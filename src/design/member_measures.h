@@ -13,6 +13,12 @@
 
 namespace antenna {
 
+/// A loop is stable when every eigenvalue has Re lambda < -1e-6 1/s: a
+/// slower decay (a time constant of over 11 days) is rounding away from the
+/// imaginary axis, not damping (the Monte Carlo's default
+/// stability_floor_per_s is the same number).
+inline constexpr double kStabilityFloorPerS = 1e-6;
+
 /// Closed-loop figures of merit of one gain vector (of one loop at p).
 struct ClosedLoopReport {
   std::vector<std::complex<double>> eigenvalues;  ///< all N (8 for the state feedback), sorted
@@ -23,6 +29,7 @@ struct ClosedLoopReport {
   /// filter poles and a mode that turned real are not among them).
   std::vector<double> oscillatory_omega_rad_s;
   double slowest_decay_rate_per_s = 0.0;  ///< min over all eigenvalues of -Re
+  /// slowest_decay_rate_per_s > kStabilityFloorPerS.
   bool stable = false;
 };
 

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -26,7 +27,7 @@ void RemoveOutputTree(const std::string& path) {
 }
 
 bool CleanupRegistry::MakeDirectory(const std::string& path) {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   if (stopped_) return false;
   if (::mkdir(path.c_str(), 0755) != 0) return false;
   paths_.insert(path);
@@ -34,12 +35,37 @@ bool CleanupRegistry::MakeDirectory(const std::string& path) {
 }
 
 void CleanupRegistry::RemovePath(const std::string& path) {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   paths_.erase(path);
 }
 
+void CleanupRegistry::Atomically(const std::function<void()>& step) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
+  step();
+}
+
+void CleanupRegistry::AddLockFile(const std::string& path) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
+  lock_files_.insert(path);
+}
+
+void CleanupRegistry::RemoveLockFile(const std::string& path) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
+  lock_files_.erase(path);
+}
+
+void CleanupRegistry::AddCreatedFolder(const std::string& path) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
+  created_folders_.push_back(path);
+}
+
+void CleanupRegistry::RemoveCreatedFolder(const std::string& path) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
+  created_folders_.erase(std::remove(created_folders_.begin(), created_folders_.end(), path), created_folders_.end());
+}
+
 pid_t CleanupRegistry::SpawnChild(const std::function<pid_t()>& spawn) {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   if (stopped_) return -1;
   const pid_t pid = spawn();
   if (pid > 0) children_.insert(pid);
@@ -47,7 +73,7 @@ pid_t CleanupRegistry::SpawnChild(const std::function<pid_t()>& spawn) {
 }
 
 void CleanupRegistry::RemoveChild(pid_t pid) {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   children_.erase(pid);
 }
 
@@ -65,6 +91,8 @@ void CleanupRegistry::CleanUpAndExit(int signal_number) {
     }
   }
   for (const std::string& path : paths_) RemoveOutputTree(path);
+  for (const std::string& path : lock_files_) ::unlink(path.c_str());
+  for (auto it = created_folders_.rbegin(); it != created_folders_.rend(); ++it) ::rmdir(it->c_str());
   const char* name = signal_number == SIGINT ? "SIGINT" : signal_number == SIGTERM ? "SIGTERM" : "SIGHUP";
   std::fprintf(stderr, "antenna: stopped by %s; no partial output was left\n", name);
   std::fflush(stderr);

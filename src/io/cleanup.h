@@ -13,6 +13,7 @@
 #include <mutex>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace antenna {
 
@@ -23,9 +24,10 @@ inline constexpr const char* kOutputMarker = ".antenna-output";
 
 /// Removes the folder `path` and what it holds, its kOutputMarker last: a
 /// removal cut short (SIGKILL) leaves a folder that still carries the
-/// marker, so the next claim of that output recognises it as a dead
-/// staging folder and removes it (a folder that lost its marker first
-/// would be kept forever as not the tool's own). No error is reported.
+/// marker (which names the output folder it was written for), so the next
+/// claim of that output recognises it as a dead staging folder and removes
+/// it (a folder that lost its marker first would be kept forever as not
+/// the tool's own). No error is reported.
 void RemoveOutputTree(const std::string& path);
 
 class CleanupRegistry {
@@ -34,6 +36,20 @@ class CleanupRegistry {
   /// signal: false (nothing created) once the cleanup has run.
   bool MakeDirectory(const std::string& path);
   void RemovePath(const std::string& path);
+  /// Runs `step` under the registry's lock, so that a signal's cleanup runs
+  /// wholly before or wholly after it (a signal that arrives meanwhile waits
+  /// for it). What `step` creates and registers (below) is then never left
+  /// behind by a signal. The lock is recursive: `step` may call the
+  /// registry's other members.
+  void Atomically(const std::function<void()>& step);
+  /// A lock file this process holds: a signal unlinks it (after the staging
+  /// folders are gone; the flock itself goes with the process).
+  void AddLockFile(const std::string& path);
+  void RemoveLockFile(const std::string& path);
+  /// A parent folder that a claim created (register them in the order made):
+  /// a signal removes them again, deepest first, each only while empty.
+  void AddCreatedFolder(const std::string& path);
+  void RemoveCreatedFolder(const std::string& path);
   /// Runs `spawn` (which returns the child's pid, or -1) and registers the
   /// child, atomically with respect to a signal; -1 without running it once
   /// the cleanup has run.
@@ -45,16 +61,19 @@ class CleanupRegistry {
   /// True once CleanUp ran: nothing may be committed after it.
   bool stopped() const { return stopped_; }
 
-  /// Kills the children (SIGTERM, then SIGKILL), removes the paths, prints
-  /// one line and exits with 128 + `signal_number`, all under the
+  /// Kills the children (SIGTERM, then SIGKILL), removes the paths, the lock
+  /// files and the created (still empty) parent folders, prints one line
+  /// and exits with 128 + `signal_number`, all under the
   /// registry's lock, so no other thread creates anything after it. Called
   /// by the signal thread with commit_mutex held.
   [[noreturn]] void CleanUpAndExit(int signal_number);
 
  private:
-  std::mutex mutex_;
+  std::recursive_mutex mutex_;
   std::mutex commit_mutex_;
   std::set<std::string> paths_;
+  std::set<std::string> lock_files_;
+  std::vector<std::string> created_folders_;  ///< in the order made
   std::set<pid_t> children_;
   bool stopped_ = false;
 };

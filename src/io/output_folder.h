@@ -3,18 +3,28 @@
 
 // A job's output folder, written as a whole. The folder belongs to the job:
 //
-//  1. Claim: `dir` is checked: not empty, not an existing file, and if it
-//     exists, the tool's own (it carries the marker file `.antenna-output`
-//     and holds no folder) or empty. No folder above it may be a job's
-//     output folder or be claimed by a running job (its commit would
-//     replace `dir` with it), and `dir` may not be one of `inputs` or lie
-//     above or below one. It is locked through `<parent>/.<name>.lock`
-//     (flock; a second writer gets an error naming the holder's pid).
-//     Leftovers of killed runs (`.<name>.staging-<pid>` folders holding
-//     only the marker or nothing, whose pid is dead) are removed; a folder
-//     of that prefix that is not the tool's own is never touched.
+//  1. Claim: `dir` is checked: not empty, not an existing file, not a
+//     symbolic link, and if it exists, the tool's own (it carries the
+//     marker file `.antenna-output` and holds only regular files) or empty.
+//     The folders above it may be symbolic links to folders (followed); a
+//     loop of links is refused. No folder above it may be a job's output
+//     folder or be claimed by a running job (its commit would replace `dir`
+//     with it), and `dir` may not be one of `inputs` or lie above or below
+//     one. It is locked through `<parent>/.<name>.lock` (flock; a second
+//     writer gets an error naming the holder's pid). The lock file is
+//     opened without following links and taken only if the tool could have
+//     made it: a regular file with one link, empty or holding a pid;
+//     anything else at that path (a link, a hard link to a user's file, a
+//     FIFO, a file with other content) is refused and left alone.
+//     Leftovers of killed runs are removed: `.<name>.staging-<pid>[-<k>]`
+//     folders of a dead pid that hold only regular files and whose marker
+//     names `<name>` as the folder they were written for (or that are
+//     empty). A folder of that name whose marker names another folder (a
+//     job's output called `.x.staging-7`), or that is not the tool's own,
+//     is never touched.
 //  2. Write: every file goes into a fresh staging folder beside `dir`,
-//     which starts with the marker.
+//     which starts with the marker (naming `dir`'s name); a name taken by
+//     something else gets the next free `-<k>` suffix.
 //  3. Commit: the target is checked again (a folder that appeared inside it,
 //     or in its place, while the job ran is refused: OutputFolderError), the
 //     staging folder is swapped with `dir` in one renameat2(RENAME_EXCHANGE)
@@ -23,9 +33,12 @@
 //     complete one.
 //
 // A claim that is never committed (bad input found while the job ran, a
-// failure) leaves nothing: the staging folder, the lock file and every
-// parent folder the claim created are removed again.
+// failure, a full disk when the lock's pid is written, SIGINT/SIGTERM/
+// SIGHUP) leaves nothing: the staging folder, the lock file and every
+// parent folder the claim created are removed again (a signal's cleanup
+// through the CleanupRegistry, where each is registered as it is made).
 
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -70,6 +83,18 @@ class OutputFolder {
   void Commit();
 
  private:
+  /// How often a busy lock (or a lock file that changed under us) is tried
+  /// again, 5 ms apart, before the claim is refused.
+  static constexpr int kLockAttempts = 200;
+
+  /// The claim after the path checks: parent folders, the lock, the dead
+  /// staging folders. Throws; the constructor then
+  /// Release()s what was made.
+  void Claim(const std::vector<std::filesystem::path>& missing);
+  /// Undoes the claim (staging folder unless committed, lock file, parent
+  /// folders the claim made while still empty), atomically with respect
+  /// to a signal.
+  void Release();
   void CheckTargetIsStillOurs() const;
 
   std::string dir_, parent_, base_, staging_, lock_path_;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <thread>
@@ -149,6 +150,31 @@ void AddLoopMargins(const DesignPlant& plant, DesignJobResult* r) {
 
 }  // namespace
 
+namespace {
+
+// A design whose loop is not stable is no design, whatever the solver said
+// (a structure that cannot move an eigenvalue off the axis converges there).
+void RequireStableLoop(DesignJobResult* r) {
+  if (r->termination != DesignTermination::kConverged || r->closed_loop.stable) return;
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "; the designed loop is not stable: its slowest decay rate is %.3g 1/s, not above the stability floor "
+                "of %.3g 1/s",
+                r->closed_loop.slowest_decay_rate_per_s, kStabilityFloorPerS);
+  r->termination = DesignTermination::kUnstableLoop;
+  r->message += buf;
+}
+
+}  // namespace
+
+DesignTermination NoStartTermination(const std::vector<DesignStart>& starts) {
+  if (starts.empty()) return DesignTermination::kStartFailed;
+  const DesignTermination first = starts.front().termination;
+  return first == DesignTermination::kStartFailed || first == DesignTermination::kTimeLimit
+             ? first
+             : DesignTermination::kSolverFailed;
+}
+
 void VerifyDesign(const AntennaModel& model, const DesignJobInput& in, const FormulationOptions* formulation,
                   DesignJobResult* r) {
   // Verification by simulation from the post-maneuver state.
@@ -170,8 +196,10 @@ void VerifyDesign(const AntennaModel& model, const DesignJobInput& in, const For
   check.saturation_Nm = in.verification.saturation_Nm;
   r->nonlinear = RunResponseJob(model, check);
   r->verified = true;
-  if (!formulation) {
-    r->constraint_violation = std::max(0.0, r->linear.peak_torque_Nm - in.verification.saturation_Nm);
+  if (!formulation) {  // EIGOP's violation: its linear verification's (unknown if that did not finish)
+    r->constraint_violation = r->linear.simulation.integration.completed()
+                                  ? std::max(0.0, r->linear.peak_torque_Nm - in.verification.saturation_Nm)
+                                  : std::numeric_limits<double>::quiet_NaN();
   }
   const auto fail_verification = [&](const std::string& what) {
     if (r->termination != DesignTermination::kConverged) return;
@@ -237,6 +265,13 @@ DesignStartsResult SolveDesignStarts(const std::vector<FormulationMember>& membe
       st->constraint_violation = std::numeric_limits<double>::infinity();
       st->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
+    // A start that begins after the time limit does no work at all (no
+    // formulation, no re-check): it ends time_limit with nothing to report.
+    if (control && control->TimeUp()) {
+      st->objective_at_start = std::numeric_limits<double>::quiet_NaN();
+      st->started = false;
+      return give_up(DesignTermination::kTimeLimit, "not started: the time limit was reached before this start");
+    }
     const std::string cannot_evaluate = "the start's closed loop cannot be evaluated: ";
     try {
       st->objective_at_start = RecheckMembers(members, st->initial_gains, f).objective;
@@ -386,6 +421,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
     SetController(in.formulation.controller, model.normalization_kgm2(), &r);
     r.closed_loop = AnalyzeDesignClosedLoop(plant, r.gains_report, in.formulation.controller);
     AddLoopMargins(plant, &r);
+    RequireStableLoop(&r);
     FormulationOptions f = in.formulation;
     f.objective = ObjectiveNamed(in.method).name();
     VerifyDesign(model, in, &f, &r);
@@ -451,8 +487,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
     r.solver = SolverDisplayName(solver.algorithm);
     if (r.best_start < 0) {
       r.best_start = 0;
-      r.termination = r.starts[0].termination == DesignTermination::kStartFailed ? DesignTermination::kStartFailed
-                                                                                 : DesignTermination::kSolverFailed;
+      r.termination = NoStartTermination(r.starts);
       r.solver_termination = r.starts[0].solver_termination;
       r.message = "no start could be evaluated: " + r.starts[0].message;
       r.design_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -484,6 +519,7 @@ DesignJobResult RunDesignJob(const AntennaModel& model, const DesignJobInput& in
   SetController(controller, model.normalization_kgm2(), &r);
   r.closed_loop = AnalyzeDesignClosedLoop(plant, r.gains_report, controller);
   AddLoopMargins(plant, &r);
+  RequireStableLoop(&r);
 
   // The re-check (design/recheck.h, computed for every start), never the
   // solver's code, decides.

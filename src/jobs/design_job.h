@@ -37,8 +37,9 @@ enum class DesignTermination {
   kStartFailed,         ///< no start: the EIGOP start or the own maneuver failed, or no start could be evaluated
   kVerificationFailed,  ///< a verification run did not complete, or exceeded u_max
   kTimeLimit,           ///< antenna run --time-limit
+  kUnstableLoop,        ///< the designed loop is not stable (kStabilityFloorPerS)
 };
-inline constexpr EnumNames<DesignTermination, 8> kDesignTerminationNames{{{
+inline constexpr EnumNames<DesignTermination, 9> kDesignTerminationNames{{{
     {DesignTermination::kConverged, "converged"},
     {DesignTermination::kBudgetExhausted, "budget_exhausted"},
     {DesignTermination::kNoProgress, "no_progress"},
@@ -47,6 +48,7 @@ inline constexpr EnumNames<DesignTermination, 8> kDesignTerminationNames{{{
     {DesignTermination::kStartFailed, "start_failed"},
     {DesignTermination::kVerificationFailed, "verification_failed"},
     {DesignTermination::kTimeLimit, "time_limit"},
+    {DesignTermination::kUnstableLoop, "unstable_loop"},
 }}};
 inline const char* ToString(DesignTermination t) { return kDesignTerminationNames.Name(t); }
 
@@ -124,6 +126,9 @@ struct DesignStart {
   /// variables, design/kkt_check.h).
   KktReport kkt;
   double slack_lag = 0.0;  ///< OptimizationResult::slack_lag
+  /// False for a start that began after the time limit and did nothing
+  /// (termination time_limit; no objective, no violation to report).
+  bool started = true;
 };
 
 struct DesignJobResult {
@@ -186,6 +191,11 @@ void VerifyDesign(const AntennaModel& model, const DesignJobInput& in, const For
                   DesignJobResult* r);
 
 /// The starts of a multi-start optimization, solved.
+/// The termination of a design none of whose starts could be evaluated:
+/// the first start's if it is start_failed or time_limit (the limit came
+/// before any start was evaluated), else solver_failed.
+DesignTermination NoStartTermination(const std::vector<DesignStart>& starts);
+
 struct DesignStartsResult {
   std::vector<DesignStart> starts;  ///< one per point, in order
   /// The best converged start that passes the re-check (the lowest index

@@ -578,9 +578,7 @@ bool RobustDesigner::TakeDesign() {
   r_.solver = SolverDisplayName(solver_.algorithm);
   if (!design_.has_gains) {
     r_.best_start = 0;
-    r_.termination = r_.starts.empty() || r_.starts[0].termination == DesignTermination::kStartFailed
-                         ? DesignTermination::kStartFailed
-                         : DesignTermination::kSolverFailed;
+    r_.termination = NoStartTermination(r_.starts);
     r_.message = "no start could be evaluated on the model set" + (r_.starts.empty() ? "" : ": " + r_.starts[0].message);
     r_.design_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     return false;

@@ -119,16 +119,23 @@ void ReadEigop(YamlMap& m, EigopOptions* e) {
   if (m.Has("initial_gains")) e->initial_gains = ReadGains(m, "initial_gains");
 }
 
+// A verification run. One cut short (the time limit, a failed step) says
+// how far it got and gives no values: a peak or an energy of part of the
+// run is not the run's.
 json Verification(const ResponseJobResult& r) {
-  json j = {{"peak_torque_Nm", r.peak_torque_Nm},
-            {"peak_dish_angle_rad", r.peak_dish_angle_rad},
-            {"saturated", r.saturated},
-            {"termination", ToString(r.simulation.integration.termination)}};
+  const IntegrationResult& run = r.simulation.integration;
+  json j = {{"termination", ToString(run.termination)}};
+  if (!run.completed()) {
+    if (!run.t.empty()) j["reached_s"] = run.t.back();
+    return j;
+  }
+  j["peak_torque_Nm"] = r.peak_torque_Nm;
+  j["peak_dish_angle_rad"] = r.peak_dish_angle_rad;
+  j["saturated"] = r.saturated;
   if (!r.simulation.energy_J.empty()) j["final_energy_J"] = r.simulation.energy_J.back();
   if (r.settling_time_s >= 0) j["settling_time_s"] = r.settling_time_s;
   return j;
 }
-
 
 json ValuesJson(const std::vector<std::string>& keys, const std::vector<double>& values) {
   json j = json::object();
@@ -337,7 +344,11 @@ json Summary(const DesignJobResult& r) {
       if (std::isfinite(st.objective_at_start)) row["objective_at_start"] = st.objective_at_start;
       if (std::isfinite(st.objective)) row["objective"] = st.objective;
       if (std::isfinite(st.constraint_violation)) row["constraint_violation"] = st.constraint_violation;
-      if (!std::isfinite(st.objective) || !std::isfinite(st.constraint_violation)) row["unbounded"] = true;
+      if (!st.started) {
+        row["started"] = false;
+      } else if (!std::isfinite(st.objective) || !std::isfinite(st.constraint_violation)) {
+        row["unbounded"] = true;
+      }
       starts.push_back(row);
     }
     j["starts"] = starts;
@@ -380,15 +391,19 @@ json Summary(const DesignJobResult& r) {
   j["closed_loop"]["omega_rad_s"] = r.closed_loop.omega_rad_s;
   j["closed_loop"]["slowest_decay_rate_per_s"] = r.closed_loop.slowest_decay_rate_per_s;
   j["closed_loop"]["stable"] = r.closed_loop.stable;
-  // An unstable design has an unbounded torque: no number, a flag.
+  // An unstable design has an unbounded torque: no number, a flag. NaN:
+  // not known (EIGOP's violation is its linear verification's, which did
+  // not finish).
   if (std::isfinite(r.constraint_violation)) {
     j["constraint_violation"] = r.constraint_violation;
-  } else {
+  } else if (!std::isnan(r.constraint_violation)) {
     j["constraint_violation_unbounded"] = true;
   }
   if (r.verified) {
-    j["peak_torque_Nm"] = r.linear.peak_torque_Nm;
-    if (r.linear.settling_time_s >= 0) j["settling_time_s"] = r.linear.settling_time_s;
+    if (r.linear.simulation.integration.completed()) {
+      j["peak_torque_Nm"] = r.linear.peak_torque_Nm;
+      if (r.linear.settling_time_s >= 0) j["settling_time_s"] = r.linear.settling_time_s;
+    }
     j["verification"]["linear"] = Verification(r.linear);
     j["verification"]["nonlinear_clipped"] = Verification(r.nonlinear);
   }
