@@ -22,7 +22,9 @@ const OptionSchema<SlewDesignOptions>& SlewDesignOptionSchema() {
       IntegerOption("switches", &O::switches, 0, kMaxSwitchFractions,
                     "symmetric switch fractions of the slew (0: the bang-bang)"),
       IntegerOption("starts", &O::starts, 1, O::kMaxStarts, "COBYLA starts: start 0 evenly spaced, the others random"),
-      NumberOption("window_s", &O::window_s, OpenClosed(0.0, 1000.0), "s", "the pointing error is held after the slew for this long"),
+      NumberOption("window_s", &O::window_s, OpenClosed(0.0, 1000.0), "s", "the pointing error is held for this long"),
+      NumberOption("window_delay_s", &O::window_delay_s, Closed(0.0, 1000.0), "s",
+                   "the window starts this long after the slew ends"),
       NumberOption("margin", &O::margin, OpenClosed(0.0, 1.0), "", "the pointing error at most margin times the band"),
       IntegerOption("max_evaluations", &O::max_evaluations, 10, 100000, "per start and phase"),
       NumberOption("output_step_s", &O::output_step_s, OpenClosed(0.0, 1.0), "s", "sampling of the pointing error"),
@@ -70,6 +72,10 @@ struct Evaluator {
   double last_trim_rad = 0.0;  ///< the trim of the last evaluation
   double cached_shift_s = 0.0;
   double last_shift_s = 0.0;   ///< its middle switch shift
+  /// The last evaluation's e_max location and the window it reaches
+  /// (SlewDesignStart::max_error_after_slew_s, within_bound_after_s).
+  double last_worst_after_s = 0.0, cached_worst_after_s = 0.0;
+  double last_within_after_s = -1.0, cached_within_after_s = -1.0;
 
   std::vector<double> Fractions(const std::vector<double>& x) const { return {x.begin(), x.begin() + k}; }
 
@@ -99,6 +105,8 @@ struct Evaluator {
     if (has_cache && x == cached_x) {
       last_trim_rad = cached_trim_rad;
       last_shift_s = cached_shift_s;
+      last_worst_after_s = cached_worst_after_s;
+      last_within_after_s = cached_within_after_s;
       return cached_g;
     }
     if (options->control && options->control->TimeUp()) throw TimeLimitReached{};
@@ -159,20 +167,38 @@ struct Evaluator {
       last_trim_rad = in.angle_trim_rad;
       in.gains_si = base->gains_si;
       BuildSlewProfile(models->front(), in, &r);
-      in.horizon_s = r.slew_end_s + options->window_s;
+      in.horizon_s = r.slew_end_s + options->window_delay_s + options->window_s;
       in.output_points = static_cast<int>(std::min(
           static_cast<double>(kMaxOutputPoints), std::ceil(in.horizon_s / options->output_step_s) + 1.0));
-      double worst = 0.0;
+      // e_max over the window, and from when on (after the slew) the error
+      // stays within the bound up to the window's end.
+      const double bound = options->margin * base->band_rad;
+      double worst = 0.0, worst_after = 0.0, within_after = 0.0;
       for (const AntennaModel& model : *models) {
         SimulateSlew(model, in, &r);
         const IntegrationResult& traj = r.simulation.integration;
         if (!traj.completed()) {
           worst = std::numeric_limits<double>::infinity();
+          within_after = -1.0;
           break;
         }
-        for (size_t i = 0; i < traj.t.size(); ++i)
-          if (traj.t[i] >= r.slew_end_s) worst = std::max(worst, std::abs(r.pointing_error_rad[i]));
+        const double window_start = r.slew_end_s + options->window_delay_s;
+        for (size_t i = 0; i < traj.t.size(); ++i) {
+          if (traj.t[i] < r.slew_end_s) continue;
+          const double e = std::abs(r.pointing_error_rad[i]);
+          if (traj.t[i] >= window_start && e > worst) {
+            worst = e;
+            worst_after = traj.t[i] - r.slew_end_s;
+          }
+          if (e > bound) {
+            // outside at this sample: within at the next one at best
+            within_after = i + 1 < traj.t.size() ? std::max(within_after, traj.t[i + 1] - r.slew_end_s) : -1.0;
+          }
+        }
+        if (within_after < 0.0) break;
       }
+      last_worst_after_s = worst_after;
+      last_within_after_s = within_after;
       g = std::isfinite(worst) ? worst / base->band_rad - options->margin : kInvalidPenalty;
     }
     has_cache = true;
@@ -180,6 +206,8 @@ struct Evaluator {
     cached_g = g;
     cached_trim_rad = last_trim_rad;
     cached_shift_s = last_shift_s;
+    cached_worst_after_s = last_worst_after_s;
+    cached_within_after_s = last_within_after_s;
     return g;
   }
 };
@@ -214,6 +242,8 @@ void SolveStart(const std::vector<AntennaModel>& models, const SlewOptions& base
     st->angle_trim_rad = ev.last_trim_rad;
     st->middle_shift_s = ev.last_shift_s;
     st->slew_end_s = ev.Duration(x, ev.last_trim_rad);
+    st->max_error_after_slew_s = ev.last_worst_after_s;
+    st->within_bound_after_s = ev.last_within_after_s;
     st->termination = t;
     st->message = message;
     st->evaluations = ev.evaluations;

@@ -9,8 +9,9 @@
 // model with the damping that follows the slew.
 //
 //   minimize   T(s, trim)                       (closed form, torque_profile.h)
-//   subject to e_max(s, trim) = max over the models and t in [T, T + window]
-//              of |dish pointing error(t)| <= margin * band
+//   subject to e_max(s, trim) = max over the models and t in
+//              [T + delay, T + delay + window] of |dish pointing error(t)|
+//              <= margin * band
 //              s_1 < s_2 < ... < s_k inside (0, 1/2)
 //
 // What works on this structure is switches: 0 with a shaper (ZVD on mode 1,
@@ -42,7 +43,11 @@ struct SlewDesignOptions {
   int switches = 2;
   int starts = 8;                ///< [1, kMaxStarts]; start 0 is evenly spaced, the others random
   unsigned seed = 1;             ///< of the random starts
-  double window_s = 60.0;        ///< after the slew, (0, 1000] s
+  double window_s = 60.0;        ///< how long the error is held, (0, 1000] s
+  /// The window starts this long after the slew ends, [0, 1000] s: 0 asks
+  /// for quiet at once; a delay lets the damping settle the residual
+  /// vibration first.
+  double window_delay_s = 0.0;
   double margin = 0.5;           ///< e_max <= margin * band, (0, 1]
   int max_evaluations = 400;     ///< per start and phase, [10, 100000]
   double output_step_s = 0.05;   ///< sampling of the pointing error, (0, 1] s
@@ -84,6 +89,13 @@ struct SlewDesignStart {
   double middle_shift_s = 0.0;
   double slew_end_s = 0.0;          ///< T at the end of the start
   double max_pointing_error_rad = 0.0;  ///< e_max at the end of the start
+  /// Where e_max is reached, in s after the slew's end (over the models).
+  double max_error_after_slew_s = 0.0;
+  /// From this long after the slew's end on [s], the error stays within
+  /// margin * band up to the window's end on every model: the window this
+  /// profile reaches (<= window_delay_s where the constraint holds); -1 if
+  /// the error is outside at the window's end.
+  double within_bound_after_s = -1.0;
   int evaluations = 0;              ///< both phases
   SlewDesignTermination termination = SlewDesignTermination::kSolverFailed;
   std::string message;

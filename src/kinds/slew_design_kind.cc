@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "io/json_format.h"
 #include "kinds/option_reading.h"
@@ -96,14 +97,21 @@ JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const
               {"middle_shift_s", s.middle_shift_s},
               {"slew_end_s", s.slew_end_s},
               {"max_pointing_error_after_slew_rad", s.max_pointing_error_rad},
+              {"max_error_after_slew_s", s.max_error_after_slew_s},
               {"evaluations", s.evaluations},
               {"termination", kSlewDesignTerminationNames.Name(s.termination)},
               {"wall_time_s", s.wall_time_s}};
+    if (s.within_bound_after_s >= 0.0) {
+      j["within_bound_after_s"] = s.within_bound_after_s;
+    } else {
+      j["within_bound_at_window_end"] = false;
+    }
     if (!s.message.empty()) j["message"] = s.message;
     starts.push_back(j);
   }
   json design = {{"switches", in.design.switches},
                  {"window_s", in.design.window_s},
+                 {"window_delay_s", in.design.window_delay_s},
                  {"margin", in.design.margin},
                  {"stiffness_scalings", in.design.stiffness_scalings},
                  {"robust_correction", in.design.robust_correction},
@@ -136,9 +144,13 @@ JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const
   out.summary["resolved_options"]["design"] = OptionsJson(SlewDesignOptionSchema(), in.design);
   out.summary["resolved_options"]["design"]["seed"] = in.design.seed;
   out.summary["resolved_options"]["integrator"] = OptionsJson(IntegratorOptionSchema(), in.slew.integrator);
-  char why[200];
+  char why[240];
   std::snprintf(why, sizeof why, "no start found a slew after which the dish stays within %.3g urad for %.3g s",
                 in.design.margin * in.slew.band_rad * 1e6, in.design.window_s);
+  if (in.design.window_delay_s > 0.0) {
+    std::snprintf(why + std::strlen(why), sizeof why - std::strlen(why), " from %.3g s after it",
+                  in.design.window_delay_s);
+  }
   // Starts stopped by the time limit, none converged: the limit, not
   // infeasibility, ended the job.
   bool timed_out = false;
@@ -156,6 +168,9 @@ JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const
     return out;
   }
   out.summary.update(SlewSummary(*r.best_input, *r.verification));
+  // The verified profile as `slew.profile:` keys: a `kind: slew` problem
+  // with this slew's keys and these evaluates it without designing.
+  out.summary["design"]["profile_as_slew_job"] = SlewProfileKeys(*r.best_input);
   AddSlewTables(*r.verification, &out);
   out.plot_csv = "slew.csv";
   out.plots = SlewPlots(*r.verification);
@@ -170,10 +185,29 @@ JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const
     const SlewDesignStart& v = r.design.starts[r.verified_start];
     out.success = false;
     out.termination = kSlewDesignJobTerminationNames.Name(SlewDesignJobTermination::kInfeasible);
-    char more[120];
-    std::snprintf(more, sizeof more, " (least: %.3g urad, start %d, verified and written)",
-                  v.max_pointing_error_rad * 1e6, r.verified_start);
-    out.failure = std::string(why) + more;
+    // Which constraint binds and by how much, and the window the profile
+    // does reach (design.window_delay_s from which it would be met).
+    const double bound = in.design.margin * in.slew.band_rad;
+    char more[320];
+    std::snprintf(more, sizeof more, " (least: %.3g urad at %.3g s after the slew, %.3g urad above the bound; ",
+                  v.max_pointing_error_rad * 1e6, v.max_error_after_slew_s, (v.max_pointing_error_rad - bound) * 1e6);
+    std::string reached = more;
+    if (v.within_bound_after_s >= 0.0) {
+      std::snprintf(more, sizeof more, "within it from %.4g s after the slew on, so design.window_delay_s: %.4g is met; ",
+                    v.within_bound_after_s, v.within_bound_after_s);
+    } else {
+      std::snprintf(more, sizeof more, "still outside it at the window's end; ");
+    }
+    reached += more;
+    std::snprintf(more, sizeof more, "start %d, verified and written)", r.verified_start);
+    out.failure = std::string(why) + reached + more;
+    out.summary["design"]["binding"] = {
+        {"constraint", "window"},
+        {"bound_rad", bound},
+        {"max_pointing_error_rad", v.max_pointing_error_rad},
+        {"excess_rad", v.max_pointing_error_rad - bound},
+        {"at_s_after_slew", v.max_error_after_slew_s}};
+    if (v.within_bound_after_s >= 0.0) out.summary["design"]["binding"]["within_bound_after_s"] = v.within_bound_after_s;
   }
   if (out.success && !r.verification->time_to_quiet_s) {
     out.success = false;

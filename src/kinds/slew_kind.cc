@@ -198,6 +198,29 @@ void ResolveSlewGains(const AntennaModel& model, SlewJobInput* in, nlohmann::jso
 
 nlohmann::json SlewSummary(const SlewJobInput& in, const SlewJobResult& r) { return Summary(in, r); }
 
+nlohmann::json SlewProfileKeys(const SlewJobInput& in) {
+  json p = {{"type", kSlewProfileKindNames.Name(SlewProfileKind::kSymmetricSwitches)},
+            {"fractions", in.switch_fractions},
+            {"angle_trim_urad", 1e6 * in.angle_trim_rad},
+            {"middle_shift_s", in.middle_shift_s}};
+  if (!in.shaped_modes.empty()) {
+    bool ei = in.mode_shapers.empty() && in.shaper == ShaperKind::kEi;
+    if (in.mode_shapers.empty()) {
+      p["shaper"] = kShaperKindNames.Name(in.shaper);
+    } else {
+      json kinds = json::array();
+      for (ShaperKind k : in.mode_shapers) {
+        kinds.push_back(kShaperKindNames.Name(k));
+        ei = ei || k == ShaperKind::kEi;
+      }
+      p["shaper"] = kinds;
+    }
+    p["modes"] = in.shaped_modes;
+    if (ei) p["ei_tolerance"] = in.ei_tolerance;
+  }
+  return p;
+}
+
 void SetStiffnessCasesEnding(const SlewJobResult& r, JobOutcome* out) {
   if (!out->success) return;
   if (const SlewStiffnessCase* c = r.FirstIncompleteCase()) {

@@ -24,6 +24,11 @@ void ResolveSlewGains(const AntennaModel& model, SlewJobInput* input, nlohmann::
 
 /// The slew job's summary, slew.csv and plots (shared with slew_design).
 nlohmann::json SlewSummary(const SlewJobInput& input, const SlewJobResult& result);
+/// The `slew.profile:` keys of a symmetric_switches profile (its fractions,
+/// trims and shaper, as ReadSlewSection reads them): pasted into a `kind:
+/// slew` problem with the same slew keys, they evaluate that profile without
+/// designing it.
+nlohmann::json SlewProfileKeys(const SlewJobInput& input);
 /// A stiffness case that did not complete makes the job a failure with that
 /// case's termination (if it is not one already).
 void SetStiffnessCasesEnding(const SlewJobResult& result, JobOutcome* out);
