@@ -4,6 +4,7 @@ add_executable(antenna_tests
   appendix_test.cc
   cantilever_test.cc
   design_test.cc
+  drivers_reliability_test.cc
   eigen_analysis_test.cc
   fast_simulator_test.cc
   fe_job_test.cc

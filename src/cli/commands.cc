@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -182,13 +184,37 @@ int Merge(const std::vector<std::string>& dirs, const std::optional<std::string>
 int ReproduceReport(const std::string& problems_dir, const std::string& out_dir, CleanupRegistry* cleanup) {
   ReproductionReport report;
   const int status = Guarded("reproduce", [&] {
-    report = Reproduce(problems_dir);
-    if (!out_dir.empty()) {
-      for (JobOutput& out : report.outputs) {
-        const std::string name = out.summary.value("problem", "problem");
-        OutputFolder folder((std::filesystem::path(out_dir) / name).string(), cleanup);
-        WriteJobOutput(&out, name, false, &folder);
+    // --out: every problem's folder is claimed before the first job runs
+    // (one that cannot be used, a user's folder say, is exit 2 with nothing
+    // written), then each is written when all have run.
+    // Claims end in the reverse order (a later one may hold a lock file in
+    // a parent folder an earlier one made and removes).
+    struct Claims {
+      std::vector<std::unique_ptr<OutputFolder>> folders;
+      ~Claims() {
+        while (!folders.empty()) folders.pop_back();
       }
+    } claims;
+    const auto claim = [&](const std::vector<Problem>& problems) {
+      if (out_dir.empty()) return;
+      std::map<std::string, std::string> file_of;
+      for (const Problem& problem : problems) {
+        const auto [it, fresh] = file_of.emplace(problem.name, problem.file);
+        if (!fresh) {
+          throw OutputFolderError("--out " + Printable(out_dir, 100) + ": two problems name " + problem.name + " (" +
+                                  Printable(it->second, 100) + ", " + Printable(problem.file, 100) +
+                                  "); nothing written");
+        }
+      }
+      for (const Problem& problem : problems) {
+        claims.folders.push_back(
+            std::make_unique<OutputFolder>((std::filesystem::path(out_dir) / problem.name).string(), cleanup));
+      }
+    };
+    report = Reproduce(problems_dir, claim);
+    for (size_t i = 0; i < claims.folders.size() && i < report.outputs.size(); ++i) {
+      JobOutput& out = report.outputs[i];
+      WriteJobOutput(&out, out.summary.value("problem", "problem"), false, claims.folders[i].get());
     }
     return kExitOk;
   });

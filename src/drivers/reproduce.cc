@@ -8,16 +8,25 @@
 
 namespace antenna {
 
-ReproductionReport Reproduce(const std::string& directory) {
+ReproductionReport Reproduce(const std::string& directory,
+                             const std::function<void(const std::vector<Problem>&)>& before_running) {
   const std::vector<std::string> files = ProblemFilesIn(directory);
 
+  // Every file is read before the first job runs: a bad one (or an output
+  // folder the caller cannot claim) stops the command before any work.
   ReproductionReport report;
+  std::vector<Problem> problems;
   for (const std::string& file : files) {
-    const Problem problem = LoadProblem(file);
+    Problem problem = LoadProblem(file);
     if (problem.published.empty()) {  // nothing of the report to compare
       report.skipped.push_back(file);
       continue;
     }
+    problems.push_back(std::move(problem));
+  }
+  if (before_running) before_running(problems);
+  for (const Problem& problem : problems) {
+    const std::string& file = problem.file;
     JobOutput out = RunProblem(problem);
     if (!out.success) {  // a failed job reproduces nothing
       ReproductionRow row;

@@ -5,6 +5,7 @@
 // number the report prints (the problems' `published` lists) with the
 // computed one.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,9 +37,14 @@ struct ReproductionReport {
 };
 
 /// Runs every *.yaml under `directory` (sorted by name) that lists published
-/// numbers; the others are validated and skipped. Throws ProblemError
-/// for a bad problem file or a published path the summary does not have.
-ReproductionReport Reproduce(const std::string& directory);
+/// numbers; the others are validated and skipped. Every file is read and
+/// validated before the first job runs; `before_running` (if given) then
+/// sees the problems that will run, in order, and may throw to stop before
+/// any work (antenna reproduce --out claims their output folders there).
+/// Throws ProblemError for a bad problem file or a published path the
+/// summary does not have.
+ReproductionReport Reproduce(const std::string& directory,
+                             const std::function<void(const std::vector<Problem>&)>& before_running = {});
 
 }  // namespace antenna
 

@@ -1,0 +1,75 @@
+// The drivers (reproduce, run --shard, merge, golden) trusted with folders
+// and with the golden files: items 11, 12, 13 and 24 of issue 31, each
+// through the real CLI as a user meets it (MatchNearest also directly).
+// design/inputs.md ("The drivers") lists every case with its exit code and
+// message.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli_test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSource = ANTENNA_SOURCE_DIR;
+const std::string kReport = kSource + "/problems/report-1992";
+
+class DriversReliability : public antenna::testing::CliTest {
+ protected:
+  DriversReliability() : CliTest("antenna-drivers-") {}
+
+  // A Monte Carlo of 20 members (a second or so).
+  std::string MonteCarlo() {
+    return Problem(
+        "name: t/mc\nkind: montecarlo\nvariant: consistent\n"
+        "montecarlo:\n  gains: {units: report, values: [-0.02962710727, 0.02306327029, 0.002000000064, "
+        "-0.002703838458, 0.01087222561, -0.01886248382, 0.002161643749, 0.002044325121]}\n"
+        "uncertainty:\n  sampling: random\n  samples: 20\n  seed: 1\n"
+        "  parameters: {mast: {base_stiffness_Nm_per_rad: {factor: [0.8, 1.2]}}}\n",
+        "mc.yaml");
+  }
+  nlohmann::json ReadJson(const fs::path& p) { return nlohmann::json::parse(Read(p)); }
+  void WriteJson(const fs::path& p, const nlohmann::json& j) { std::ofstream(p) << j.dump(2) << "\n"; }
+};
+
+// 11. reproduce --out claims every problem's folder before the first job
+// runs: a user's folder as one target is exit 2 with nothing written (it
+// used to commit the other problems' folders first).
+TEST_F(DriversReliability, Item11ReproduceOutChecksEveryTargetBeforeTheWork) {
+  const fs::path problems = dir_ / "problems", out = dir_ / "R";
+  fs::create_directories(problems);
+  fs::copy_file(kReport + "/modes-blocked.yaml", problems / "modes-blocked.yaml");  // runs first
+  fs::copy_file(kReport + "/modes-free.yaml", problems / "modes-free.yaml");
+  fs::create_directories(out / "report-1992" / "modes-free");
+  std::ofstream(out / "report-1992" / "modes-free" / "notes.txt") << "mine\n";
+  EXPECT_EQ(Antenna("reproduce --problems " + problems.string() + " --out " + out.string()), 2) << Err();
+  EXPECT_NE(Err().find("holds something other than a job's output"), std::string::npos) << Err();
+  EXPECT_EQ(Lines(Err()), 1) << Err();
+  EXPECT_EQ(Out(), "");
+  EXPECT_FALSE(fs::exists(out / "report-1992" / "modes-blocked")) << "written before the refusal";
+  EXPECT_EQ(Read(out / "report-1992" / "modes-free" / "notes.txt"), "mine\n");
+
+  // Two problems of one name would write one folder twice: exit 2 first.
+  fs::remove_all(out);
+  std::ofstream(problems / "modes-free-again.yaml") << Read(kReport + "/modes-free.yaml");
+  EXPECT_EQ(Antenna("reproduce --problems " + problems.string() + " --out " + out.string()), 2) << Err();
+  EXPECT_NE(Err().find("two problems name report-1992/modes-free ("), std::string::npos) << Err();
+  EXPECT_EQ(Lines(Err()), 1) << Err();
+  EXPECT_FALSE(fs::exists(out));
+
+  // Usable targets: every folder written, as before.
+  fs::remove(problems / "modes-free-again.yaml");
+  ASSERT_EQ(Antenna("reproduce --problems " + problems.string() + " --out " + out.string()), 0) << Err();
+  EXPECT_TRUE(fs::exists(out / "report-1992" / "modes-blocked" / "summary.json"));
+  EXPECT_TRUE(fs::exists(out / "report-1992" / "modes-free" / "summary.json"));
+}
+
+}  // namespace
