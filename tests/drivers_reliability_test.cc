@@ -72,4 +72,32 @@ TEST_F(DriversReliability, Item11ReproduceOutChecksEveryTargetBeforeTheWork) {
   EXPECT_TRUE(fs::exists(out / "report-1992" / "modes-free" / "summary.json"));
 }
 
+// 12. --shard 0/1 (and --shard 1 with SLURM_ARRAY_TASK_ID=0) is a shard:
+// its own folder results/<name>-shards/shard-0-of-1, never the single
+// run's, and antenna merge takes it.
+TEST_F(DriversReliability, Item12OneShardIsAShard) {
+  const std::string file = MonteCarlo();
+  ASSERT_EQ(Antenna("run " + file + " --shard 0/1 --quiet", "", dir_.string()), 0) << Err();
+  const fs::path shard = dir_ / "results" / "t" / "mc-shards" / "shard-0-of-1";
+  EXPECT_FALSE(fs::exists(dir_ / "results" / "t" / "mc")) << "a shard wrote the single run's folder";
+  ASSERT_TRUE(fs::exists(shard / "summary.json"));
+  const nlohmann::json s = Summary(shard);
+  EXPECT_EQ(s["shard"]["count"], 1);
+  EXPECT_EQ(s["shard"]["first_member"], 0);
+  EXPECT_EQ(s["shard"]["end_member"], 20);
+  EXPECT_TRUE(fs::exists(shard / "problem.yaml"));
+  ASSERT_EQ(Antenna("merge " + shard.string() + " --no-plots --out " + (dir_ / "merged").string()), 0) << Err();
+  ASSERT_EQ(Antenna("run " + file + " --quiet --no-plots --out " + (dir_ / "whole").string()), 0) << Err();
+  EXPECT_EQ(Read(dir_ / "merged" / "members.csv"), Read(dir_ / "whole" / "members.csv"));
+  EXPECT_EQ(Summary(dir_ / "merged")["stable_fraction"], Summary(dir_ / "whole")["stable_fraction"]);
+
+  fs::remove_all(dir_ / "results");
+  ASSERT_EQ(Antenna("run " + file + " --shard 1 --quiet", "env SLURM_ARRAY_TASK_ID=0", dir_.string()), 0) << Err();
+  EXPECT_TRUE(fs::exists(shard / "summary.json"));
+  EXPECT_FALSE(fs::exists(dir_ / "results" / "t" / "mc"));
+
+  // A job that cannot be divided is refused with one shard as with two.
+  ExpectBadInput("run " + kReport + "/modes-free.yaml --shard 0/1", "--shard: only montecarlo jobs divide");
+}
+
 }  // namespace

@@ -110,8 +110,11 @@ int Run(const RunArguments& args, CleanupRegistry* cleanup) {
     distribution.ranks = args.ranks;
     const bool root = !args.ranks || args.ranks->rank() == 0;
     const Problem problem = LoadProblem(args.file, args.overrides);
-    if (distribution.distributed() && problem.kind() != "montecarlo") {
-      throw OutputFolderError(std::string(distribution.shard_count > 1 ? "--shard" : "mpirun") +
+    // --shard K/N is a shard for every N, 1 included: its own folder, its
+    // summary's shard, antenna merge's input.
+    const bool sharded = args.shard.has_value();
+    if ((sharded || distribution.distributed()) && problem.kind() != "montecarlo") {
+      throw OutputFolderError(std::string(sharded ? "--shard" : "mpirun") +
                               ": only montecarlo jobs divide their members; run a " + problem.kind() +
                               " job as one process");
     }
@@ -119,7 +122,7 @@ int Run(const RunArguments& args, CleanupRegistry* cleanup) {
     // results/<name>-shards/shard-K-of-N (never inside the whole run's
     // folder, which its next run replaces whole).
     std::string dir = args.out_dir ? *args.out_dir : (std::filesystem::path("results") / problem.name).string();
-    if (!args.out_dir && distribution.shard_count > 1) {
+    if (!args.out_dir && sharded) {
       dir = (std::filesystem::path("results") / (problem.name + "-shards") /
              ("shard-" + std::to_string(distribution.shard_index) + "-of-" + std::to_string(distribution.shard_count)))
                 .string();
@@ -136,6 +139,7 @@ int Run(const RunArguments& args, CleanupRegistry* cleanup) {
     }
     JobOutput out = RunProblem(problem, control);
     if (!out.write || !folder) return kExitOk;  // an MPI rank other than 0: rank 0 reports
+    if (sharded) MarkAsShard(&out, problem, distribution.shard_index, distribution.shard_count);
     const bool want_plots =
         args.plots == PlotChoice::kAlways || (args.plots == PlotChoice::kAsProblemSays && problem.plots);
     WriteJobOutput(&out, problem.name, want_plots, &*folder, control.RemainingS());

@@ -52,6 +52,19 @@ double Cell(const std::string& cell, const std::string& where) {
 
 }  // namespace
 
+void MarkAsShard(JobOutput* out, const Problem& problem, int index, int count) {
+  if (!out->summary.is_object() || out->summary.contains("shard") || count != 1) return;
+  if (out->summary.value("kind", "") != "montecarlo" || !out->summary.contains("uncertainty")) return;
+  out->summary["shard"] = {{"index", index},
+                           {"count", count},
+                           {"first_member", 0},
+                           {"end_member", out->summary["uncertainty"].value("members", std::int64_t{0})}};
+  for (auto& file : out->files) {
+    if (file.first == "summary.json") file.second = out->summary.dump(2) + "\n";
+  }
+  out->files.emplace_back("problem.yaml", problem.text);
+}
+
 bool ParseShard(const std::string& text, const char* slurm_task_id, int* index, int* count, std::string* error) {
   const auto whole = [](const std::string& t, long max, long* v) {
     if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos) return false;

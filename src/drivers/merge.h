@@ -34,6 +34,12 @@ struct MergedJob {
 MergedJob MergeShards(const std::vector<std::string>& dirs);
 inline constexpr int kMaxShards = 100000;
 
+/// Makes `out` (a Monte Carlo run with --shard K/N) a shard for antenna
+/// merge whatever N: the job records its slice and problem.yaml when N > 1;
+/// for --shard 0/1 (the whole job as one shard) they are added here, the
+/// slice being every member. Other outputs are left as they are.
+void MarkAsShard(JobOutput* out, const Problem& problem, int index, int count);
+
 /// Parses --shard: "K/N" or "N" with K from `slurm_task_id` (null: unset;
 /// the SLURM_ARRAY_TASK_ID of a Slurm job array). Returns false with a
 /// one-line `error` for a malformed value or K >= N.
