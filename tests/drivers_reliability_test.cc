@@ -100,4 +100,44 @@ TEST_F(DriversReliability, Item12OneShardIsAShard) {
   ExpectBadInput("run " + kReport + "/modes-free.yaml --shard 0/1", "--shard: only montecarlo jobs divide");
 }
 
+// 13. Shards of other code (the summaries' tool.version or build_type) are
+// refused like shards of another job: among themselves and against the
+// merging tool.
+TEST_F(DriversReliability, Item13MergeRefusesShardsOfOtherCode) {
+  const std::string file = MonteCarlo();
+  const fs::path s0 = dir_ / "s0", s1 = dir_ / "s1";
+  ASSERT_EQ(Antenna("run " + file + " --shard 0/2 --quiet --out " + s0.string()), 0) << Err();
+  ASSERT_EQ(Antenna("run " + file + " --shard 1/2 --quiet --out " + s1.string()), 0) << Err();
+  const nlohmann::json summary1 = Summary(s1);
+  const std::string merge = "merge " + s0.string() + " " + s1.string() + " --no-plots";
+
+  nlohmann::json j = summary1;
+  j["tool"]["version"] = "0.0.9";
+  WriteJson(s1 / "summary.json", j);
+  ExpectBadInput(merge, "s1: a shard of other code (computed by antenna 0.0.9 (");
+  j = summary1;
+  j["tool"]["build_type"] = "OtherBuild";
+  WriteJson(s1 / "summary.json", j);
+  ExpectBadInput(merge, "s1: a shard of other code (computed by antenna " + summary1["tool"]["version"].get<std::string>() +
+                            " (OtherBuild); the first folder's by");
+  j = summary1;
+  j.erase("tool");
+  WriteJson(s1 / "summary.json", j);
+  ExpectBadInput(merge, "s1/summary.json: the tool that computed the shard");
+  // Both of the same other code: not the merging tool's.
+  nlohmann::json j0 = Summary(s0);
+  j0["tool"]["version"] = "0.0.9";
+  WriteJson(s0 / "summary.json", j0);
+  j = summary1;
+  j["tool"]["version"] = "0.0.9";
+  WriteJson(s1 / "summary.json", j);
+  ExpectBadInput(merge, "s0: a shard of other code (computed by antenna 0.0.9 (");
+  EXPECT_NE(Err().find("; this merge is antenna "), std::string::npos) << Err();
+  // The shards as they were: merged.
+  j0["tool"] = summary1["tool"];
+  WriteJson(s0 / "summary.json", j0);
+  WriteJson(s1 / "summary.json", summary1);
+  EXPECT_EQ(Antenna(merge + " --out " + (dir_ / "out").string()), 0) << Err();
+}
+
 }  // namespace

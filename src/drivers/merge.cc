@@ -50,6 +50,12 @@ double Cell(const std::string& cell, const std::string& where) {
   return v;
 }
 
+// The code a summary was computed by: "antenna 0.1.0 (Release)".
+std::string ToolOf(const json& tool) {
+  return tool.at("name").get<std::string>() + " " + tool.at("version").get<std::string>() + " (" +
+         tool.at("build_type").get<std::string>() + ")";
+}
+
 }  // namespace
 
 void MarkAsShard(JobOutput* out, const Problem& problem, int index, int count) {
@@ -104,7 +110,9 @@ MergedJob MergeShards(const std::vector<std::string>& dirs) {
   if (dirs.empty()) throw MergeError("merge: no shard folders given");
   if (dirs.size() > static_cast<size_t>(kMaxShards)) throw MergeError("merge: more than 100000 shard folders");
   std::vector<Shard> shards;
-  std::string job_id, text;
+  std::string job_id, text, tool;
+  const std::string merging_tool =
+      ToolOf({{"name", "antenna"}, {"version", ANTENNA_VERSION}, {"build_type", ANTENNA_BUILD_TYPE}});
   for (const std::string& dir : dirs) {
     Shard s;
     s.dir = dir;
@@ -133,6 +141,26 @@ MergedJob MergeShards(const std::vector<std::string>& dirs) {
       }
     } catch (const json::exception&) {
       throw MergeError(dir + "/summary.json: the shard fields are missing or malformed");
+    }
+    // Shards of other code are shards of another job: their members were
+    // computed differently from each other's and from the nominal this
+    // merge recomputes.
+    std::string t_of;
+    try {
+      t_of = ToolOf(s.summary.at("tool"));
+    } catch (const json::exception&) {
+      throw MergeError(dir + "/summary.json: the tool that computed the shard (tool: name, version, build_type) is "
+                       "missing or malformed");
+    }
+    if (tool.empty()) {
+      tool = t_of;
+      if (tool != merging_tool) {
+        throw MergeError(dir + ": a shard of other code (computed by " + Printable(tool, 200) + "; this merge is " +
+                         merging_tool + "); merge with the tool that ran the shards, or run them again");
+      }
+    } else if (t_of != tool) {
+      throw MergeError(dir + ": a shard of other code (computed by " + Printable(t_of, 200) +
+                       "; the first folder's by " + Printable(tool, 200) + ")");
     }
     if (s.summary.value("termination", "") == "time_limit") {
       throw MergeError(dir + ": this shard ended with time_limit and has no members; run it again");

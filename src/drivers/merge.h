@@ -15,8 +15,9 @@
 namespace antenna {
 
 /// A merge the input forbids (exit 2): a folder that is not a finished
-/// shard, shards of different jobs or of different counts, a shard missing
-/// or given twice. The message is one line naming the folder.
+/// shard, shards of different jobs, of different code (the summaries'
+/// tool: name, version, build type; also against the merging tool's) or of
+/// different counts, a shard missing or given twice. The message is one line naming the folder.
 class MergeError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
