@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cli_test_support.h"
+#include "drivers/golden.h"
 
 namespace {
 
@@ -38,6 +39,14 @@ class DriversReliability : public antenna::testing::CliTest {
   }
   nlohmann::json ReadJson(const fs::path& p) { return nlohmann::json::parse(Read(p)); }
   void WriteJson(const fs::path& p, const nlohmann::json& j) { std::ofstream(p) << j.dump(2) << "\n"; }
+  // A folder of golden files holding `file` (one of tests/golden) as `j`.
+  fs::path GoldenDir(const nlohmann::json& j, const std::string& name = "g.json") {
+    const fs::path golden = dir_ / "golden";
+    fs::create_directories(golden);
+    WriteJson(golden / name, j);
+    return golden;
+  }
+  nlohmann::json Golden(const std::string& name) { return ReadJson(kSource + "/tests/golden/" + name); }
 };
 
 // 11. reproduce --out claims every problem's folder before the first job
@@ -138,6 +147,95 @@ TEST_F(DriversReliability, Item13MergeRefusesShardsOfOtherCode) {
   WriteJson(s0 / "summary.json", j0);
   WriteJson(s1 / "summary.json", summary1);
   EXPECT_EQ(Antenna(merge + " --out " + (dir_ / "out").string()), 0) << Err();
+}
+
+// 24. The golden checker: eigenvalues matched by the nearest unique
+// assignment, not by position.
+TEST(GoldenMatch, NearestAssignmentFollowsSwappedEigenvalues) {
+  using C = std::complex<double>;
+  // Three pairs within 5e-4 of each other (report-1992 max_decay's), the
+  // computed list in another order and moved by 1e-9.
+  const std::vector<C> golden = {{-1.1000, -0.2200}, {-1.1003, -0.2202}, {-1.1001, -0.2204}, {-0.5, 3.0}};
+  const std::vector<C> computed = {golden[2] + 1e-9, golden[0] - 1e-9, {-0.5, 3.0}, golden[1] + C(0, 1e-9)};
+  EXPECT_EQ(antenna::MatchNearest(golden, computed), (std::vector<int>{1, 3, 0, 2}));
+  // Greedy by nearest would pair 1.0 with 0.6 (0.4 apart) and leave 0
+  // with 1.9; the least sum pairs 0 with 0.6 and 1.0 with 1.9 (1.5 in all,
+  // not 2.3).
+  const std::vector<C> a = {{0.0, 0.0}, {1.0, 0.0}};
+  const std::vector<C> b = {{1.9, 0.0}, {0.6, 0.0}};
+  EXPECT_EQ(antenna::MatchNearest(a, b), (std::vector<int>{1, 0}));
+  // Lists of other lengths: an entry without a partner is -1.
+  EXPECT_EQ(antenna::MatchNearest(golden, {golden[3], golden[1]}), (std::vector<int>{-1, 1, -1, 0}));
+  EXPECT_EQ(antenna::MatchNearest({golden[3], golden[1]}, golden), (std::vector<int>{3, 1}));
+  EXPECT_EQ(antenna::MatchNearest({}, golden), std::vector<int>{});
+}
+
+TEST_F(DriversReliability, Item24GoldenMatchesSwappedEigenvaluesAndChecksLengths) {
+  const nlohmann::json base = Golden("consistent--eigop-10pct.json");
+  ASSERT_GE(base["closed_loop_eigenvalues"].size(), 2u);
+  // Two eigenvalues swapped in the golden list: the same result (it was
+  // exit 3, compared by position).
+  nlohmann::json swapped = base;
+  std::swap(swapped["closed_loop_eigenvalues"][0], swapped["closed_loop_eigenvalues"][1]);
+  EXPECT_EQ(Antenna("golden --dir " + GoldenDir(swapped).string()), 0) << Out() << Err();
+
+  // A gain more than computed (it was exit 1, internal error), an
+  // eigenvalue less (it passed): a change, exit 3, with a count row.
+  nlohmann::json longer = base;
+  longer["gains_report_units"].push_back(0.5);
+  EXPECT_EQ(Antenna("golden --dir " + GoldenDir(longer).string()), 3) << Out() << Err();
+  EXPECT_NE(Out().find("gains.count"), std::string::npos) << Out();
+  EXPECT_EQ(Lines(Err()), 1) << Err();
+  nlohmann::json shorter = base;
+  shorter["closed_loop_eigenvalues"].erase(shorter["closed_loop_eigenvalues"].size() - 1);
+  EXPECT_EQ(Antenna("golden --dir " + GoldenDir(shorter).string()), 3) << Out() << Err();
+  EXPECT_NE(Out().find("eigenvalues.count"), std::string::npos) << Out();
+
+  // A pair that is not [re, im], a key the checker does not read (the
+  // former optimized_build_only): bad input.
+  nlohmann::json odd = base;
+  odd["closed_loop_eigenvalues"][0] = nlohmann::json::array({1.0});
+  EXPECT_EQ(Antenna("golden --dir " + GoldenDir(odd).string()), 2) << Err();
+  EXPECT_NE(Err().find("entry 1 is not one [re, im] pair"), std::string::npos) << Err();
+  nlohmann::json unknown = base;
+  unknown["optimized_build_only"] = true;
+  EXPECT_EQ(Antenna("golden --dir " + GoldenDir(unknown).string()), 2) << Err();
+  EXPECT_NE(Err().find("optimized_build_only: unknown key of a golden file"), std::string::npos) << Err();
+  EXPECT_EQ(Lines(Err()), 1) << Err();
+}
+
+// --update on a copy (never on tests/golden): a changed file is rewritten
+// with the computed values and then passes; a fixed entry is never
+// rewritten, and --update says so with exit 3.
+TEST_F(DriversReliability, Item24GoldenUpdateRewritesACopy) {
+  const nlohmann::json base = Golden("consistent--eigop-10pct.json");
+  nlohmann::json changed = base;
+  changed["gains_report_units"][0] = base["gains_report_units"][0].get<double>() * 1.5;
+  changed["closed_loop_eigenvalues"].erase(0);
+  const fs::path golden = GoldenDir(changed);
+  EXPECT_EQ(Antenna("golden --dir " + golden.string()), 3) << Out() << Err();
+  ASSERT_EQ(Antenna("golden --dir " + golden.string() + " --update"), 0) << Out() << Err();
+  EXPECT_NE(Out().find("updated " + (golden / "g.json").string()), std::string::npos) << Out();
+  const nlohmann::json rewritten = ReadJson(golden / "g.json");
+  EXPECT_EQ(rewritten["why"], base["why"]);
+  EXPECT_EQ(rewritten["gain_tolerance_rel"], base["gain_tolerance_rel"]);
+  ASSERT_EQ(rewritten["gains_report_units"].size(), base["gains_report_units"].size());
+  for (size_t i = 0; i < base["gains_report_units"].size(); ++i) {
+    const double g = base["gains_report_units"][i].get<double>();
+    EXPECT_NEAR(rewritten["gains_report_units"][i].get<double>(), g, 1e-7 * std::abs(g)) << i;
+  }
+  EXPECT_EQ(rewritten["closed_loop_eigenvalues"].size(), base["closed_loop_eigenvalues"].size());
+  EXPECT_EQ(Antenna("golden --dir " + golden.string()), 0) << Out() << Err();
+
+  nlohmann::json fixed = Golden("report-1992--printed-gain-vector.json");
+  fixed["gains_report_units"][0] = fixed["gains_report_units"][0].get<double>() * 1.5;
+  const fs::path fixed_dir = GoldenDir(fixed, "fixed.json");
+  const std::string before = Read(fixed_dir / "fixed.json");
+  fs::remove(fixed_dir / "g.json");
+  EXPECT_EQ(Antenna("golden --dir " + fixed_dir.string() + " --update"), 3) << Out() << Err();
+  EXPECT_NE(Err().find("1 fixed golden file(s) outside tolerance, not rewritten: fixed.json"), std::string::npos)
+      << Err();
+  EXPECT_EQ(Read(fixed_dir / "fixed.json"), before);
 }
 
 }  // namespace

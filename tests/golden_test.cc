@@ -19,9 +19,6 @@ TEST(Golden, EveryDesignProblemMatchesItsGoldenFile) {
   EXPECT_GE(all.size(), 7u);
   bool has_fixed = false;
   for (const GoldenComparison& c : all) {
-#ifndef NDEBUG
-    if (c.optimized_build_only) continue;  // see the file's why_optimized_build_only
-#endif
     EXPECT_TRUE(c.passed) << c.Table();
     has_fixed = has_fixed || c.fixed;
   }

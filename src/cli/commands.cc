@@ -293,23 +293,32 @@ int CompareDesignsCommand(const std::string& problems_dir, const std::string& ou
 
 int GoldenCommand(const std::string& golden_dir, const std::string& source_dir, bool update) {
   return Guarded("golden", [&] {
-    int changed = 0;
-    std::string changed_files;
+    int changed = 0, fixed_changed = 0;
+    std::string changed_files, fixed_files;
     for (const GoldenComparison& c : CheckGolden(golden_dir, source_dir)) {
       std::cout << c.Table() << "\n";
       if (c.passed) continue;
       ++changed;
-      changed_files += (changed_files.empty() ? "" : ", ") + std::filesystem::path(c.file).filename().string();
-      if (update && !c.fixed) {
+      const std::string name = std::filesystem::path(c.file).filename().string();
+      changed_files += (changed_files.empty() ? "" : ", ") + name;
+      if (c.fixed) {  // the report's printed vector: never rewritten
+        ++fixed_changed;
+        fixed_files += (fixed_files.empty() ? "" : ", ") + name;
+      } else if (update) {
         WriteFileAtomically(c.file, c.updated.dump(2) + "\n");
         std::cout << "  updated " << c.file << "\n\n";
       }
     }
     std::cout << changed << " golden file(s) differ" << (update ? " (non-fixed ones rewritten)" : "")
               << "\n";
-    if (changed == 0 || update) return kExitOk;
-    std::cerr << "golden: " << changed << " golden file(s) outside tolerance: " << Printable(changed_files, 300)
-              << " (antenna golden --update rewrites them)\n";
+    if (changed == 0 || (update && fixed_changed == 0)) return kExitOk;
+    if (update) {
+      std::cerr << "golden: " << fixed_changed << " fixed golden file(s) outside tolerance, not rewritten: "
+                << Printable(fixed_files, 300) << "\n";
+    } else {
+      std::cerr << "golden: " << changed << " golden file(s) outside tolerance: " << Printable(changed_files, 300)
+                << " (antenna golden --update rewrites them)\n";
+    }
     return kExitFailedResult;
   });
 }
