@@ -238,4 +238,23 @@ TEST_F(DriversReliability, Item24GoldenUpdateRewritesACopy) {
   EXPECT_EQ(Read(fixed_dir / "fixed.json"), before);
 }
 
+// The golden files of the two unique optima (min_norm, the collocated
+// max_decay) are there and name what they run.
+TEST(GoldenFiles, TheUniqueOptimaHaveGoldenFiles) {
+  const auto read = [](const std::string& name) {
+    std::ifstream in(kSource + "/tests/golden/" + name);
+    return nlohmann::json::parse(in);
+  };
+  const nlohmann::json min_norm = read("consistent--min-norm-10pct.json");
+  EXPECT_EQ(min_norm["problem"], "problems/consistent/min-peak-torque-10pct.yaml");
+  EXPECT_EQ(min_norm["overrides"], nlohmann::json::array({"design.method=min_norm"}));
+  const nlohmann::json collocated = read("consistent--max-decay-collocated-30Nm.json");
+  EXPECT_EQ(collocated["problem"], "problems/consistent/max-decay-collocated-30Nm.yaml");
+  for (const nlohmann::json* g : {&min_norm, &collocated}) {
+    EXPECT_EQ((*g)["gains_report_units"].size(), 8u);
+    EXPECT_EQ((*g)["closed_loop_eigenvalues"].size(), 8u);
+    EXPECT_TRUE((*g)["why"].is_string());
+  }
+}
+
 }  // namespace

@@ -16,7 +16,7 @@ const std::string kSource = ANTENNA_SOURCE_DIR;
 
 TEST(Golden, EveryDesignProblemMatchesItsGoldenFile) {
   const std::vector<GoldenComparison> all = CheckGolden(kSource + "/tests/golden", kSource);
-  EXPECT_GE(all.size(), 7u);
+  EXPECT_GE(all.size(), 9u);
   bool has_fixed = false;
   for (const GoldenComparison& c : all) {
     EXPECT_TRUE(c.passed) << c.Table();
