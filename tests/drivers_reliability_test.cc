@@ -197,6 +197,11 @@ TEST_F(DriversReliability, Item24GoldenMatchesSwappedEigenvaluesAndChecksLengths
   odd["closed_loop_eigenvalues"][0] = nlohmann::json::array({1.0});
   EXPECT_EQ(Antenna("golden --dir " + GoldenDir(odd).string()), 2) << Err();
   EXPECT_NE(Err().find("entry 1 is not one [re, im] pair"), std::string::npos) << Err();
+  nlohmann::json many = base;
+  many["closed_loop_eigenvalues"] = nlohmann::json::array();
+  for (int k = 0; k < 1001; ++k) many["closed_loop_eigenvalues"].push_back({-1.0, 0.001 * k});
+  EXPECT_EQ(Antenna("golden --dir " + GoldenDir(many).string()), 2) << Err();
+  EXPECT_NE(Err().find("closed_loop_eigenvalues: more than 1000 eigenvalues"), std::string::npos) << Err();
   nlohmann::json unknown = base;
   unknown["optimized_build_only"] = true;
   EXPECT_EQ(Antenna("golden --dir " + GoldenDir(unknown).string()), 2) << Err();

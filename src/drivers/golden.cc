@@ -28,10 +28,8 @@ nlohmann::json ReadJson(const std::string& file) {
     for (const char* key : {"problem", "gains_report_units", "gain_tolerance_rel"}) {
       if (!g.contains(key)) ThrowProblemError(file, 0, key, "missing required key of a golden file");
     }
-    static const char* const kKeys[] = {"problem",         "overrides",
-                                        "fixed",           "gains_report_units",
-                                        "gain_tolerance_rel", "closed_loop_eigenvalues",
-                                        "eigenvalue_tolerance_abs", "why"};
+    static const char* const kKeys[] = {"problem", "overrides", "fixed", "gains_report_units", "gain_tolerance_rel",
+                                        "closed_loop_eigenvalues", "eigenvalue_tolerance_abs", "why"};
     for (const auto& item : g.items()) {
       if (std::find_if(std::begin(kKeys), std::end(kKeys), [&](const char* k) { return item.key() == k; }) ==
           std::end(kKeys)) {
@@ -168,6 +166,9 @@ std::vector<GoldenComparison> CheckGolden(const std::string& golden_dir,
     } catch (const nlohmann::json::exception& e) {
       ThrowProblemError(file, 0, "", std::string("a field of the golden file is malformed: ") +
                                          Printable(e.what(), 160));
+    }
+    if (golden_eig.size() > 1000) {  // the assignment is cubic in the count
+      ThrowProblemError(file, 0, "closed_loop_eigenvalues", "more than 1000 eigenvalues");
     }
     for (size_t k = 0; k < golden_eig.size(); ++k) {
       if (golden_eig[k].size() != 2) {
