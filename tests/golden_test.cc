@@ -16,12 +16,9 @@ const std::string kSource = ANTENNA_SOURCE_DIR;
 
 TEST(Golden, EveryDesignProblemMatchesItsGoldenFile) {
   const std::vector<GoldenComparison> all = CheckGolden(kSource + "/tests/golden", kSource);
-  EXPECT_GE(all.size(), 7u);
+  EXPECT_GE(all.size(), 9u);
   bool has_fixed = false;
   for (const GoldenComparison& c : all) {
-#ifndef NDEBUG
-    if (c.optimized_build_only) continue;  // see the file's why_optimized_build_only
-#endif
     EXPECT_TRUE(c.passed) << c.Table();
     has_fixed = has_fixed || c.fixed;
   }

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -108,8 +110,11 @@ int Run(const RunArguments& args, CleanupRegistry* cleanup) {
     distribution.ranks = args.ranks;
     const bool root = !args.ranks || args.ranks->rank() == 0;
     const Problem problem = LoadProblem(args.file, args.overrides);
-    if (distribution.distributed() && problem.kind() != "montecarlo") {
-      throw OutputFolderError(std::string(distribution.shard_count > 1 ? "--shard" : "mpirun") +
+    // --shard K/N is a shard for every N, 1 included: its own folder, its
+    // summary's shard, antenna merge's input.
+    const bool sharded = args.shard.has_value();
+    if ((sharded || distribution.distributed()) && problem.kind() != "montecarlo") {
+      throw OutputFolderError(std::string(sharded ? "--shard" : "mpirun") +
                               ": only montecarlo jobs divide their members; run a " + problem.kind() +
                               " job as one process");
     }
@@ -117,7 +122,7 @@ int Run(const RunArguments& args, CleanupRegistry* cleanup) {
     // results/<name>-shards/shard-K-of-N (never inside the whole run's
     // folder, which its next run replaces whole).
     std::string dir = args.out_dir ? *args.out_dir : (std::filesystem::path("results") / problem.name).string();
-    if (!args.out_dir && distribution.shard_count > 1) {
+    if (!args.out_dir && sharded) {
       dir = (std::filesystem::path("results") / (problem.name + "-shards") /
              ("shard-" + std::to_string(distribution.shard_index) + "-of-" + std::to_string(distribution.shard_count)))
                 .string();
@@ -134,6 +139,7 @@ int Run(const RunArguments& args, CleanupRegistry* cleanup) {
     }
     JobOutput out = RunProblem(problem, control);
     if (!out.write || !folder) return kExitOk;  // an MPI rank other than 0: rank 0 reports
+    if (sharded) MarkAsShard(&out, problem, distribution.shard_index, distribution.shard_count);
     const bool want_plots =
         args.plots == PlotChoice::kAlways || (args.plots == PlotChoice::kAsProblemSays && problem.plots);
     WriteJobOutput(&out, problem.name, want_plots, &*folder, control.RemainingS());
@@ -182,13 +188,37 @@ int Merge(const std::vector<std::string>& dirs, const std::optional<std::string>
 int ReproduceReport(const std::string& problems_dir, const std::string& out_dir, CleanupRegistry* cleanup) {
   ReproductionReport report;
   const int status = Guarded("reproduce", [&] {
-    report = Reproduce(problems_dir);
-    if (!out_dir.empty()) {
-      for (JobOutput& out : report.outputs) {
-        const std::string name = out.summary.value("problem", "problem");
-        OutputFolder folder((std::filesystem::path(out_dir) / name).string(), cleanup);
-        WriteJobOutput(&out, name, false, &folder);
+    // --out: every problem's folder is claimed before the first job runs
+    // (one that cannot be used, a user's folder say, is exit 2 with nothing
+    // written), then each is written when all have run.
+    // Claims end in the reverse order (a later one may hold a lock file in
+    // a parent folder an earlier one made and removes).
+    struct Claims {
+      std::vector<std::unique_ptr<OutputFolder>> folders;
+      ~Claims() {
+        while (!folders.empty()) folders.pop_back();
       }
+    } claims;
+    const auto claim = [&](const std::vector<Problem>& problems) {
+      if (out_dir.empty()) return;
+      std::map<std::string, std::string> file_of;
+      for (const Problem& problem : problems) {
+        const auto [it, fresh] = file_of.emplace(problem.name, problem.file);
+        if (!fresh) {
+          throw OutputFolderError("--out " + Printable(out_dir, 100) + ": two problems name " + problem.name + " (" +
+                                  Printable(it->second, 100) + ", " + Printable(problem.file, 100) +
+                                  "); nothing written");
+        }
+      }
+      for (const Problem& problem : problems) {
+        claims.folders.push_back(
+            std::make_unique<OutputFolder>((std::filesystem::path(out_dir) / problem.name).string(), cleanup));
+      }
+    };
+    report = Reproduce(problems_dir, claim);
+    for (size_t i = 0; i < claims.folders.size() && i < report.outputs.size(); ++i) {
+      JobOutput& out = report.outputs[i];
+      WriteJobOutput(&out, out.summary.value("problem", "problem"), false, claims.folders[i].get());
     }
     return kExitOk;
   });
@@ -263,23 +293,32 @@ int CompareDesignsCommand(const std::string& problems_dir, const std::string& ou
 
 int GoldenCommand(const std::string& golden_dir, const std::string& source_dir, bool update) {
   return Guarded("golden", [&] {
-    int changed = 0;
-    std::string changed_files;
+    int changed = 0, fixed_changed = 0;
+    std::string changed_files, fixed_files;
     for (const GoldenComparison& c : CheckGolden(golden_dir, source_dir)) {
       std::cout << c.Table() << "\n";
       if (c.passed) continue;
       ++changed;
-      changed_files += (changed_files.empty() ? "" : ", ") + std::filesystem::path(c.file).filename().string();
-      if (update && !c.fixed) {
+      const std::string name = std::filesystem::path(c.file).filename().string();
+      changed_files += (changed_files.empty() ? "" : ", ") + name;
+      if (c.fixed) {  // the report's printed vector: never rewritten
+        ++fixed_changed;
+        fixed_files += (fixed_files.empty() ? "" : ", ") + name;
+      } else if (update) {
         WriteFileAtomically(c.file, c.updated.dump(2) + "\n");
         std::cout << "  updated " << c.file << "\n\n";
       }
     }
     std::cout << changed << " golden file(s) differ" << (update ? " (non-fixed ones rewritten)" : "")
               << "\n";
-    if (changed == 0 || update) return kExitOk;
-    std::cerr << "golden: " << changed << " golden file(s) outside tolerance: " << Printable(changed_files, 300)
-              << " (antenna golden --update rewrites them)\n";
+    if (changed == 0 || (update && fixed_changed == 0)) return kExitOk;
+    if (update) {
+      std::cerr << "golden: " << fixed_changed << " fixed golden file(s) outside tolerance, not rewritten: "
+                << Printable(fixed_files, 300) << "\n";
+    } else {
+      std::cerr << "golden: " << changed << " golden file(s) outside tolerance: " << Printable(changed_files, 300)
+                << " (antenna golden --update rewrites them)\n";
+    }
     return kExitFailedResult;
   });
 }

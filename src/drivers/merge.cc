@@ -50,7 +50,26 @@ double Cell(const std::string& cell, const std::string& where) {
   return v;
 }
 
+// The code a summary was computed by: "antenna 0.1.0 (Release)".
+std::string ToolOf(const json& tool) {
+  return tool.at("name").get<std::string>() + " " + tool.at("version").get<std::string>() + " (" +
+         tool.at("build_type").get<std::string>() + ")";
+}
+
 }  // namespace
+
+void MarkAsShard(JobOutput* out, const Problem& problem, int index, int count) {
+  if (!out->summary.is_object() || out->summary.contains("shard") || count != 1) return;
+  if (out->summary.value("kind", "") != "montecarlo" || !out->summary.contains("uncertainty")) return;
+  out->summary["shard"] = {{"index", index},
+                           {"count", count},
+                           {"first_member", 0},
+                           {"end_member", out->summary["uncertainty"].value("members", std::int64_t{0})}};
+  for (auto& file : out->files) {
+    if (file.first == "summary.json") file.second = out->summary.dump(2) + "\n";
+  }
+  out->files.emplace_back("problem.yaml", problem.text);
+}
 
 bool ParseShard(const std::string& text, const char* slurm_task_id, int* index, int* count, std::string* error) {
   const auto whole = [](const std::string& t, long max, long* v) {
@@ -91,7 +110,9 @@ MergedJob MergeShards(const std::vector<std::string>& dirs) {
   if (dirs.empty()) throw MergeError("merge: no shard folders given");
   if (dirs.size() > static_cast<size_t>(kMaxShards)) throw MergeError("merge: more than 100000 shard folders");
   std::vector<Shard> shards;
-  std::string job_id, text;
+  std::string job_id, text, tool;
+  const std::string merging_tool =
+      ToolOf({{"name", "antenna"}, {"version", ANTENNA_VERSION}, {"build_type", ANTENNA_BUILD_TYPE}});
   for (const std::string& dir : dirs) {
     Shard s;
     s.dir = dir;
@@ -120,6 +141,26 @@ MergedJob MergeShards(const std::vector<std::string>& dirs) {
       }
     } catch (const json::exception&) {
       throw MergeError(dir + "/summary.json: the shard fields are missing or malformed");
+    }
+    // Shards of other code are shards of another job: their members were
+    // computed differently from each other's and from the nominal this
+    // merge recomputes.
+    std::string t_of;
+    try {
+      t_of = ToolOf(s.summary.at("tool"));
+    } catch (const json::exception&) {
+      throw MergeError(dir + "/summary.json: the tool that computed the shard (tool: name, version, build_type) is "
+                       "missing or malformed");
+    }
+    if (tool.empty()) {
+      tool = t_of;
+      if (tool != merging_tool) {
+        throw MergeError(dir + ": a shard of other code (computed by " + Printable(tool, 200) + "; this merge is " +
+                         merging_tool + "); merge with the tool that ran the shards, or run them again");
+      }
+    } else if (t_of != tool) {
+      throw MergeError(dir + ": a shard of other code (computed by " + Printable(t_of, 200) +
+                       "; the first folder's by " + Printable(tool, 200) + ")");
     }
     if (s.summary.value("termination", "") == "time_limit") {
       throw MergeError(dir + ": this shard ended with time_limit and has no members; run it again");

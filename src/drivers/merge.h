@@ -15,8 +15,9 @@
 namespace antenna {
 
 /// A merge the input forbids (exit 2): a folder that is not a finished
-/// shard, shards of different jobs or of different counts, a shard missing
-/// or given twice. The message is one line naming the folder.
+/// shard, shards of different jobs, of different code (the summaries'
+/// tool: name, version, build type; also against the merging tool's) or of
+/// different counts, a shard missing or given twice. The message is one line naming the folder.
 class MergeError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -33,6 +34,12 @@ struct MergedJob {
 /// and rebuilds the job's output. At most kMaxShards folders.
 MergedJob MergeShards(const std::vector<std::string>& dirs);
 inline constexpr int kMaxShards = 100000;
+
+/// Makes `out` (a Monte Carlo run with --shard K/N) a shard for antenna
+/// merge whatever N: the job records its slice and problem.yaml when N > 1;
+/// for --shard 0/1 (the whole job as one shard) they are added here, the
+/// slice being every member. Other outputs are left as they are.
+void MarkAsShard(JobOutput* out, const Problem& problem, int index, int count);
 
 /// Parses --shard: "K/N" or "N" with K from `slurm_task_id` (null: unset;
 /// the SLURM_ARRAY_TASK_ID of a Slurm job array). Returns false with a
