@@ -250,6 +250,52 @@ TEST_F(Round4, Item10SymbolicLinksInTheOutputPath) {
   EXPECT_TRUE(fs::exists(dir_ / "realdir" / "x" / "summary.json"));
 }
 
+// 19. The slew design on a user's own system (the dish 20 % heavier, the
+// mast base 15 % softer): the window constraint binds; the failure says by
+// how much and which window the profile reaches, that window is met, and
+// the profile is evaluated by a slew job from its exported keys alone.
+TEST_F(Round4, Item19ASlewDesignThatMissesItsWindowSaysWhichItReaches) {
+  const std::string problem = kSource + "/problems/slew/consistent-ei-corrected-eigop.yaml";
+  const std::string own = " --set model.antenna.dish_mass_kg=435.0264 --set model.mast.base_stiffness_Nm_per_rad=1.58695e6";
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(Antenna("run " + problem + " --quiet" + own + " --out " + out.string()), 3) << Err();
+  EXPECT_EQ(Lines(Err()), 1) << Err();
+  EXPECT_NE(Err().find("urad above the bound; within it from "), std::string::npos) << Err();
+  const nlohmann::json s = Summary(out);
+  EXPECT_EQ(s["termination"], "infeasible");
+  const nlohmann::json& binding = s["design"]["binding"];
+  EXPECT_EQ(binding["constraint"], "window");
+  EXPECT_NEAR(binding["bound_rad"].get<double>(), 10e-6, 1e-18);
+  EXPECT_GT(binding["excess_rad"].get<double>(), 0.0);
+  const double within = binding["within_bound_after_s"].get<double>();
+  // The window reached against the verification's own time to quiet (the
+  // slew job: other tolerances, 0.1 s outputs; the design samples 0.05 s).
+  EXPECT_NEAR(s["slew_end_s"].get<double>() + within, s["time_to_quiet_s"].get<double>(), 0.1);
+
+  // That window is met: a delay just past it converges.
+  const fs::path met = dir_ / "met";
+  char delay[64];
+  std::snprintf(delay, sizeof delay, " --set design.window_delay_s=%.3f", within + 0.1);
+  ASSERT_EQ(Antenna("run " + problem + " --quiet" + own + delay + " --out " + met.string()), 0) << Err();
+  EXPECT_EQ(Summary(met)["design"]["converged"], true);
+
+  // The exported profile evaluated by a slew job: the same slew, the same
+  // time to quiet (rounding of the trim through urad: 1e-9 s).
+  const nlohmann::json keys = s["design"]["profile_as_slew_job"];
+  std::string text = Read(problem);
+  text = text.substr(0, text.find("design:"));
+  const size_t kind = text.find("kind: slew_design");
+  ASSERT_NE(kind, std::string::npos);
+  text.replace(kind, std::string("kind: slew_design").size(), "kind: slew");
+  text += "  profile: " + keys.dump() + "\n";
+  const fs::path evaluated = dir_ / "evaluated";
+  ASSERT_EQ(Antenna("run " + Problem(text, "slew.yaml") + " --quiet" + own + " --out " + evaluated.string()), 0)
+      << Err() << text;
+  const nlohmann::json e = Summary(evaluated);
+  EXPECT_NEAR(e["slew_end_s"].get<double>(), s["slew_end_s"].get<double>(), 1e-9);
+  EXPECT_NEAR(e["time_to_quiet_s"].get<double>(), s["time_to_quiet_s"].get<double>(), 1e-9);
+}
+
 // 14. A job folder holding what is not a regular file: the message names it.
 TEST_F(Round4, Item14TheRefusalNamesWhatWasFound) {
   const fs::path out = dir_ / "out";
