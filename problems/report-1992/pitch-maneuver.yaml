@@ -26,10 +26,30 @@ published:
   - {quantity: "3.5: tau2 [s] (the text's 142.263 is a typo)", path: /tau2_s, printed: "146.263"}
   - {quantity: "3.5 table: Theta1 at tau1 [rad]", path: /state_at/tau1/0, printed: "-1.555E-4", tolerance_rel: 0.02, why: "the report integrated in single precision with a loose absolute tolerance; the slow mast angles agree with an accurate integration to about 1 % (errata)"}
   - {quantity: "3.5 table: Theta2 at tau1 [rad]", path: /state_at/tau1/1, printed: "-2.811E-4", tolerance_rel: 0.02, why: "as Theta1"}
-  - {quantity: "3.5 table: Theta3 at tau1 [rad]", path: /state_at/tau1/2, printed: "0.7862", tolerance_rel: 0.02, why: "as Theta1"}
+  # Theta3 = alpha + a vibration part of about 1 mrad: a 2 % tolerance (16 and
+  # 31 mrad) would pass a sign error in that part. The budget of each row: half
+  # the printed digit (5e-5 rad), plus the fast (9.94 rad/s) mode's share of
+  # Theta3 at the instant, which no integration matches (the Theta4 rows are
+  # unchecked for it): that mode has Theta3 = -0.688 Theta4, and the report's
+  # Theta4 differs from this run's by 2.24e-4 rad at tau1 (1.54e-4 in Theta3:
+  # the measured gap is 1.55e-4) and 1.02e-4 at tau2 (0.70e-4); at tau1 also
+  # the report's tau1 of 73.135 s for 73.1315 s (3.5 ms at Theta3' = 0.0199
+  # rad/s: 0.7e-4). Sum: 2.7e-4 at tau1, 1.2e-4 at tau2. A sign error in the
+  # vibration part (+0.65 mrad at tau1, -1.83 mrad at tau2 here) leaves
+  # Theta3 1.45e-3 and 3.6e-3 rad from the printed values: 4.7 and 23 times
+  # these tolerances.
+  - quantity: "3.5 table: Theta3 at tau1 [rad]"
+    path: /state_at/tau1/2
+    printed: "0.7862"
+    tolerance_rel: 4.0e-4
+    why: "3.1e-4 rad: half the printed digit (0.5e-4), the fast mode's share of Theta3 (-0.688 x the Theta4 gap of 2.24e-4 = 1.54e-4) and tau1 printed 3.5 ms late (0.7e-4); measured gap 1.55e-4"
   - {quantity: "3.5 table: Theta1 at tau2 [rad]", path: /state_at/tau2/0, printed: "2.053E-4", tolerance_rel: 0.02, why: "as Theta1"}
   - {quantity: "3.5 table: Theta2 at tau2 [rad]", path: /state_at/tau2/1, printed: "4.311E-4", tolerance_rel: 0.02, why: "as Theta1"}
-  - {quantity: "3.5 table: Theta3 at tau2 [rad]", path: /state_at/tau2/2, printed: "1.5690", tolerance_rel: 0.02, why: "as Theta1"}
+  - quantity: "3.5 table: Theta3 at tau2 [rad]"
+    path: /state_at/tau2/2
+    printed: "1.5690"
+    tolerance_rel: 1.0e-4
+    why: "1.57e-4 rad: half the printed digit (0.5e-4) and the fast mode's share of Theta3 (-0.688 x the Theta4 gap of 1.02e-4 = 0.70e-4); measured gap 0.31e-4, where a sign error in the vibration part (-1.83 mrad) would be 3.7e-3"
   - {quantity: "3.5 table: Theta4 at tau1 [rad]", path: /state_at/tau1/3, printed: "-6.458E-4", check: false, why: "fast antenna mode at an instant: not reproducible from a single-precision run (errata)"}
   - {quantity: "3.5 table: Theta1' at tau1 [rad/s]", path: /state_at/tau1/4, printed: "-1.199E-5", check: false, why: "rate: fast-mode content (errata)"}
   - {quantity: "3.5 table: Theta2' at tau1 [rad/s]", path: /state_at/tau1/5, printed: "-3.428E-5", check: false, why: "rate: fast-mode content (errata)"}
