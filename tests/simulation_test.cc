@@ -120,22 +120,83 @@ TEST(Simulation, SmallFreeVibrationFromAnEigenvectorOscillatesAtItsEigenvalue) {
   }
 }
 
+// Fixed-step classical Runge-Kutta on the equations of motion (3.23)
+// through the bang-bang maneuver: the reference of the test below, by an
+// integrator of its own (no step control, no event location: the switch at
+// tau1 falls on a step boundary). Returns q at t = 0 and at every
+// `stride`-th step, h = tau1 / steps_per_half.
+std::vector<Eigen::Vector4d> RungeKuttaManeuver(const AntennaModel& model, double torque_Nm, double tau1_s,
+                                                int steps_per_half, int stride) {
+  const double h = tau1_s / steps_per_half;
+  Eigen::Vector4d q = Eigen::Vector4d::Zero(), qd = Eigen::Vector4d::Zero();
+  std::vector<Eigen::Vector4d> out = {q};
+  for (int n = 0; n < 2 * steps_per_half; ++n) {
+    const double u = n < steps_per_half ? torque_Nm : -torque_Nm;
+    auto acc = [&](const Eigen::Vector4d& qq, const Eigen::Vector4d& vv) { return Accelerations(model, qq, vv, u, 0.0); };
+    const Eigen::Vector4d k1q = qd, k1v = acc(q, qd);
+    const Eigen::Vector4d k2q = qd + 0.5 * h * k1v, k2v = acc(q + 0.5 * h * k1q, k2q);
+    const Eigen::Vector4d k3q = qd + 0.5 * h * k2v, k3v = acc(q + 0.5 * h * k2q, k3q);
+    const Eigen::Vector4d k4q = qd + h * k3v, k4v = acc(q + h * k3q, k4q);
+    q += h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
+    qd += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    if ((n + 1) % stride == 0) out.push_back(q);
+  }
+  return out;
+}
+
 TEST(Simulation, Theta3FollowsTheRigidPitchAngle) {
-  // Verification D of 3.6.
+  // Verification D of 3.6: Theta3 follows the rigid pitch angle alpha(t) of
+  // (3.1), lagging by the flexible system's vibration (up to 2.4 mrad). Both
+  // by routes of their own: alpha in closed form, Theta3 - alpha by a fixed-
+  // step RK4 re-simulation (200 and 100 steps per output interval,
+  // Richardson-extrapolated). The old bound, a lag in [1e-5, 3e-3] rad,
+  // passed any simulator within a factor of 100 of the lag.
   for (ModelVariant v : kVariants) {
     const AntennaModel model(SystemParameters{}, v);
     ManeuverJobInput in;
     in.free_time_s = 0.0;
     in.output_points = 301;
     const ManeuverJobResult r = RunManeuverJob(model, in);
-    double worst = 0.0;
-    for (size_t i = 0; i < r.simulation.integration.t.size(); ++i) {
-      worst = std::max(worst, std::abs(r.simulation.integration.x[i][2] - r.rigid_pitch[i].angle_rad));
+    const double m0 = 30.0, accel = m0 / model.RigidAntennaInertia();
+    const double tau1 = std::sqrt(2 * (M_PI / 4) / accel);  // (3.47)
+    EXPECT_NEAR(r.tau1_s, tau1, 1e-12 * tau1);
+    EXPECT_NEAR(r.tau2_s, 2 * tau1, 2e-12 * tau1);
+    const std::vector<double>& t = r.simulation.integration.t;
+    ASSERT_EQ(t.size(), 301u);
+    // The output grid: t_k = k tau2 / 300 = k tau1 / 150.
+    const int per_output = 200;
+    const std::vector<Eigen::Vector4d> fine = RungeKuttaManeuver(model, m0, tau1, 150 * per_output, per_output);
+    const std::vector<Eigen::Vector4d> coarse = RungeKuttaManeuver(model, m0, tau1, 150 * per_output / 2, per_output / 2);
+    ASSERT_EQ(fine.size(), t.size());
+    double worst = 0.0, reference_worst = 0.0, gap = 0.0, richardson = 0.0;
+    for (size_t i = 0; i < t.size(); ++i) {
+      ASSERT_NEAR(t[i], i * tau1 / 150, 1e-9) << i;
+      const double s = t[i] < tau1 ? t[i] : t[i] - tau1;
+      const double alpha = t[i] < tau1 ? 0.5 * accel * s * s : M_PI / 4 + accel * tau1 * s - 0.5 * accel * s * s;
+      const double rate = t[i] < tau1 ? accel * s : accel * (tau1 - s);
+      // Rounding of alpha ~ 1e-16 x 1.57 rad, of the rate ~ 1e-16 x 0.0215.
+      EXPECT_NEAR(r.rigid_pitch[i].angle_rad, alpha, 1e-13) << "t " << t[i];
+      EXPECT_NEAR(r.rigid_pitch[i].rate_rad_s, rate, 1e-15) << "t " << t[i];
+      // Richardson: (16 q_h - q_2h) / 15 cancels RK4's h^4 error term.
+      const double extrapolated = (16 * fine[i](2) - coarse[i](2)) / 15;
+      const double lag = r.simulation.integration.x[i][2] - alpha, reference = extrapolated - alpha;
+      worst = std::max(worst, std::abs(lag));
+      reference_worst = std::max(reference_worst, std::abs(reference));
+      gap = std::max(gap, std::abs(lag - reference));
+      richardson = std::max(richardson, std::abs(fine[i](2) - coarse[i](2)) / 15.0);
     }
-    // The report's dish vibration amplitude is about 2e-3 rad (3.7); the
-    // pitch itself goes through 1.57 rad.
-    EXPECT_LT(worst, 3e-3) << ToString(v);
-    EXPECT_GT(worst, 1e-5) << ToString(v);  // the flexible system does lag
+    // The budget: RK4's own error at h = 2.4 ms, |q_h - q_2h| / 15 by
+    // Richardson (measured 1.3e-9 rad on report-1992, 1.1e-9 on consistent),
+    // is cancelled to its next order by the extrapolation (omega h = 0.024
+    // times that at the 9.9 rad/s mode: 3e-11); DOP853 at rtol 1e-11 over the
+    // 1450 rad of that mode's phase adds about as much (measured gap 2.8e-11
+    // and 2.3e-11 rad). 3e-10 rad is ten times the measured gap and 1.3e-7 of
+    // the largest lag (2.36 and 1.85 mrad): a torque wrong by 1e-9 relative
+    // (alpha off by 1.6e-9 rad at tau2) fails it.
+    EXPECT_LT(richardson, 3e-9) << ToString(v);
+    EXPECT_LT(gap, 3e-10) << ToString(v) << " largest lag " << worst;
+    EXPECT_NEAR(worst, reference_worst, 3e-10) << ToString(v);
+    EXPECT_GT(worst, 1e-3) << ToString(v);  // the flexible system does lag (2.36 and 1.85 mrad)
     EXPECT_NEAR(r.rigid_pitch.back().angle_rad, M_PI / 2, 1e-12);
     EXPECT_NEAR(r.rigid_pitch.back().rate_rad_s, 0.0, 1e-15);
   }
