@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <complex>
+
+#include <Eigen/Eigenvalues>
 
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -24,6 +27,20 @@ DesignPlant Plant() {
 }
 Vector8d ReportGains() { return testing_values::ReportGainVector(); }
 Vector8d Tau2() { return Vector8d(testing_values::ReportTau2Deviation().data()); }
+
+// The closed loop's eigenvalues by a route of their own: M q'' + C q' + K q
+// = b u with u = -k_q.q - k_v.q' (k the SI gains) assembled here from the
+// second-order matrices as [[0, I], [-M^-1 (K + b k_q), -M^-1 (C + b k_v)]]
+// and given to Eigen's general eigensolver, instead of AnalyzeClosedLoop's
+// first-order pencil (A, B - b k) and AnalyzeModes.
+Eigen::VectorXcd HandAssembledClosedLoopEigenvalues(const LinearizedSystem& lin, const Vector8d& gains_si) {
+  const Eigen::Matrix4d m_inv = lin.mass.inverse();
+  Matrix8d a = Matrix8d::Zero();
+  a.topRightCorner<4, 4>() = Eigen::Matrix4d::Identity();
+  a.bottomLeftCorner<4, 4>() = -m_inv * (lin.stiffness + lin.input * gains_si.head<4>().transpose());
+  a.bottomRightCorner<4, 4>() = -m_inv * (lin.damping + lin.input * gains_si.tail<4>().transpose());
+  return Eigen::EigenSolver<Matrix8d>(a).eigenvalues();
+}
 
 TEST(ClosedLoopTorque, EqualsTheDirectMatrixExponential) {
   const DesignPlant plant = Plant();
@@ -321,10 +338,18 @@ TEST(DesignJob, MaxDampingRaisesTheLeastDampingRatioInsideThirtyNewtonMetres) {
   ASSERT_TRUE(r.success) << r.message;
   ASSERT_TRUE(r.has_gains && r.verified);
   EXPECT_LT(r.constraint_violation, 1e-6);
-  // The objective is the least damping ratio of the closed loop (the
-  // summary's modal analysis, an independent route from the re-check's).
-  const double least = *std::min_element(r.closed_loop.damping_ratios.begin(), r.closed_loop.damping_ratios.end());
-  EXPECT_NEAR(r.objective, least, 1e-12);
+  // The objective is the least damping ratio of the closed loop, here from
+  // eigenvalues of the loop assembled by hand (-Re/|lambda| of each complex
+  // pair, 1 for a real eigenvalue). The budget: the eigenvalues' rounding,
+  // about 1e-15 x cond ~ 1e-12 relative; 1e-9 leaves room for it and fails
+  // a least ratio off by a digit in the ninth place.
+  const Eigen::VectorXcd lambda =
+      HandAssembledClosedLoopEigenvalues(Linearize(model, M_PI / 2), model.normalization_kgm2() * r.gains_report);
+  double least = 1.0;
+  for (const std::complex<double>& l : lambda) {
+    least = std::min(least, std::abs(l.imag()) > 1e-9 * std::abs(l) ? -l.real() / std::abs(l) : 1.0);
+  }
+  EXPECT_NEAR(r.objective, least, 1e-9);
   EXPECT_GT(r.objective, 0.15);
   EXPECT_GE(r.closed_loop.slowest_decay_rate_per_s, 0.01 - 1e-6);  // sigma_min still holds
   // The integrator's linear response against the re-check's fine grid:
@@ -395,8 +420,22 @@ TEST(DesignJob, MaxDecayStaysInsideThirtyNewtonMetres) {
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_LE(r.linear.peak_torque_Nm, 30.0);
   EXPECT_FALSE(r.nonlinear.saturated);
-  // The report's design decays at 0.0239 1/s.
-  EXPECT_GT(r.closed_loop.slowest_decay_rate_per_s, 0.05);
+  // The decay of the design's gains by the loop assembled by hand (budget:
+  // the eigenvalues' rounding, ~1e-12 relative).
+  const double decay = (-HandAssembledClosedLoopEigenvalues(Linearize(model, M_PI / 2),
+                                                            model.normalization_kgm2() * r.gains_report)
+                             .real())
+                           .minCoeff();
+  EXPECT_NEAR(r.closed_loop.slowest_decay_rate_per_s, decay, 1e-9);
+  // A regression pin of this library's LN_COBYLA multi-start: 0.20387 1/s
+  // (results/benchmarks.md, the same in every repetition), reached by one
+  // start of the 16 (start 5; the next best 0.1742, the rest 0.118-0.154;
+  // SLSQP reaches 0.3937, so it is no optimum). The budget: the printed
+  // digits (5e-6) and a different floating-point path through COBYLA's
+  // 20852 evaluations on another build, 1 % (0.002). A lost best start
+  // (-15 %) fails it, a misreported decay the route by hand above; the old
+  // check (> 0.05; the report's design decays at 0.0239 1/s) passed both.
+  EXPECT_NEAR(decay, 0.20387, 0.002);
 }
 
 TEST(DesignJob, MinNormRespectsAFrequencyWindow) {
