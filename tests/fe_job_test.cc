@@ -54,7 +54,16 @@ TEST(FeModesJob, LoopMarginsOnTheFeMastOnlyForAStableLoop) {
       const double fe = c["fe"]["loop_margins"]["disk_gain_margin_dB"].get<double>();
       const double four = c["four_dof"]["loop_margins"]["disk_gain_margin_dB"].get<double>();
       EXPECT_GT(fe, 6.0);
-      EXPECT_NEAR(fe, four, 0.5 * four);
+      // The budget: the disk margin is set at 0.048 rad/s, far below the
+      // first flexible mode (0.88 rad/s on the 4-DOF mast, 0.90 on the FE
+      // one), where the flexible modes enter the loop quasi-statically with
+      // weight (0.048 / 0.89)^2 = 2.9e-3; the two masts' first frequencies
+      // differ by 2.1 % (4.2 % in stiffness), so the margin moves by about
+      // 2.9e-3 x 4.2 % = 1.2e-4 of itself: 0.002 dB of 16.4 (measured 16.3696
+      // against 16.3734, 0.0038 dB). 0.02 dB allows five times that and
+      // fails a 1 % error in the FE loop's gains (it moves the margin by
+      // 0.060 dB); the old +-50 % (8.2 dB) passed gains wrong by a third.
+      EXPECT_NEAR(fe, four, 0.02);
       // The undamped 4-DOF loop crosses the negative real axis only at zeros
       // of L (|L| ~ 1e-14), where the phase is rounding: no gain margin.
       EXPECT_FALSE(c["four_dof"]["loop_margins"].contains("gain_margin_dB")) << c["four_dof"]["loop_margins"];
