@@ -13,6 +13,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <Eigen/Eigenvalues>
+
 #include "design/formulation.h"
 #include "design/formulation_registry.h"
 #include "drivers/merge.h"
@@ -29,6 +31,22 @@
 
 namespace antenna {
 namespace {
+
+// A member's slowest decay by a route of its own: the closed loop
+// M q'' + C q' + K q = b u, u = -k_q.q - k_v.q' (k the SI gains), assembled
+// here as [[0, I], [-M^-1 (K + b k_q), -M^-1 (C + b k_v)]] from the model's
+// linearization and given to Eigen's general eigensolver (the job evaluates
+// the first-order pencil through AnalyzeClosedLoop and AnalyzeModes).
+double SlowestDecayByHand(const AntennaModel& model, double pitch_angle_rad, const Vector8d& gains_si) {
+  const LinearizedSystem lin = Linearize(model, pitch_angle_rad);
+  const Eigen::Matrix4d m_inv = lin.mass.inverse();
+  Eigen::Matrix<double, 8, 8> a = Eigen::Matrix<double, 8, 8>::Zero();
+  a.topRightCorner<4, 4>() = Eigen::Matrix4d::Identity();
+  a.bottomLeftCorner<4, 4>() = -m_inv * (lin.stiffness + lin.input * gains_si.head<4>().transpose());
+  a.bottomRightCorner<4, 4>() = -m_inv * (lin.damping + lin.input * gains_si.tail<4>().transpose());
+  const Eigen::VectorXcd lambda = Eigen::EigenSolver<Eigen::Matrix<double, 8, 8>>(a).eigenvalues();
+  return (-lambda.real()).minCoeff();
+}
 
 // The consistent model with the three stiffnesses scaled, as a design plant
 // with the nominal m L^3 (the same physical gains on every member).
@@ -201,10 +219,17 @@ robust:
   EXPECT_EQ(rr.members[0].origin, "nominal");
   EXPECT_LE(rr.refinement.size(), 2u);
   // The objective is the nominal's decay; every other member is stable.
-  EXPECT_NEAR(r.objective, rr.members[0].at_design.closed_loop.slowest_decay_rate_per_s, 1e-12);
+  // Each member's decay also by the loop assembled by hand: the budget is
+  // the eigenvalues' rounding (1e-15 x a condition number ~1e3 of decays
+  // ~0.03 1/s), so 1e-9 fails a decay off in its ninth digit.
   const Vector8d si = nominal.normalization_kgm2() * r.gains_report;
+  EXPECT_NEAR(r.objective, SlowestDecayByHand(nominal, in.pitch_angle_rad, si), 1e-9);
   for (const RobustMember& m : rr.members) {
-    const MemberOutcome mc = EvaluateMember(AntennaModel(m.parameters, m.variant), in.pitch_angle_rad, si);
+    const AntennaModel member(m.parameters, m.variant);
+    EXPECT_NEAR(SlowestDecayByHand(member, in.pitch_angle_rad, si), m.at_design.closed_loop.slowest_decay_rate_per_s,
+                1e-9)
+        << m.origin;
+    const MemberOutcome mc = EvaluateMember(member, in.pitch_angle_rad, si);
     ASSERT_TRUE(mc.evaluated);
     EXPECT_NEAR(mc.slowest_decay_rate_per_s, m.at_design.closed_loop.slowest_decay_rate_per_s, 1e-9) << m.origin;
     if (r.success) EXPECT_TRUE(mc.stable) << m.origin;
@@ -219,8 +244,10 @@ robust:
   const MemberSampler sampler(spec, p.system);
   std::int64_t stable = 0;
   for (std::int64_t k = 0; k < 64; ++k) {
-    const MemberOutcome mc = EvaluateMember(AntennaModel(sampler.Member(k), p.variant), in.pitch_angle_rad, si);
+    const AntennaModel member(sampler.Member(k), p.variant);
+    const MemberOutcome mc = EvaluateMember(member, in.pitch_angle_rad, si);
     EXPECT_NEAR(mc.slowest_decay_rate_per_s, c.members[k].slowest_decay_rate_per_s, 1e-9) << k;
+    EXPECT_NEAR(SlowestDecayByHand(member, in.pitch_angle_rad, si), c.members[k].slowest_decay_rate_per_s, 1e-9) << k;
     stable += mc.stable;
   }
   EXPECT_EQ(stable, c.stable);
