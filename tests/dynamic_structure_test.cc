@@ -11,6 +11,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Dense>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -170,15 +172,53 @@ TEST(DynamicStructure, TheDesignJobDesignsAndVerifiesARollOff) {
   ASSERT_EQ(r.controller.num_states(), 2);
   // 8 plant and 2 filter eigenvalues, the slowest the objective.
   ASSERT_EQ(r.closed_loop.eigenvalues.size(), 10u);
-  EXPECT_NEAR(r.closed_loop.slowest_decay_rate_per_s, r.objective, 1e-12);
-  // Route 2: the realised controller and the plant as systems.
-  const DesignPlant plant{Linearize(model, in.pitch_angle_rad), model.normalization_kgm2()};
-  const StateSpaceSystem cl = Feedback(DesignPlantSystem(plant), r.controller);
-  const Eigen::VectorXcd lambda = Eigen::EigenSolver<Eigen::MatrixXd>(cl.a).eigenvalues();
-  EXPECT_NEAR((-lambda.real()).minCoeff(), r.objective, 1e-9);
-  // Measured: 0.02226 1/s, as the library's design from a third of tau2
-  // (the torque is not active: 16.6 Nm).
-  EXPECT_NEAR(r.objective, 0.02226, 1e-4);
+  // Route 2: the loop assembled here from the physics, not from the
+  // library's realisation or Feedback: the plant M q'' + C q' + K q = b u,
+  // each measured signal (th3 - alpha, th3') through 20 / (s + 20), and
+  // u = -m L^3 (g3 xi1 + g7 xi2) on the filter states xi (controller.h).
+  const LinearizedSystem lin = Linearize(model, in.pitch_angle_rad);
+  const double norm = model.normalization_kgm2(), corner = 20.0;
+  auto loop_by_hand = [&](double g3, double g7) {
+    const Eigen::Matrix4d m_inv = lin.mass.inverse();
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(10, 10);
+    a.block<4, 4>(0, 4) = Eigen::Matrix4d::Identity();
+    a.block<4, 4>(4, 0) = -m_inv * lin.stiffness;
+    a.block<4, 4>(4, 4) = -m_inv * lin.damping;
+    const Eigen::Vector4d b = m_inv * lin.input;
+    a.block<4, 1>(4, 8) = -norm * g3 * b;
+    a.block<4, 1>(4, 9) = -norm * g7 * b;
+    a(8, 2) = corner;
+    a(9, 6) = corner;
+    a(8, 8) = a(9, 9) = -corner;
+    return a;
+  };
+  auto decay_by_hand = [&](double g3, double g7) {
+    return (-Eigen::EigenSolver<Eigen::MatrixXd>(loop_by_hand(g3, g7)).eigenvalues().real()).minCoeff();
+  };
+  const double g3 = r.gains_report(2), g7 = r.gains_report(6);
+  for (int i : {0, 1, 3, 4, 5, 7}) EXPECT_EQ(r.gains_report(i), 0.0) << i;  // two measured states only
+  // The budget: the eigenvalues' rounding, 1e-15 x a condition ~1e3 of a
+  // 10x10 loop with entries up to 1e2; 1e-9 fails a decay wrong in its
+  // ninth digit.
+  const double at_design = decay_by_hand(g3, g7);
+  EXPECT_NEAR(at_design, r.objective, 1e-9);
+  EXPECT_NEAR(r.closed_loop.slowest_decay_rate_per_s, r.objective, 1e-9);
+  // 0.02226 1/s is a regression pin (this library's own design, from a
+  // third of tau2; measured 0.0222636, the torque not active: 16.6 Nm), not
+  // an independent value; what is independent is that it is a local maximum
+  // of the decay of the loop by hand: no step of 1e-3 relative in g3, g7 or
+  // both raises it. At a maximum each step loses decay (measured: 2.4e-8 to
+  // 6.7e-5 1/s, the least along g3 = g7 down, the ridge of the two slowest
+  // eigenvalues); the solver's xtol_rel 1e-8 on the gains leaves at most
+  // ~1e-8 x |d decay / d log g| ~ 7e-10 1/s to gain, so a rise above 1e-8
+  // 1/s means the design is not at the maximum.
+  constexpr double kRegressionPinDecay = 0.02226;  // to its printed digits: +-5e-6
+  EXPECT_NEAR(r.objective, kRegressionPinDecay, 5e-6);
+  for (const auto& [d3, d7] : std::vector<std::pair<double, double>>{
+           {1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, -1}, {1, -1}, {-1, 1}}) {
+    EXPECT_LE(decay_by_hand(g3 * (1 + 1e-3 * d3), g7 * (1 + 1e-3 * d7)), at_design + 1e-8)
+        << "step (" << d3 << ", " << d7 << ")";
+  }
   // The linear maneuver check (the plant and the controller's states
   // integrated together by DOP853) against the loop's matrix exponential
   // at every output time: two routes to u(t).
@@ -188,9 +228,10 @@ TEST(DynamicStructure, TheDesignJobDesignsAndVerifiesARollOff) {
   Eigen::VectorXd x = Eigen::VectorXd::Zero(10);
   for (int i = 0; i < 8; ++i) x(i) = r.initial_deviation[i];
   double worst = 0.0, peak = 0.0;
+  const Eigen::MatrixXd cl_a = loop_by_hand(g3, g7);
   for (size_t i = 0; i < traj.t.size(); ++i) {
-    const Eigen::VectorXd xt = (cl.a * traj.t[i]).exp() * x;
-    const double u = (r.controller.c * xt.tail(2))(0) + r.controller.d(0, 0) * xt(2) + r.controller.d(0, 1) * xt(6);
+    const Eigen::VectorXd xt = (cl_a * traj.t[i]).exp() * x;
+    const double u = -norm * (g3 * xt(8) + g7 * xt(9));
     worst = std::max(worst, std::abs(u - r.linear.simulation.torque_Nm[i]));
     peak = std::max(peak, std::abs(u));
   }
