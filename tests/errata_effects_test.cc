@@ -1,10 +1,19 @@
 // design/model.md attributes the gap between the report's open-loop
 // frequencies and the consistent model's to the listings' slips, one at a
-// time. This test recomputes that table, so the document cannot drift from
-// the code; the last row is also an independent route to the consistent
-// variant (coefficient form vs velocity form).
+// time. That table is this code's output: the test recomputes it as a
+// regression pin, so the document cannot drift from the code. Beside the
+// pin, independent checks: the first row against the report's own printed
+// natural frequencies (its table in 4.4.2, an independent program), every row
+// by a second eigenvalue route (the symmetric-definite K phi = w^2 M phi
+// instead of the first-order modal analysis), and the last row against the
+// consistent variant's velocity form (coefficient form vs velocity form).
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
 
 #include "jobs/modes_job.h"
 #include "linear/eigen_analysis.h"
@@ -15,6 +24,17 @@ namespace {
 
 // design/model.md prints these frequencies to 4 decimals.
 constexpr double kPrintedTolerance = 5e-5;
+
+// The undamped frequencies of M(q0) from k and K by the generalized
+// symmetric-definite eigensolver: w = sqrt(max(0, eig(K, M))).
+std::vector<double> FrequenciesFromTheSymmetricPencil(const KineticEnergyCoefficients& k, const SystemParameters& p) {
+  const Eigen::Matrix4d mass = MassMatrixFromCoefficients(k, Eigen::Vector4d(0, 0, M_PI / 2, 0));
+  const Eigen::Matrix4d stiffness = AntennaModel(p, ModelVariant::kConsistent).StiffnessMatrix();
+  const Eigen::Vector4d w2 = Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix4d>(stiffness, mass).eigenvalues();
+  std::vector<double> w;
+  for (int i = 0; i < 4; ++i) w.push_back(std::sqrt(std::max(0.0, w2(i))));
+  return w;
+}
 
 std::vector<double> Frequencies(const KineticEnergyCoefficients& k, const SystemParameters& p) {
   LinearizedSystem lin;
@@ -29,13 +49,39 @@ std::vector<double> Frequencies(const KineticEnergyCoefficients& k, const System
   return w;
 }
 
-void ExpectFrequencies(const std::vector<double>& w, const std::vector<double>& doc,
-                       const char* row) {
+// The row by both routes (the damping is 0 in both cases: the pencil's
+// undamped frequencies are the modes'). A rigid mode's sqrt(max(0, w^2))
+// is sqrt of rounding (~1e-6 rad/s), inside the printed tolerance.
+void ExpectFrequencies(const std::vector<double>& w, const std::vector<double>& doc, const char* row,
+                       const std::vector<double>& second_route) {
   ASSERT_EQ(w.size(), doc.size());
-  for (size_t i = 0; i < w.size(); ++i) EXPECT_NEAR(w[i], doc[i], kPrintedTolerance) << row;
+  ASSERT_EQ(second_route.size(), doc.size());
+  for (size_t i = 0; i < w.size(); ++i) {
+    EXPECT_NEAR(w[i], doc[i], kPrintedTolerance) << row;
+    EXPECT_NEAR(second_route[i], doc[i], kPrintedTolerance) << row << " (K, M pencil)";
+  }
 }
 
-TEST(ErrataEffects, SlipBySlipTableOfDesignModelMd) {
+// The report's table of natural frequencies (4.4.2), cases 1 and 2, damping
+// 0: printed to 4 decimals, 12.075 to 3. The listing row of design/model.md
+// must reproduce them: an independent program's output, not this code's.
+TEST(ErrataEffects, TheListingRowIsTheReportsPrintedFrequencies) {
+  for (double lambda3 : {0.0, 7.1442e4}) {
+    SystemParameters p;
+    p.gimbal.stiffness_Nm_per_rad = lambda3;
+    const std::vector<double> w = Frequencies(ListingCoefficients(p), p);
+    const std::vector<double> printed = lambda3 == 0.0 ? std::vector<double>{0.0000, 0.4903, 1.4172, 9.9362}
+                                                       : std::vector<double>{0.3979, 0.8120, 1.4803, 12.075};
+    const std::vector<double> half_digit = lambda3 == 0.0 ? std::vector<double>{5e-5, 5e-5, 5e-5, 5e-5}
+                                                          : std::vector<double>{5e-5, 5e-5, 5e-5, 5e-4};
+    ASSERT_EQ(w.size(), 4u);
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(w[i], printed[i], half_digit[i]) << "lambda3 " << lambda3 << " mode " << i + 1;
+  }
+}
+
+// A regression pin of design/model.md's slip-by-slip table (the values are
+// this code's, printed to 4 decimals), each row also by the second route.
+TEST(ErrataEffects, SlipBySlipTableOfDesignModelMdIsARegressionPin) {
   for (double lambda3 : {0.0, 7.1442e4}) {
     SystemParameters p;
     p.gimbal.stiffness_Nm_per_rad = lambda3;
@@ -51,27 +97,27 @@ TEST(ErrataEffects, SlipBySlipTableOfDesignModelMd) {
     ExpectFrequencies(Frequencies(listing, p),
                       free ? std::vector<double>{0, 0.4903, 1.4172, 9.9362}
                            : std::vector<double>{0.3979, 0.8120, 1.4803, 12.0754},
-                      "listing");
+                      "listing", FrequenciesFromTheSymmetricPencil(listing, p));
     ExpectFrequencies(Frequencies(k, p),
                       free ? std::vector<double>{0, 0.4903, 1.4174, 9.9348}
                            : std::vector<double>{0.3976, 0.8129, 1.4797, 12.0732},
-                      "L1, L2 from R");
+                      "L1, L2 from R", FrequenciesFromTheSymmetricPencil(k, p));
     k.c[2] = corrected.c[2];
     ExpectFrequencies(Frequencies(k, p),
                       free ? std::vector<double>{0, 1.0153, 3.8279, 10.0350}
                            : std::vector<double>{0.4971, 1.3283, 3.9921, 12.3736},
-                      "+ C2");
+                      "+ C2", FrequenciesFromTheSymmetricPencil(k, p));
     k.c[7] = corrected.c[7];
     ExpectFrequencies(Frequencies(k, p),
                       free ? std::vector<double>{0, 0.8799, 6.5898, 9.9320}
                            : std::vector<double>{0.4849, 1.2150, 6.7359, 12.1358},
-                      "+ C7");
+                      "+ C7", FrequenciesFromTheSymmetricPencil(k, p));
     k.c[13] = corrected.c[13];
     const std::vector<double> all_fixed = Frequencies(k, p);
     ExpectFrequencies(all_fixed,
                       free ? std::vector<double>{0, 0.8829, 6.8305, 10.2326}
                            : std::vector<double>{0.4847, 1.2174, 6.8611, 12.7477},
-                      "+ C13");
+                      "+ C13", FrequenciesFromTheSymmetricPencil(k, p));
     // Independent route: the consistent variant's own job (velocity form).
     const ModesJobResult consistent =
         RunModesJob(AntennaModel(p, ModelVariant::kConsistent), M_PI / 2);
