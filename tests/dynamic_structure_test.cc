@@ -5,7 +5,8 @@
 // on 9-, 10- and 16-state loops for every objective, and a max_decay
 // design checked by an independent route: the realised controller closed
 // around the 4-DOF plant as StateSpaceSystems (Feedback), its eigenvalues,
-// and its torque by the matrix exponential on a dense grid.
+// and its torque by the matrix exponential on a dense grid; the design
+// job's roll-off loop assembled by hand from M, C, K, b and the filters.
 
 #include <gtest/gtest.h>
 
