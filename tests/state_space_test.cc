@@ -292,5 +292,65 @@ TEST(StateSpace, FeMarginAgainstADenseGrid) {
   EXPECT_GT(margins.stability_margin, dense * (1.0 - 2.4e-5));
 }
 
+TEST(StateSpace, MarginsReachTheFastestModeOfTheLoop) {
+  // G(s) = 1/(s + 1) + r/(s^2 + 2 zeta w0 s + w0^2), a 0.1 % damped mode at
+  // 3,000 rad/s whose peak (r / (2 zeta w0^2) = 10) lifts |L| = |G| / 2
+  // through 1 twice near w0, far above the grid's default end of 1,000
+  // rad/s (an FE mast has modes to 12,000 rad/s). Both gain crossovers and
+  // their phase margins against the closed form of L, bisected in the test.
+  const double w0 = 3000.0, zeta = 1e-3, r = 20.0 * zeta * w0 * w0;
+  StateSpaceSystem plant;
+  plant.a = Eigen::MatrixXd::Zero(3, 3);
+  plant.a(0, 0) = -1.0;
+  plant.a(1, 2) = 1.0;
+  plant.a(2, 1) = -w0 * w0;
+  plant.a(2, 2) = -2.0 * zeta * w0;
+  plant.b = Eigen::MatrixXd::Zero(3, 1);
+  plant.b(0, 0) = 1.0;
+  plant.b(2, 0) = 1.0;
+  plant.c = Eigen::MatrixXd::Zero(1, 3);
+  plant.c(0, 0) = 1.0;
+  plant.c(0, 1) = r;
+  plant.d = Eigen::MatrixXd::Zero(1, 1);
+  plant.states = {"x1", "x2", "x3"};
+  plant.inputs = {"u"};
+  plant.outputs = {"y"};
+  StateSpaceSystem controller;  // u = -y / 2
+  controller.a = Eigen::MatrixXd::Zero(0, 0);
+  controller.b = Eigen::MatrixXd::Zero(0, 1);
+  controller.c = Eigen::MatrixXd::Zero(1, 0);
+  controller.d = Eigen::MatrixXd::Constant(1, 1, -0.5);
+  controller.inputs = {"y"};
+  controller.outputs = {"u"};
+  const LoopMargins m = ComputeLoopMargins(plant, controller);
+  ASSERT_TRUE(m.closed_loop_stable);
+  const auto loop = [&](double w) {
+    const std::complex<double> s(0.0, w);
+    return 0.5 * (1.0 / (s + 1.0) + r / (s * s + 2.0 * zeta * w0 * s + w0 * w0));
+  };
+  const auto bisect = [&](double lo, double hi) {  // |L| = 1 in [lo, hi]
+    const bool lo_above = std::abs(loop(lo)) > 1.0;
+    for (int i = 0; i < 200; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      ((std::abs(loop(mid)) > 1.0) == lo_above ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  // |L| = 1 below and above w0 (the peak is 5 at w0).
+  const double below = bisect(0.9 * w0, w0), above = bisect(w0, 1.1 * w0);
+  ASSERT_EQ(m.phase_margins.size(), 2u);
+  EXPECT_NEAR(m.phase_margins[0].first / below, 1.0, 1e-9);
+  EXPECT_NEAR(m.phase_margins[1].first / above, 1.0, 1e-9);
+  for (const auto& [w, pm] : m.phase_margins) {
+    double expected = 180.0 + std::arg(loop(w)) * 180.0 / 3.141592653589793;
+    if (expected > 180.0) expected -= 360.0;
+    EXPECT_NEAR(pm, expected, 1e-6) << w;
+  }
+  // Asked to stop at 1,000 rad/s, the grid still reaches 10 w0.
+  LoopMarginOptions o;
+  o.max_frequency_rad_s = 1e3;
+  EXPECT_EQ(ComputeLoopMargins(plant, controller, o).phase_margins.size(), 2u);
+}
+
 }  // namespace
 }  // namespace antenna

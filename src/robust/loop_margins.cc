@@ -21,7 +21,7 @@ bool LoopMarginOptions::IsValid(std::string* error) const {
     return false;
   };
   if (!(min_frequency_rad_s > 0.0) || !(max_frequency_rad_s > min_frequency_rad_s) ||
-      !(max_frequency_rad_s <= 1e8)) {
+      !(max_frequency_rad_s <= kMaxLoopFrequencyRadS)) {
     return fail("frequencies: need 0 < min < max <= 1e8 rad/s");
   }
   if (points_per_decade < 10 || points_per_decade > 100000) return fail("points_per_decade: must be between 10 and 100000");
@@ -138,18 +138,24 @@ LoopMargins ComputeLoopMargins(const StateSpaceSystem& plant, const StateSpaceSy
   const Loop loop(LoopAtInput(plant, controller));
   // Undamped open-loop poles on the grid's range: |L| is infinite there.
   std::vector<double> poles;
+  double fastest = 0.0;  // the loop's largest natural frequency |lambda| [rad/s]
   if (loop.system.num_states() > 0) {
     const Eigen::EigenSolver<Eigen::MatrixXd> open(loop.system.a, false);
     for (Eigen::Index i = 0; i < open.eigenvalues().size(); ++i) {
       const Complex l = open.eigenvalues()(i);
+      fastest = std::max(fastest, std::abs(l));
       if (l.imag() > 0.0 && std::abs(l.real()) <= 1e-9 * std::abs(l)) poles.push_back(l.imag());
     }
   }
+  // The grid covers the whole plant and controller: up to 10 times the
+  // fastest mode (an FE mast has modes to 12,000 rad/s, far above the
+  // default end), at most kMaxLoopFrequencyRadS.
+  const double highest = std::min(kMaxLoopFrequencyRadS, std::max(o.max_frequency_rad_s, 10.0 * fastest));
   const auto holds_pole = [&](double lo, double hi) {
     return std::any_of(poles.begin(), poles.end(), [&](double p) { return p >= lo && p <= hi; });
   };
 
-  const double decades = std::log10(o.max_frequency_rad_s / o.min_frequency_rad_s);
+  const double decades = std::log10(highest / o.min_frequency_rad_s);
   const int n = std::max(2, static_cast<int>(std::ceil(decades * o.points_per_decade)) + 1);
   std::vector<double> w(n);
   std::vector<Complex> l(n);

@@ -41,8 +41,15 @@
 
 namespace antenna {
 
+/// The highest frequency a margin search reaches [rad/s].
+inline constexpr double kMaxLoopFrequencyRadS = 1e8;
+
 struct LoopMarginOptions {
   double min_frequency_rad_s = 1e-3;
+  /// The margins' grid reaches at least this, and always 10 times the
+  /// loop's fastest mode (|lambda| of the plant's and the controller's
+  /// states), so that no crossover of a fast mode is left out; at most
+  /// kMaxLoopFrequencyRadS. The frequency responses stop here.
   double max_frequency_rad_s = 1e3;
   /// Grid points per decade (refinement by bisection to 1e-12 relative).
   int points_per_decade = 400;
