@@ -25,6 +25,7 @@ add_executable(antenna_tests
   nlp_solver_test.cc
   option_schema_test.cc
   mast_identification_test.cc
+  messages_test.cc
   problem_test.cc
   reproduce_test.cc
   robust_test.cc

@@ -358,7 +358,7 @@ TEST(MonteCarlo, BadInputIsOneLineAtItsKey) {
   EXPECT_EQ(ErrorOf(with("factor: [0.8, 1.2]", "normal: [1.8e6, -1]")),
             "mc.yaml:10: uncertainty.parameters.mast.base_stiffness_Nm_per_rad: the standard deviation must be "
             "positive");
-  EXPECT_EQ(ErrorOf(with("samples: 10", "samples: 0")), "mc.yaml:7: uncertainty.samples: must be between 1 and 1000000");
+  EXPECT_EQ(ErrorOf(with("samples: 10", "samples: 0")), "mc.yaml:7: uncertainty.samples: must be between 1 and 1000000 (found 0)");
   EXPECT_NE(ErrorOf(with("    mast:\n      base_stiffness_Nm_per_rad: {factor: [0.8, 1.2]}\n", "    {}\n"))
                 .find("uncertainty.parameters: at least one uncertain parameter"),
             std::string::npos);

@@ -337,6 +337,24 @@ void YamlMap::Fail(const std::string& key, const std::string& problem) const {
   ThrowProblemError(file(), LineOf(key), path, problem);
 }
 
+namespace {
+
+// A message that already shows the value `found` it judged: it says so
+// ("..., found 999 + 2 = 1001", "a seed ..., found -1", the model's "must
+// be in [0, 1e+10] Nm s/rad, got -1"), or holds a value that is not a
+// number ("include_nominal false"). A number in the text is not the value:
+// a bound's text is numbers, and "(found 0)" belongs after "between 1 and
+// 1000" although "1000" holds a 0.
+bool ShowsTheValue(const std::string& problem, const std::string& found) {
+  if (problem.find("found ") != std::string::npos || problem.find(", got ") != std::string::npos) return true;
+  char* end = nullptr;
+  std::strtod(found.c_str(), &end);
+  const bool number = end != found.c_str() && *end == '\0';
+  return !number && problem.find(found) != std::string::npos;
+}
+
+}  // namespace
+
 void YamlMap::FailWithValue(const std::string& key, std::string problem) const {
   // The value as written, so that a bound's message shows what failed.
   std::string found;
@@ -356,7 +374,7 @@ void YamlMap::FailWithValue(const std::string& key, std::string problem) const {
   if (!n.IsDefined()) {
     // A default the user never wrote: say which key to add.
     problem += " (" + KeyPath(key) + " is not in the file: its default fails; add the key with a value that fits)";
-  } else if (!found.empty() && problem.find(found) == std::string::npos) {
+  } else if (!found.empty() && !ShowsTheValue(problem, found)) {
     problem += " (found " + found + ")";
   }
   Fail(key, problem);

@@ -26,7 +26,11 @@ void ReadOptions(YamlMap& map, const OptionSchema<Options>& schema, Options* opt
     if (f.integer) {
       options->*f.integer = map.Integer(f.key, options->*f.integer);
     } else if (f.optional) {
-      if (map.Has(f.key)) options->*f.optional = map.Number(f.key);
+      // Read (and so counted as used) whether or not the file has it: an
+      // unknown key beside it is told the keys of this map.
+      const bool given = map.Has(f.key);
+      const double value = map.Number(f.key, 0.0);
+      if (given) options->*f.optional = value;
     } else {
       options->*f.number = map.Number(f.key, options->*f.number);
     }

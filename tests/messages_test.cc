@@ -1,0 +1,56 @@
+// The messages of bad input, as the CLI prints them (issue 31, items 9 and
+// 15 to 18): values that were in range but ended in an internal error, the
+// summary's record of what a job ran with, the override a message names,
+// the value a bound's message shows, and the keys an unknown key is told.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSource = ANTENNA_SOURCE_DIR;
+const std::string kProblems = kSource + "/problems";
+const std::string kMaxDamping = kProblems + "/consistent/max-damping-30Nm.yaml";
+const std::string kResponse = kProblems + "/report-1992/active-damping.yaml";
+const std::string kFeCantilever = kProblems + "/report-1992/fe-cantilever.yaml";
+const std::string kFeResponse = kProblems + "/fe/spillover-free-gimbal.yaml";
+
+class Messages : public antenna::testing::CliTest {
+ protected:
+  Messages() : CliTest("antenna-messages-") {}
+};
+
+// Item 17: "(found X)" even where X's text is part of the bound's.
+TEST_F(Messages, TheFoundValueIsShownWhenTheBoundHoldsItsDigits) {
+  struct Case {
+    std::string file, set, message;
+  };
+  const Case cases[] = {
+      {kMaxDamping, "design.max_peaks=0", "design.max_peaks: must be between 1 and 1000 (found 0)"},
+      {kMaxDamping, "design.samples=1", "design.samples: must be between 2 and 20001 (found 1)"},
+      {kResponse, "response.output_points=1", "response.output_points: must be between 2 and 1e5 (found 1)"},
+      {kFeCantilever, "fe_modes.mesh.elements=0", "fe_modes.mesh.elements: must be between 1 and 2000 (found 0)"},
+      {kResponse, "integrator.rtol=-1", "integrator.rtol: must be in [1e-15, 1) (found -1)"},
+      {kResponse, "integrator.atol=0", "integrator.atol: must be in [1e-300, 1) (found 0)"},
+  };
+  for (const Case& c : cases) ExpectBadInput("run " + c.file + " --set " + c.set, c.message);
+}
+
+// Item 18: an unknown key under montecarlo.require is told the keys there.
+TEST_F(Messages, AnUnknownRequirementKeyIsToldTheKeysThere) {
+  const std::string mc = kProblems + "/robust/mc-report-eigop-stiffness20.yaml";
+  const std::string keys = "(keys here: max_peak_torque_Nm, min_decay_rate_per_s, stable_fraction)";
+  ExpectBadInput("run " + mc + " --set 'montecarlo.require={stable_fractio: 0.5}'",
+                 "montecarlo.require.stable_fractio: unknown key; did you mean stable_fraction? " + keys);
+  ExpectBadInput("run " + mc + " --set 'montecarlo.require={stable_fraction: 0.5, min_decay: 0.1}'",
+                 "montecarlo.require.min_decay: unknown key " + keys);
+}
+
+}  // namespace
