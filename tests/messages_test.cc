@@ -27,6 +27,19 @@ class Messages : public antenna::testing::CliTest {
   Messages() : CliTest("antenna-messages-") {}
 };
 
+// Item 16: the override named is the one that set the failing value.
+TEST_F(Messages, TheOverrideNamedIsTheOneThatFailed) {
+  ExpectBadInput("run " + kMaxDamping + " --set design.samples=601 --set design.samples=1",
+                 "--set design.samples=1: design.samples: must be between 2 and 20001 (found 1)");
+  ExpectBadInput("run " + kProblems + "/report-1992/modes-free.yaml --set 'model.gimbal={damping_Nms_per_rad: 0}' "
+                 "--set model.gimbal.damping_Nms_per_rad=-1",
+                 "--set model.gimbal.damping_Nms_per_rad=-1: model.gimbal.damping_Nms_per_rad: ");
+  // A map written after the key replaces it: the map is named.
+  ExpectBadInput("run " + kProblems + "/report-1992/modes-free.yaml --set model.gimbal.damping_Nms_per_rad=0 "
+                 "--set 'model.gimbal={damping_Nms_per_rad: -1}'",
+                 "--set model.gimbal={damping_Nms_per_rad: -1}: model.gimbal.damping_Nms_per_rad: ");
+}
+
 // Item 17: "(found X)" even where X's text is part of the bound's.
 TEST_F(Messages, TheFoundValueIsShownWhenTheBoundHoldsItsDigits) {
   struct Case {

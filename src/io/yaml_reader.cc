@@ -328,11 +328,21 @@ YAML::Node YamlMap::NodeAt(const std::string& dotted, int* line_out) const {
 
 void YamlMap::Fail(const std::string& key, const std::string& problem) const {
   const std::string path = KeyPath(key);
-  for (const auto& [overridden, text] : origin_->overrides) {
-    if (path == overridden || path.rfind(overridden + ".", 0) == 0 ||
-        path.rfind(overridden + "[", 0) == 0 || overridden.rfind(path + ".", 0) == 0) {
-      ThrowProblemError(file(), 0, "", "--set " + Printable(text, 80) + ": " + path + ": " + problem);
+  // The override that set the value is the last one at the key or at a map
+  // around it (a later one replaced what an earlier one wrote); failing
+  // that, the last one below it (an error at a map on the way).
+  const auto& overrides = origin_->overrides;
+  const auto named = [&](const std::string& text) {
+    ThrowProblemError(file(), 0, "", "--set " + Printable(text, 80) + ": " + path + ": " + problem);
+  };
+  for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
+    const std::string& overridden = it->first;
+    if (path == overridden || path.rfind(overridden + ".", 0) == 0 || path.rfind(overridden + "[", 0) == 0) {
+      named(it->second);
     }
+  }
+  for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
+    if (it->first.rfind(path + ".", 0) == 0) named(it->second);
   }
   ThrowProblemError(file(), LineOf(key), path, problem);
 }
