@@ -97,9 +97,9 @@ TEST_F(JobLayer, HorizonsAndCountsHaveBounds) {
   ExpectBadInput("run " + kReport + "/eigop-10pct.yaml --set design.homotopy_steps=1000000",
                  "design.homotopy_steps: must be between 1 and 1000");
   ExpectBadInput("run " + kReport + "/max-decay-30Nm.yaml --set design.samples=10000000",
-                 "design.samples: must be between 2 and 20001");
+                 "design.samples: must be between 3 and 20001");
   ExpectBadInput("run " + kReport + "/eigop-10pct.yaml --set verification.horizon_s=1e9",
-                 "verification.horizon_s: must be in (0, 1e5] s");
+                 "verification.horizon_s: must be in [0.01, 1e5] s");
 }
 
 TEST_F(JobLayer, DesignEngineKeysHaveBounds) {

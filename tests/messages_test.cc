@@ -27,10 +27,55 @@ class Messages : public antenna::testing::CliTest {
   Messages() : CliTest("antenna-messages-") {}
 };
 
+// Item 9: each was in range and exited 1; now the range is what runs and
+// the value is bad input at its key.
+TEST_F(Messages, InRangeValuesThatCouldNotRunAreBadInputAtTheirKey) {
+  struct Case {
+    std::string file, set, message;
+  };
+  const Case cases[] = {
+      {kMaxDamping, "verification.horizon_s=1e-300", "verification.horizon_s: must be in [0.01, 1e5] s (found 1e-300)"},
+      {kResponse, "response.horizon_s=1e-300", "response.horizon_s: must be in [0.01, 1e5] s (found 1e-300)"},
+      {kFeResponse, "fe_modes.response.horizon_s=1e-300",
+       "fe_modes.response.horizon_s: must be in [0.01, 1e4] s (found 1e-300)"},
+      {kFeResponse, "fe_modes.response.saturation_Nm=1e-300",
+       "fe_modes.response.saturation_Nm: must be in [0.001, 1e4] Nm (found 1e-300)"},
+      {kFeResponse, "fe_modes.response.saturation_Nm=5e-324",
+       "fe_modes.response.saturation_Nm: must be in [0.001, 1e4] Nm (found 5e-324)"},
+      {kMaxDamping, "design.max_torque_Nm=5e-324", "design.max_torque_Nm: must be in [0.001, 1e4] Nm (found 5e-324)"},
+      {kMaxDamping, "design.samples=2", "design.samples: must be between 3 and 20001 (found 2)"},
+  };
+  for (const Case& c : cases) ExpectBadInput("run " + c.file + " --set " + c.set, "--set " + c.set + ": " + c.message);
+}
+
+// Item 9: modes and convergence_modes each in range, their sum above the
+// Lanczos iteration's limit: at fe_modes.modes, naming the sum.
+TEST_F(Messages, TheFeModesSumIsBoundAtItsKey) {
+  const std::string mesh = "run " + kFeCantilever + " --set fe_modes.mesh.elements=600";
+  ExpectBadInput(mesh + " --set fe_modes.modes=999 --set fe_modes.convergence_modes=2",
+                 "fe_modes.modes: modes + convergence_modes must be at most 1000, found 999 + 2 = 1001");
+  // Each range leaves room for the other's least value.
+  ExpectBadInput(mesh + " --set fe_modes.modes=1000 --set fe_modes.convergence_modes=1",
+                 "--set fe_modes.modes=1000: fe_modes.modes: must be between 4 (the 4-DOF model's modes) and 999 "
+                 "(found 1000)");
+  ExpectBadInput(mesh + " --set fe_modes.modes=4 --set fe_modes.convergence_modes=1000",
+                 "--set fe_modes.convergence_modes=1000: fe_modes.convergence_modes: must be between 1 and 996 "
+                 "(found 1000)");
+}
+
+// Item 9: the new lower ends run.
+TEST_F(Messages, TheShortestHorizonRuns) {
+  const fs::path out = dir_ / "out";
+  const int code = Antenna("run " + kResponse + " --no-plots --set response.horizon_s=0.01 --set "
+                           "response.output_points=100000 --out " + out.string());
+  EXPECT_TRUE(code == 0 || code == 3) << code << "\n" << Err();
+  EXPECT_TRUE(fs::exists(out / "summary.json")) << Err();
+}
+
 // Item 16: the override named is the one that set the failing value.
 TEST_F(Messages, TheOverrideNamedIsTheOneThatFailed) {
   ExpectBadInput("run " + kMaxDamping + " --set design.samples=601 --set design.samples=1",
-                 "--set design.samples=1: design.samples: must be between 2 and 20001 (found 1)");
+                 "--set design.samples=1: design.samples: must be between 3 and 20001 (found 1)");
   ExpectBadInput("run " + kProblems + "/report-1992/modes-free.yaml --set 'model.gimbal={damping_Nms_per_rad: 0}' "
                  "--set model.gimbal.damping_Nms_per_rad=-1",
                  "--set model.gimbal.damping_Nms_per_rad=-1: model.gimbal.damping_Nms_per_rad: ");
@@ -47,7 +92,7 @@ TEST_F(Messages, TheFoundValueIsShownWhenTheBoundHoldsItsDigits) {
   };
   const Case cases[] = {
       {kMaxDamping, "design.max_peaks=0", "design.max_peaks: must be between 1 and 1000 (found 0)"},
-      {kMaxDamping, "design.samples=1", "design.samples: must be between 2 and 20001 (found 1)"},
+      {kMaxDamping, "design.samples=1", "design.samples: must be between 3 and 20001 (found 1)"},
       {kResponse, "response.output_points=1", "response.output_points: must be between 2 and 1e5 (found 1)"},
       {kFeCantilever, "fe_modes.mesh.elements=0", "fe_modes.mesh.elements: must be between 1 and 2000 (found 0)"},
       {kResponse, "integrator.rtol=-1", "integrator.rtol: must be in [1e-15, 1) (found -1)"},

@@ -154,7 +154,7 @@ TEST_F(ProblemFileTest, GainVectorOfTheWrongLength) {
 
 TEST_F(ProblemFileTest, NonPositiveHorizon) {
   const std::string e = ErrorOf("kind: response\nresponse:\n  initial_state: [0, 0, 0, 0, 0, 0, 0.01, 0]\n  horizon_s: 0\n");
-  EXPECT_NE(e.find(":4: response.horizon_s: must be in (0, 1e5] s"), std::string::npos) << e;
+  EXPECT_NE(e.find(":4: response.horizon_s: must be in [0.01, 1e5] s"), std::string::npos) << e;
 }
 
 TEST_F(ProblemFileTest, InitialStateOfTheWrongLength) {
@@ -191,7 +191,7 @@ TEST_F(ProblemFileTest, WrongLengthDesignVectors) {
 TEST_F(ProblemFileTest, InfeasibleTorqueBound) {
   const std::string e = ErrorOf(
       "kind: design\ndesign:\n  method: max_decay\n  max_torque_Nm: -30\n");
-  EXPECT_NE(e.find("design.max_torque_Nm: must be in (0, 1e4] Nm"), std::string::npos) << e;
+  EXPECT_NE(e.find("design.max_torque_Nm: must be in [0.001, 1e4] Nm"), std::string::npos) << e;
 }
 
 TEST_F(ProblemFileTest, DefaultsAreTheReportsSystem) {

@@ -8,7 +8,7 @@
 // (OptionsJson) and the bounds table of design/inputs.md (OptionTable, held
 // to the file by tests/option_schema_test.cc) are all this one list, so a
 // bound, its message and its documentation cannot drift apart: the message
-// is the comparison itself ("samples: must be between 2 and 20001").
+// is the comparison itself ("samples: must be between 3 and 20001").
 //
 // A key whose bound depends on other options (a window's lo < hi, a block's
 // key required only with that block) stays in the struct's IsValid beside

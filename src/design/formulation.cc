@@ -8,6 +8,7 @@
 
 #include "design/controller_registry.h"
 #include "design/formulation_registry.h"
+#include "sim/simulation.h"
 
 namespace antenna {
 
@@ -18,11 +19,13 @@ const OptionSchema<FormulationOptions>& FormulationOptionSchema() {
                    "beta_min (min_norm, min_peak_torque): every mode's damping ratio at least this"),
       NumberOption("min_decay_rate_per_s", &O::min_decay_rate_per_s, Closed(0.0, 10.0), "1/s",
                    "sigma_min (min_norm, min_peak_torque, max_damping): every eigenvalue's Re lambda <= -sigma_min"),
-      NumberOption("max_torque_Nm", &O::max_torque_Nm, OpenClosed(0.0, 1e4), "Nm",
+      NumberOption("max_torque_Nm", &O::max_torque_Nm, Closed(kMinTorqueNm, kMaxTorqueNm), "Nm",
                    "u_max: the limit on the torque's magnitude over the horizon (min_peak_torque: the scale of s)"),
       NumberOption("horizon_s", &O::horizon_s, OpenClosed(0.0, O::kMaxHorizonS), "s",
                    "T: the torque is constrained on [0, T]"),
-      IntegerOption("samples", &O::samples, 2, O::kMaxSamples,
+      // At least 3: the peak search (torque_peaks.h) brackets a peak between
+      // a sample's two neighbours; 2 samples were in range but failed there.
+      IntegerOption("samples", &O::samples, 3, O::kMaxSamples,
                     "torque samples on [0, T] (the coarse grid; the re-check looks 10 times finer)"),
       NumberOption("gain_bound", &O::gain_bound, OpenClosed(0.0, 1e3), "",
                    "the search box: each parameter within this times the start's largest gain"),

@@ -33,7 +33,7 @@ const std::vector<std::string>& DesignMethodNames() {
 const OptionSchema<DesignVerificationInput>& DesignVerificationSchema() {
   using O = DesignVerificationInput;
   static const OptionSchema<O> schema = {
-      NumberOption("horizon_s", &O::horizon_s, OpenClosed(0.0, kMaxSimulatedTimeS), "s",
+      NumberOption("horizon_s", &O::horizon_s, Closed(kMinSimulatedTimeS, kMaxSimulatedTimeS), "s",
                    "the nonlinear maneuver check simulates [0, T] after the slew"),
       IntegerOption("output_points", &O::output_points, 2, kMaxOutputPoints, "samples of closed_loop.csv"),
       NumberOption("saturation_Nm", &O::saturation_Nm, OpenClosed(0.0, kMaxTorqueNm), "Nm",

@@ -146,8 +146,12 @@ const OptionSchema<FeModesJobInput>& FeMeshSchema() {
 const OptionSchema<FeModesJobInput>& FeModesSchema() {
   using O = FeModesJobInput;
   static const OptionSchema<O> schema = {
-      IntegerOption("modes", &O::modes, 4, kMaxSparseModes, "FE modes computed and used", "the 4-DOF model's modes"),
-      IntegerOption("convergence_modes", &O::convergence_modes, 1, kMaxSparseModes,
+      // The Lanczos iteration computes modes + convergence_modes, at most
+      // kMaxSparseModes (IsValid checks the sum): each end leaves room for
+      // the other's least value.
+      IntegerOption("modes", &O::modes, 4, kMaxSparseModes - 1,
+                    "FE modes computed and used (modes + convergence_modes at most 1000)", "the 4-DOF model's modes"),
+      IntegerOption("convergence_modes", &O::convergence_modes, 1, kMaxSparseModes - 4,
                     "extra modes for the Lanczos iteration's convergence"),
       NumberOption("structural_damping_ratio", &O::structural_damping_ratio, Closed(0.0, 0.2), "",
                    "modal damping of every FE mode"),
@@ -158,9 +162,9 @@ const OptionSchema<FeModesJobInput>& FeModesSchema() {
 const OptionSchema<FeModesJobInput::Response>& FeResponseSchema() {
   using O = FeModesJobInput::Response;
   static const OptionSchema<O> schema = {
-      NumberOption("saturation_Nm", &O::saturation_Nm, OpenClosed(0.0, kMaxTorqueNm), "Nm",
+      NumberOption("saturation_Nm", &O::saturation_Nm, Closed(kMinTorqueNm, kMaxTorqueNm), "Nm",
                    "the motor's limit, also the slew torque"),
-      NumberOption("horizon_s", &O::horizon_s, OpenClosed(0.0, 1e4), "s", "simulated after the slew"),
+      NumberOption("horizon_s", &O::horizon_s, Closed(kMinSimulatedTimeS, 1e4), "s", "simulated after the slew"),
       IntegerOption("samples", &O::samples, 2, kMaxOutputPoints, "output samples of each response"),
   };
   return schema;
@@ -180,6 +184,12 @@ bool FeModesJobInput::IsValid(std::string* error) const {
   if (mass_per_length_kg_per_m && !(std::isfinite(*mass_per_length_kg_per_m) && *mass_per_length_kg_per_m > 0.0))
     return fail("fe_modes.mesh.mass_per_length_kg_per_m: must be positive");
   if (!CheckOptions(FeModesSchema(), *this, &inner)) return fail("fe_modes." + inner);
+  // Each is in range on its own; the Lanczos iteration computes their sum
+  // (SparseModesOptions::modes, at most kMaxSparseModes).
+  if (modes + convergence_modes > kMaxSparseModes)
+    return fail("fe_modes.modes: modes + convergence_modes must be at most " + std::to_string(kMaxSparseModes) +
+                ", found " + std::to_string(modes) + " + " + std::to_string(convergence_modes) + " = " +
+                std::to_string(modes + convergence_modes));
   const long coordinates = 2L * elements + 2;
   if (modes + convergence_modes >= coordinates)
     return fail("fe_modes.modes: modes + convergence_modes = " + std::to_string(modes + convergence_modes) +
@@ -188,7 +198,7 @@ bool FeModesJobInput::IsValid(std::string* error) const {
   SparseModesOptions e = eigen;
   e.modes = modes + convergence_modes;
   std::string sub;
-  if (e.modes <= kMaxSparseModes && !e.IsValid(&sub)) return fail("fe_modes." + sub);
+  if (!e.IsValid(&sub)) return fail("fe_modes." + sub);
   if (response.enabled) {
     if (controllers.empty()) return fail("fe_modes.response.enabled: the response needs controllers");
     if (!CheckOptions(FeResponseSchema(), response, &inner)) return fail("fe_modes.response." + inner);

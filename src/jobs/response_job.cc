@@ -15,7 +15,7 @@ namespace antenna {
 const OptionSchema<ResponseJobInput>& ResponseOptionSchema() {
   using O = ResponseJobInput;
   static const OptionSchema<O> schema = {
-      NumberOption("horizon_s", &O::horizon_s, OpenClosed(0.0, kMaxSimulatedTimeS), "s", "the simulated time"),
+      NumberOption("horizon_s", &O::horizon_s, Closed(kMinSimulatedTimeS, kMaxSimulatedTimeS), "s", "the simulated time"),
       IntegerOption("output_points", &O::output_points, 2, kMaxOutputPoints, "samples of response.csv"),
   };
   return schema;

@@ -24,6 +24,15 @@ namespace antenna {
 inline constexpr int kMaxOutputPoints = 100000;   ///< output_points
 inline constexpr double kMaxSimulatedTimeS = 1e5;  ///< simulated time [s]
 inline constexpr double kMaxTorqueNm = 1e4;        ///< any motor torque [Nm]
+/// The shortest horizon a time history may have [s]: ten steps of the
+/// integrators' default first step (1 ms). A horizon of 1e-300 s was in
+/// range but an internal error ("Integrate: need at least two output
+/// times": its output times do not differ in double precision).
+inline constexpr double kMinSimulatedTimeS = 0.01;
+/// The smallest motor limit [Nm]: a millinewton-metre, 3e4 times below the
+/// report's 30 Nm motor. 5e-324 and 1e-300 Nm were in range but internal
+/// errors: 1 / u_max overflows, a bang-bang slew lasts 1e152 s or longer.
+inline constexpr double kMinTorqueNm = 1e-3;
 inline constexpr double kMaxInitialStateMagnitude = 10.0;  ///< |x_i| [rad, rad/s]
 
 using Vector8d = Eigen::Matrix<double, 8, 1>;
