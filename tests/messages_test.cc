@@ -72,6 +72,25 @@ TEST_F(Messages, TheShortestHorizonRuns) {
   EXPECT_TRUE(fs::exists(out / "summary.json")) << Err();
 }
 
+// Item 9: at the smallest FE motor limit the FE slew takes more steps than
+// allowed; that is the job's result (exit 3, its termination), not an
+// internal error (it was exit 1, "the FE slew: more than max_steps ...").
+TEST_F(Messages, AnFeSlewThatDoesNotEndIsTheJobsFailure) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(Antenna("run " + kFeResponse + " --no-plots --set fe_modes.response.saturation_Nm=0.001 --out " +
+                    out.string()),
+            3)
+      << Err();
+  EXPECT_NE(Err().find("the FE slew ended with max_steps: "), std::string::npos) << Err();
+  const nlohmann::json s = Summary(out);
+  EXPECT_EQ(s["termination"], "max_steps");
+  EXPECT_FALSE(s["slew"]["completed"].get<bool>());
+  EXPECT_EQ(s["resolved_options"]["fe_modes"]["response"]["saturation_Nm"], 0.001);
+  EXPECT_TRUE(fs::exists(out / "frequencies.csv"));
+  EXPECT_FALSE(fs::exists(out / "response.csv"));
+  for (const auto& c : s["controllers"]) EXPECT_FALSE(c.contains("response")) << c.dump();
+}
+
 // Item 16: the override named is the one that set the failing value.
 TEST_F(Messages, TheOverrideNamedIsTheOneThatFailed) {
   ExpectBadInput("run " + kMaxDamping + " --set design.samples=601 --set design.samples=1",

@@ -79,7 +79,10 @@ void Responses(const SystemParameters& p, const FeModesJobInput& in, const Anten
   FeSlew slew;
   slew.maneuver = SimulateFeManeuver(p, s.mesh, profile, in.pitch_angle_rad, mo);
   if (slew.maneuver.termination == IntegrationTermination::kTimeLimit) throw TimeLimitReached{};
-  if (!slew.maneuver.completed()) throw std::runtime_error("the FE slew: " + slew.maneuver.message);
+  if (!slew.maneuver.completed()) {
+    r->incomplete_slew = slew.maneuver;
+    return;
+  }
   const Eigen::MatrixXd phi = r->modes.vectors.leftCols(opt.modes);
   auto project = [&](const Eigen::VectorXd& q, Eigen::VectorXd* eta, double* residual) {
     *eta = phi.transpose() * (s.mass * q);

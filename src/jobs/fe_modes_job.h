@@ -154,6 +154,10 @@ struct FeModesJobResult {
   std::vector<FeConvergenceRow> convergence;
   std::vector<FeControllerResult> controllers;
   std::optional<FeSlew> slew;
+  /// The FE slew when it ended before the profile's end other than at the
+  /// time limit (max_steps, diverged, failed): the job's result is that
+  /// failure, without the responses (no slew, no controller's response).
+  std::optional<FeManeuverResult> incomplete_slew;
 };
 
 /// Thrown when the input is fine in itself but not for this model (a

@@ -386,6 +386,15 @@ JobOutcome FeModesKind::Run(const Problem& problem, const Input& input, const Ru
   }
   out.summary = Summary(input, r);
   out.summary["resolved_options"] = resolved;
+  if (r.incomplete_slew) {
+    // The modes are a result; the responses are not (the slew they start
+    // from did not end): exit 3 with the integration's termination.
+    const FeManeuverResult& m = *r.incomplete_slew;
+    out.summary["slew"] = {{"completed", false}, {"termination", ToString(m.termination)}, {"message", m.message}};
+    out.success = false;
+    out.termination = ToString(m.termination);
+    out.failure = std::string("the FE slew ended with ") + ToString(m.termination) + ": " + m.message;
+  }
   out.tables.emplace_back("frequencies.csv", FrequenciesCsv(input, r));
   out.tables.emplace_back("mode_shapes.csv", ModeShapesCsv(r));
   if (!r.controllers.empty()) out.tables.emplace_back("closed_loop.csv", ClosedLoopCsv(r));
