@@ -91,6 +91,49 @@ TEST_F(Messages, AnFeSlewThatDoesNotEndIsTheJobsFailure) {
   for (const auto& c : s["controllers"]) EXPECT_FALSE(c.contains("response")) << c.dump();
 }
 
+// Item 15: the report-1992 variant's summary names the link lengths it used.
+TEST_F(Messages, TheReportVariantsResolvedModelHasItsLinkLengths) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(Antenna("run " + kProblems + "/report-1992/modes-free.yaml --no-plots --out " + out.string()), 0) << Err();
+  const nlohmann::json s = Summary(out);
+  ASSERT_TRUE(s["resolved_model"]["mast"].contains("listing_link_lengths_m")) << s["resolved_model"].dump();
+  EXPECT_EQ(s["resolved_model"]["mast"]["listing_link_lengths_m"], nlohmann::json::array({46.575, 14.118}));
+  const fs::path given = dir_ / "given";
+  ASSERT_EQ(Antenna("run " + kProblems + "/report-1992/modes-free.yaml --no-plots --set "
+                    "model.mast.listing_link_lengths_m=[46,14.5] --out " + given.string()),
+            0)
+      << Err();
+  EXPECT_EQ(Summary(given)["resolved_model"]["mast"]["listing_link_lengths_m"], nlohmann::json::array({46.0, 14.5}));
+  const fs::path consistent = dir_ / "consistent";
+  ASSERT_EQ(Antenna("run " + kProblems + "/consistent/modes-free.yaml --no-plots --out " + consistent.string()), 0)
+      << Err();
+  EXPECT_FALSE(Summary(consistent)["resolved_model"]["mast"].contains("listing_link_lengths_m"));
+}
+
+// Item 15: an fe_modes job stopped by the time limit records its options.
+TEST_F(Messages, AnFeModesJobAtTheTimeLimitHasItsResolvedOptions) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(Antenna("run " + kFeResponse + " --no-plots --time-limit 0.001 --out " + out.string()), 3) << Err();
+  const nlohmann::json s = Summary(out);
+  EXPECT_EQ(s["termination"], "time_limit");
+  ASSERT_TRUE(s.contains("resolved_options")) << s.dump();
+  EXPECT_EQ(s["resolved_options"]["fe_modes"]["modes"], 60);
+  EXPECT_EQ(s["resolved_options"]["fe_modes"]["response"]["horizon_s"], 120.0);
+}
+
+// Item 15: the slew design's search integrator is in its resolved options.
+TEST_F(Messages, TheSlewDesignsSearchIntegratorIsResolved) {
+  const fs::path out = dir_ / "out";
+  const int code = Antenna("run " + kProblems + "/slew/report-switches3-eigop.yaml --no-plots --time-limit 0.001 "
+                           "--set 'design.integrator={rtol: 1e-7}' --out " + out.string());
+  ASSERT_TRUE(code == 0 || code == 3) << Err();
+  const nlohmann::json s = Summary(out);
+  ASSERT_TRUE(s.contains("resolved_options")) << s.dump();
+  ASSERT_TRUE(s["resolved_options"]["design"].contains("integrator")) << s["resolved_options"].dump();
+  EXPECT_EQ(s["resolved_options"]["design"]["integrator"]["rtol"], 1e-7);
+  EXPECT_TRUE(s["resolved_options"]["design"]["integrator"].contains("atol"));
+}
+
 // Item 16: the override named is the one that set the failing value.
 TEST_F(Messages, TheOverrideNamedIsTheOneThatFailed) {
   ExpectBadInput("run " + kMaxDamping + " --set design.samples=601 --set design.samples=1",

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "model/kinetic_energy_coefficients.h"
+
 namespace antenna {
 
 using nlohmann::json;
@@ -75,8 +77,10 @@ nlohmann::json SystemParametersJson(ModelVariant variant, const SystemParameters
                {"length_ratio", p.mast.length_ratio},
                {"base_stiffness_Nm_per_rad", p.mast.base_stiffness_Nm_per_rad},
                {"joint_stiffness_Nm_per_rad", p.mast.joint_stiffness_Nm_per_rad}};
-  if (p.mast.listing_link1_length_m && p.mast.listing_link2_length_m) {
-    j["mast"]["listing_link_lengths_m"] = {*p.mast.listing_link1_length_m, *p.mast.listing_link2_length_m};
+  // The report-1992 variant always uses the listing's L1, L2 (given, or its
+  // defaults); the consistent variant takes them from length_ratio.
+  if (variant == ModelVariant::kReport1992) {
+    j["mast"]["listing_link_lengths_m"] = {ListingLink1Length(p.mast), ListingLink2Length(p.mast)};
   }
   j["antenna"] = {{"boom_length_m", p.antenna.boom_length_m},
                   {"boom_mass_kg", p.antenna.boom_mass_kg},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -363,16 +364,27 @@ JobOutcome FeModesKind::Run(const Problem& problem, const Input& input, const Ru
   FeModesJobResult r;
   Input in = input;
   in.control = &control;
-  try {
-    r = RunFeModesJob(problem.system, in);
-  } catch (const FeModesInputError& e) {
-    throw JobInputError(e.key, e.what());
-  }
   JobOutcome out;
   json resolved;
   resolved["fe_modes"] = OptionsJson(FeModesSchema(), input);
   resolved["fe_modes"]["mesh"] = OptionsJson(FeMeshSchema(), input);
   if (input.response.enabled) resolved["fe_modes"]["response"] = OptionsJson(FeResponseSchema(), input.response);
+  try {
+    r = RunFeModesJob(problem.system, in);
+  } catch (const FeModesInputError& e) {
+    throw JobInputError(e.key, e.what());
+  } catch (const TimeLimitReached&) {
+    // A Lanczos step or the FE slew stopped at the limit: no result, but
+    // the summary says what the job was run with.
+    out.summary["resolved_options"] = resolved;
+    out.success = false;
+    out.termination = "time_limit";
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%g", control.time_limit_s());
+    out.failure = std::string("the time limit was reached (--time-limit ") + limit + " s) before the " +
+                  problem.kind() + " job finished";
+    return out;
+  }
   if (!r.modes.success()) {
     out.summary["resolved_options"] = resolved;
     out.summary["eigen_solution"] = {{"termination", ToString(r.modes.termination)},

@@ -135,6 +135,11 @@ JobOutcome SlewDesignKind::Run(const Problem& problem, const Input& input, const
   out.summary["resolved_options"]["slew"] = OptionsJson(SlewOptionSchema(), static_cast<const SlewOptions&>(in.slew));
   out.summary["resolved_options"]["design"] = OptionsJson(SlewDesignOptionSchema(), in.design);
   out.summary["resolved_options"]["design"]["seed"] = in.design.seed;
+  // The search's runs take design.integrator's rtol and atol (its only
+  // keys); the verification takes integrator: (resolved_options.integrator).
+  static const std::vector<std::string> kDesignIntegratorKeys = {"rtol", "atol"};
+  out.summary["resolved_options"]["design"]["integrator"] =
+      OptionsJson(IntegratorOptionSchema(), in.design.integrator, &kDesignIntegratorKeys);
   out.summary["resolved_options"]["integrator"] = OptionsJson(IntegratorOptionSchema(), in.slew.integrator);
   char why[200];
   std::snprintf(why, sizeof why, "no start found a slew after which the dish stays within %.3g urad for %.3g s",
