@@ -128,7 +128,7 @@ TEST_F(Round4, Item03ADesignThatDoesNotStabiliseItsLoopIsExit3) {
 }
 
 // 4. A run cut short writes no values of its part as results.
-TEST_F(Round4, Item04VerificationCutShortHasNoValues) {
+TEST_F(Round4, Item04And08VerificationCutShortHasNoValuesAndLateStartsDoNoWork) {
   const fs::path out = dir_ / "out";
   // 256 starts on 4001 samples take far longer than 1 s, the own maneuver
   // before them some milliseconds: the limit falls inside the starts, and
@@ -151,6 +151,27 @@ TEST_F(Round4, Item04VerificationCutShortHasNoValues) {
   }
   EXPECT_FALSE(s.contains("peak_torque_Nm"));
   EXPECT_FALSE(s.contains("settling_time_s"));
+  // 8. The starts after the limit do no work: on one thread, from the first
+  // start that began after it on, every start is not started, with no
+  // evaluation and no objective (before: each built its formulation and
+  // re-checked twice at 10 times the samples).
+  const nlohmann::json& starts = s["starts"];
+  ASSERT_EQ(starts.size(), 256u);
+  size_t first = starts.size();
+  for (size_t k = 0; k < starts.size(); ++k) {
+    if (starts[k].value("started", true) == false) {
+      first = k;
+      break;
+    }
+  }
+  ASSERT_LT(first, starts.size());
+  for (size_t k = first; k < starts.size(); ++k) {
+    EXPECT_EQ(starts[k]["started"], false) << k;
+    EXPECT_EQ(starts[k]["termination"], "time_limit") << k;
+    EXPECT_EQ(starts[k]["evaluations"], 0) << k;
+    EXPECT_FALSE(starts[k].contains("objective")) << k;
+    EXPECT_FALSE(starts[k].contains("objective_at_start")) << k;
+  }
 }
 
 // 5. A signal leaves neither the lock file nor the parent folders the job made.
