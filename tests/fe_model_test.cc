@@ -232,6 +232,38 @@ TEST(FeManeuver, MotorWorkEqualsTheEnergyAndTheSlewEndsNearThePitch) {
   EXPECT_GT(std::abs(r.top_slope_rad), 1e-6);  // the mast does move
 }
 
+// The mast's structural damping in the slew: the dampers take W - (T + V)
+// from the motor's work, none without damping, and for light damping in
+// proportion to zeta (the dissipation 2 zeta omega_i xi_i'^2 along a motion
+// that light damping hardly changes: over the 150 s slew the lowest mode,
+// 0.9 rad/s, decays by exp(-zeta omega t) = 1 - 1.4e-3 at zeta = 1e-5, so 2
+// zeta takes twice what zeta takes to 1e-2; at zeta = 1e-3 the decay,
+// 13 %, makes it 1.64 times); a damping on the wrong sign or variable gives
+// a negative or no deficit.
+TEST(FeManeuver, StructuralDampingTakesEnergyInProportionToZeta) {
+  const SystemParameters p;
+  BeamMesh mesh;
+  mesh.elements = 20;
+  const AntennaModel model(p, ModelVariant::kConsistent);
+  const TorqueProfile profile = BangBangProfile(30.0, model.RigidAntennaInertia(), std::numbers::pi / 2);
+  FeManeuverOptions options;
+  options.beam_modes = 4;
+  const auto deficit = [&](double zeta) {
+    options.structural_damping_ratio = zeta;
+    const FeManeuverResult r = SimulateFeManeuver(p, mesh, profile, std::numbers::pi / 2, options);
+    EXPECT_TRUE(r.completed()) << r.message;
+    return (r.motor_work_J - r.final_energy_J) / r.motor_work_J;
+  };
+  const double none = deficit(0.0), light = deficit(1e-5), twice = deficit(2e-5);
+  EXPECT_LT(std::abs(none), 1e-9);
+  EXPECT_GT(light, 1e-6);
+  EXPECT_NEAR(twice / light, 2.0, 1e-2);
+  options.structural_damping_ratio = 1.0;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error, "structural_damping_ratio: must be in [0, 1)");
+}
+
 // The FE slew runs on the 4-DOF maneuver's integrator: its time limit is a
 // typed ending (the state where it stopped), not an exception.
 TEST(FeManeuver, TheTimeLimitIsATypedEnding) {

@@ -20,7 +20,7 @@ namespace {
 // The maneuver model of fe_maneuver.h.
 class ManeuverModel {
  public:
-  ManeuverModel(const SystemParameters& p, const BeamMesh& mesh, int beam_modes) : p_(p) {
+  ManeuverModel(const SystemParameters& p, const BeamMesh& mesh, int beam_modes, double damping_ratio) : p_(p) {
     const CantileverBeam beam{mesh.length_m, mesh.bending_stiffness_Nm2, mesh.mass_per_length_kg_per_m,
                               {p.mast.tip_mass_kg, p.mast.tip_mass_kg * p.mast.tip_offset_m * p.mast.tip_offset_m}};
     const BeamMatrices b = AssembleCantilever(beam, mesh.elements);
@@ -32,6 +32,8 @@ class ManeuverModel {
     RefineEigenvaluesByEnergy(mesh, b.mass, &modes);
     shapes_ = modes.vectors;
     omega2_ = modes.eigenvalues;
+    // Modal damping of the mast: 2 zeta omega_i on each beam mode.
+    damping_ = 2.0 * damping_ratio * omega2_.cwiseMax(0.0).cwiseSqrt();
     r_ = beam_modes;
     n_ = r_ + 2;
     j_ = Eigen::MatrixXd::Zero(4, n_);
@@ -97,8 +99,9 @@ class ManeuverModel {
     const LagrangeTerms top = TopTerms(pos, vel);
     const Eigen::Matrix2d a = top.mass.topLeftCorner<2, 2>(), b = top.mass.topRightCorner<2, 2>();
     const Eigen::Matrix2d c = top.mass.bottomRightCorner<2, 2>();
-    // f_b = -S^T h_top,b - Omega^2 p_b; S f_b without forming f_b.
-    const Eigen::Vector2d s_fb = -g_ * top.velocity_terms.head<2>() - s_ * omega2_.cwiseProduct(pos.head(r_));
+    // f_b = -S^T h_top,b - Omega^2 p_b - D p_b'; S f_b without forming f_b.
+    const Eigen::Vector2d s_fb = -g_ * top.velocity_terms.head<2>() -
+                                 s_ * (omega2_.cwiseProduct(pos.head(r_)) + damping_.cwiseProduct(vel.head(r_)));
     Eigen::Vector2d f_g = -top.velocity_terms.tail<2>();
     f_g(0) -= p_.gimbal.stiffness_Nm_per_rad * pos(r_) + p_.gimbal.damping_Nms_per_rad * vel(r_) - torque_Nm;
     f_g(1) -= p_.antenna.dish_stiffness_Nm_per_rad * pos(r_ + 1);
@@ -111,7 +114,8 @@ class ManeuverModel {
     rhs << s_fb, f_g;
     const Eigen::Vector4d yx = k.partialPivLu().solve(rhs);
     const Eigen::Vector2d coupling = a * yx.head<2>() + b * yx.tail<2>();
-    acc.head(r_) = -omega2_.cwiseProduct(pos.head(r_)) - s_.transpose() * (top.velocity_terms.head<2>() + coupling);
+    acc.head(r_) = -omega2_.cwiseProduct(pos.head(r_)) - damping_.cwiseProduct(vel.head(r_)) -
+                   s_.transpose() * (top.velocity_terms.head<2>() + coupling);
     acc.tail(2) = yx.tail<2>();
   }
 
@@ -130,6 +134,7 @@ class ManeuverModel {
   SystemParameters p_;
   Eigen::MatrixXd shapes_;  // 2n x r
   Eigen::VectorXd omega2_;
+  Eigen::VectorXd damping_;  // 2 zeta omega_i of the beam modes
   Eigen::MatrixXd j_;
   Eigen::Matrix<double, 2, Eigen::Dynamic> s_;
   Eigen::Matrix2d g_;
@@ -146,6 +151,8 @@ bool FeManeuverOptions::IsValid(std::string* error) const {
   };
   if (beam_modes < 1 || beam_modes > kMaxManeuverBeamModes)
     return fail("maneuver_beam_modes: must be between 1 and " + std::to_string(kMaxManeuverBeamModes));
+  if (!(structural_damping_ratio >= 0.0 && structural_damping_ratio < 1.0))
+    return fail("structural_damping_ratio: must be in [0, 1)");
   return integrator.IsValid(error);
 }
 
@@ -159,7 +166,7 @@ FeManeuverResult SimulateFeManeuver(const SystemParameters& p, const BeamMesh& m
   if (options.beam_modes >= mesh.coordinates())
     throw std::invalid_argument("maneuver_beam_modes: the mesh has only " + std::to_string(mesh.coordinates()) +
                                 " coordinates");
-  const ManeuverModel model(p, mesh, options.beam_modes);
+  const ManeuverModel model(p, mesh, options.beam_modes, options.structural_damping_ratio);
   const int n = model.size();
   FeManeuverResult out;
   out.end_time_s = profile.end_time_s();
@@ -181,7 +188,7 @@ FeManeuverResult SimulateFeManeuver(const SystemParameters& p, const BeamMesh& m
   out.message = run.message;
   out.stats = run.stats;
   if (run.x.empty()) return out;
-  const bool dissipative = p.gimbal.damping_Nms_per_rad != 0.0;
+  const bool dissipative = p.gimbal.damping_Nms_per_rad != 0.0 || options.structural_damping_ratio != 0.0;
   double work = 0.0, worst = 0.0, largest = 0.0;
   for (size_t k = 0; k + 1 < run.x.size(); ++k) {
     work += profile.torques_Nm[k] * (run.x[k + 1][n - 2] - run.x[k][n - 2]);
@@ -191,6 +198,11 @@ FeManeuverResult SimulateFeManeuver(const SystemParameters& p, const BeamMesh& m
     worst = std::max(worst, std::abs(energy - work));
   }
   out.energy_balance_error = !dissipative && largest > 0.0 ? worst / largest : 0.0;
+  out.motor_work_J = work;
+  {
+    const Eigen::Map<const Eigen::VectorXd> pos(run.x.back().data(), n), vel(run.x.back().data() + n, n);
+    out.final_energy_J = model.Energy(pos, vel);
+  }
   const DynamicState& y = run.x.back();
   const Eigen::Map<const Eigen::VectorXd> pos(y.data(), n), vel(y.data() + n, n);
   // FeSystem's coordinates: the beam's 2n, then th3 - alpha and th4.

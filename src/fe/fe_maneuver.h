@@ -15,7 +15,8 @@
 //   T = 1/2 xi'^T xi' + 1/2 (J p')^T M_A(J p) (J p'),
 //   V = 1/2 xi^T Omega^2 xi + 1/2 lambda3 th3^2 + 1/2 lambda4 th4^2,
 // Lagrange's equations with M_A's derivatives by Jets (as dynamics/lagrange.h
-// does for the 4-DOF model), the motor's torque on th3, the damper D on th3'.
+// does for the 4-DOF model), the motor's torque on th3, the damper D on th3',
+// and the mast's structural damping 2 zeta omega_i xi_i' on its modes.
 
 #include <string>
 #include <vector>
@@ -46,6 +47,9 @@ inline IntegratorOptions FeManeuverIntegrator() {
 
 struct FeManeuverOptions {
   int beam_modes = 20;               ///< r, 1..kMaxManeuverBeamModes
+  /// zeta of the mast's modal damping 2 zeta omega_i on each beam mode xi_i
+  /// (the fe_modes job's structural_damping_ratio), [0, 1).
+  double structural_damping_ratio = 0.0;
   IntegratorOptions integrator = FeManeuverIntegrator();
   bool IsValid(std::string* error) const;
 };
@@ -64,6 +68,9 @@ struct FeManeuverResult {
   double gimbal_angle_rad = 0.0;     ///< th3 at the end
   /// Energy balance: |T + V - W_motor| / max(T + V) over the segments' ends.
   double energy_balance_error = 0.0;
+  /// The motor's work over the slew and T + V at its end [J]: equal without
+  /// damping; their difference is what the dampers took.
+  double motor_work_J = 0.0, final_energy_J = 0.0;
 };
 
 /// Simulates `profile` from rest on the FE mast (the beam of `mesh`, the

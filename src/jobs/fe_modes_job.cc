@@ -75,6 +75,7 @@ void Responses(const SystemParameters& p, const FeModesJobInput& in, const Anten
       BangBangProfile(opt.saturation_Nm, consistent.RigidAntennaInertia(), in.pitch_angle_rad);
   FeManeuverOptions mo;
   mo.beam_modes = opt.maneuver_beam_modes;
+  mo.structural_damping_ratio = in.structural_damping_ratio;  // the slew on the damped mast too
   mo.integrator.control = in.control;
   FeSlew slew;
   slew.maneuver = SimulateFeManeuver(p, s.mesh, profile, in.pitch_angle_rad, mo);
