@@ -34,6 +34,27 @@ assert names == expected, names ^ expected
 PY
 }
 
+gnuplot_dying() {  # process $1 is gone, a zombie, exiting (PF_EXITING) or has SIGKILL pending
+  python3 - "$1" <<'PY'
+import sys
+pid = sys.argv[1]
+try:
+    stat = open(f"/proc/{pid}/stat").read()
+    status = open(f"/proc/{pid}/status").read()
+except OSError:
+    sys.exit(0)  # gone
+fields = stat[stat.rindex(")") + 2:].split()
+state, flags = fields[0], int(fields[6])
+pending = 0
+for line in status.splitlines():
+    key, _, value = line.partition(":")
+    if key in ("SigPnd", "ShdPnd"):
+        pending |= int(value.strip(), 16)
+sigkill = 1 << (9 - 1)
+sys.exit(0 if state in "ZX" or flags & 0x4 or pending & sigkill else 1)
+PY
+}
+
 # A complete folder to start from, and the time of a whole run.
 start=$(date +%s%N)
 "$ANTENNA" run "$PROBLEM" --plots --quiet --out "$OUT" --set maneuver.output_points=301
@@ -64,10 +85,12 @@ for i in $(seq 1 "$KILLS"); do
       exit 1
     fi
   fi
-  # No gnuplot outlives its antenna, whatever the signal (it dies with it).
-  sleep 0.05
+  # No gnuplot outlives its antenna, whatever the signal (it dies with it):
+  # once antenna has been reaped, each gnuplot of this folder is gone, a
+  # zombie, exiting, or has SIGKILL pending (PR_SET_PDEATHSIG sent it at
+  # antenna's exit). Its state, not a wait: no sleep to be too short.
   for g in $(pgrep -x gnuplot || true); do
-    if readlink "/proc/$g/cwd" 2>/dev/null | grep -q "$WORK"; then
+    if readlink "/proc/$g/cwd" 2>/dev/null | grep -q "$WORK" && ! gnuplot_dying "$g"; then
       echo "kill-test: FAILED: gnuplot $g still running after SIG$signal"; exit 1
     fi
   done

@@ -53,6 +53,11 @@ class Reliability : public antenna::testing::CliTest {
   }
 };
 
+// The CLI's test clock (src/cli/commands.cc): each reading of the job's clock
+// moves it `step_s`, so --time-limit L is reached at reading ceil(L / step_s)
+// on any machine (the job's wall_time_s stays real).
+std::string TestClock(const std::string& step_s) { return "env ANTENNA_TEST_CLOCK_STEP_S=" + step_s; }
+
 const char* kManeuver =
     "name: t/maneuver\nkind: maneuver\nvariant: report-1992\n"
     "maneuver:\n  profile: {type: bang_bang, torque_Nm: 30}\n  free_time_s: 10\n  output_points: 41\n";
@@ -161,12 +166,21 @@ TEST_F(Reliability, Item03TimeLimitInASlewLeavesNoInventedValues) {
       "integrator: {rtol: 1e-12, atol: 1e-14}\n"
       "slew:\n  profile: {type: bang_bang}\n  stiffness_scalings: [0.8, 0.9, 1.1, 1.2, 1.3, 0.7, 1.4, 0.6]\n"
       "  horizon_s: 10000\n  output_points: 1001\n");
-  EXPECT_EQ(Antenna("run " + file + " --time-limit 0.5 --quiet --out " + out.string()), 3) << Err();
+  // The limit at the 1000th reading of the clock (the integrator reads it
+  // every 1024 right-hand sides): the nominal simulation is cut short after
+  // the slew's end (its energy there is a value it reached), before the
+  // horizon (no peak torque); no stiffness case finishes.
+  EXPECT_EQ(Antenna("run " + file + " --time-limit 1 --quiet --out " + out.string(), TestClock("0.001")), 3) << Err();
+  EXPECT_EQ(Lines(Err()), 1) << Err();
+  EXPECT_NE(Err().find("slew job failed: the slew simulation ended with time_limit"), std::string::npos) << Err();
   const nlohmann::json s = Summary(out);
   EXPECT_EQ(s["termination"], "time_limit");
   EXPECT_FALSE(s.contains("peak_torque_Nm"));
+  EXPECT_GT(s["residual_vibration_energy_J"].get<double>(), 0.0);
+  ASSERT_EQ(s["stiffness_cases"].size(), 8u) << s.dump();
   for (const nlohmann::json& c : s["stiffness_cases"]) {
-    if (!c["completed"].get<bool>()) EXPECT_FALSE(c.contains("residual_vibration_energy_J")) << c.dump();
+    EXPECT_FALSE(c["completed"].get<bool>()) << c.dump();
+    EXPECT_FALSE(c.contains("residual_vibration_energy_J")) << c.dump();
   }
 }
 
@@ -215,17 +229,29 @@ TEST_F(Reliability, Item05NestedOutputFoldersAreRefused) {
 
 TEST_F(Reliability, Item05AFolderPutIntoTheTargetWhileTheJobRunsSurvives) {
   const fs::path a = dir_ / "A";
-  const std::string file = Problem(
-      "kind: maneuver\nvariant: consistent\nmaneuver:\n  profile: {type: bang_bang}\n  free_time_s: 3000\n"
-      "  output_points: 101\n");
-  const std::string cmd = std::string(ANTENNA_CLI) + " run " + file + " --quiet --out " + a.string() + " 2> " +
-                          (dir_ / "stderr").string() + "; echo $? > " + (dir_ / "rc").string();
-  std::thread job([&] { std::system(cmd.c_str()); });
-  // Once the job holds its lock, another "job" (or the user) creates A/inner.
-  for (int i = 0; i < 500 && !fs::exists(dir_ / ".A.lock"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  // The job stops in its plot step (its lock held, its staging folder
+  // written) until the test says go: gnuplot waits on a FIFO, then is the
+  // real one.
+  const fs::path go = dir_ / "go";
+  ASSERT_EQ(::mkfifo(go.c_str(), 0600), 0);
+  const std::string waiting = FakeGnuplot("read -r line < '" + go.string() + "'\nexec /usr/bin/gnuplot \"$@\"\n");
+  const std::string cmd = waiting + " " + std::string(ANTENNA_CLI) + " run " + Problem(kManeuver) +
+                          " --plots --quiet --out " + a.string() + " 2> " + (dir_ / "stderr").string() +
+                          "; echo $? > " + (dir_ / "rc").string();
+  int late_reader = -1;  // a job that ended before its plots must not leave the test waiting
+  std::thread job([&] {
+    std::system(cmd.c_str());
+    late_reader = ::open(go.c_str(), O_RDONLY | O_NONBLOCK);
+  });
+  const int writer = ::open(go.c_str(), O_WRONLY);  // returns once gnuplot waits
+  ASSERT_GE(writer, 0);
+  // Another "job" (or the user) creates A/inner while the job runs.
   fs::create_directories(a / "inner");
   std::ofstream(a / "inner" / "result.csv") << "precious\n";
+  ASSERT_EQ(::write(writer, "go\n", 3), 3);
+  ::close(writer);
   job.join();
+  if (late_reader >= 0) ::close(late_reader);
   EXPECT_EQ(Read(dir_ / "rc"), "2\n") << Err();
   EXPECT_NE(Err().find("appeared while the job ran"), std::string::npos) << Err();
   EXPECT_EQ(Read(a / "inner" / "result.csv"), "precious\n");
@@ -278,17 +304,19 @@ TEST_F(Reliability, Item08TimeLimitInFeModesAndIdentify) {
   const std::string fe = Problem(
       "kind: fe_modes\nvariant: consistent\nfe_modes:\n  pitch_angle_deg: 90\n  mesh: {elements: 2000}\n"
       "  modes: 200\n  convergence_modes: 40\n");
-  // The job takes 0.9 s here; the limit is a twentieth of that, so that the
-  // test does not depend on the machine's speed.
-  EXPECT_EQ(Antenna("run " + fe + " --time-limit 0.05 --quiet --out " + out.string()), 3) << Err();
+  // The limit at the 5th reading of the job's clock: inside the Lanczos
+  // steps (the solve reads it at each of its matrix products).
+  EXPECT_EQ(Antenna("run " + fe + " --time-limit 0.05 --quiet --out " + out.string(), TestClock("0.01")), 3) << Err();
   EXPECT_EQ(Summary(out)["termination"], "time_limit");
-  // 10,000 starts (the bound): about 2 s here.
+  EXPECT_EQ(Lines(Err()), 1) << Err();
+  // 10,000 starts (the bound); the limit at the 30th reading (each start
+  // reads the clock twice: ~15 starts).
   std::string ratios, stiffnesses;
   for (int i = 0; i < 100; ++i) ratios += (i ? ", " : "") + std::to_string(0.5 + 0.05 * i);
   for (int i = 0; i < 10; ++i) stiffnesses += (i ? ", " : "") + std::to_string(2e5 * (1 + i));
   const std::string id = Problem("kind: identify\nidentify:\n  starts:\n    length_ratios: [" + ratios +
                                  "]\n    stiffnesses_Nm_per_rad: [" + stiffnesses + "]\n");
-  EXPECT_EQ(Antenna("run " + id + " --time-limit 0.3 --quiet --out " + out.string()), 3) << Err();
+  EXPECT_EQ(Antenna("run " + id + " --time-limit 0.3 --quiet --out " + out.string(), TestClock("0.01")), 3) << Err();
   EXPECT_EQ(Summary(out)["termination"], "time_limit");
   EXPECT_EQ(Lines(Err()), 1) << Err();
 }
@@ -296,11 +324,16 @@ TEST_F(Reliability, Item08TimeLimitInFeModesAndIdentify) {
 TEST_F(Reliability, Item08AHungGnuplotIsKilledAtTheLimit) {
   const fs::path out = dir_ / "out";
   const std::string hung = FakeGnuplot("exec sleep 600\n");
-  EXPECT_EQ(Antenna("run " + Problem(kManeuver) + " --plots --quiet --time-limit 2 --out " + out.string(), hung), 3)
+  // The maneuver reads the job's clock fewer than 100 times (1e-6 s each):
+  // the limit falls in the plots, gnuplot is killed after 0.5 s of waiting.
+  EXPECT_EQ(Antenna("run " + Problem(kManeuver) + " --plots --quiet --time-limit 0.5 --out " + out.string(),
+                    TestClock("1e-6") + " " + hung.substr(4)),
+            3)
       << Err();
   const nlohmann::json s = Summary(out);
   EXPECT_EQ(s["termination"], "time_limit");
-  EXPECT_NE(s["failure"].get<std::string>().find("drawing the plots"), std::string::npos);
+  EXPECT_EQ(s["failure"], "the time limit was reached while drawing the plots (none written)");
+  EXPECT_EQ(s["integrator"]["termination"], "completed") << s.dump();  // the maneuver itself finished
   EXPECT_FALSE(fs::exists(out / "theta1.png"));
   EXPECT_TRUE(fs::exists(out / "maneuver.csv"));
 }
@@ -308,11 +341,14 @@ TEST_F(Reliability, Item08AHungGnuplotIsKilledAtTheLimit) {
 // 9. slew_design stopped by the limit says time_limit, not infeasible.
 TEST_F(Reliability, Item09SlewDesignTimeLimitIsItsTermination) {
   const fs::path out = dir_ / "out";
+  // The limit at the 20th reading of the job's clock.
   EXPECT_EQ(Antenna("run " + kSource + "/problems/slew/report-switches3-eigop.yaml --time-limit 1 --quiet --no-plots "
-                    "--out " + out.string()),
+                    "--out " + out.string(),
+                    TestClock("0.05")),
             3)
       << Err();
   EXPECT_EQ(Summary(out)["termination"], "time_limit");
+  EXPECT_EQ(Lines(Err()), 1) << Err();
 }
 
 // 10. A reader that went away does not kill the job.
@@ -459,21 +495,30 @@ TEST_F(Reliability, Item21ErrorsOnDefaultsNameTheKeyToAdd) {
 
 // 22. The progress line is the job's, not one start's.
 TEST(ReliabilityProgress, Item22AJobProgressHidesTheInnerStepsCounts) {
-  antenna::RunControl control;
+  // A clock that moves only when the test moves it.
+  using Clock = antenna::RunControl::Clock;
+  Clock::time_point now{};
+  antenna::RunControl control([&now] { return now; });
   std::vector<std::string> lines;
   control.set_progress([&](const std::string& line) { lines.push_back(line); }, 0.0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // lines are at most one a second
+  now += std::chrono::seconds(1);  // lines are at most one a second
   {
     antenna::RunControl::Progress job(&control, "design starts", 4, "starts");
-    control.Report("optimizing (LD_SLSQP)", 1, 3000, "evaluations", antenna::RunControl::Clock::now());
+    now += std::chrono::seconds(2);
+    control.Report("optimizing (LD_SLSQP)", 1, 3000, "evaluations", now);
     job.Advance();
   }
   ASSERT_EQ(lines.size(), 1u);
-  EXPECT_EQ(lines[0].rfind("design starts: 1 / 4 starts (25 %)", 0), 0u) << lines[0];
-  // Without one, the inner step reports (once a second at most).
-  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
-  control.Report("integrating", 1, 2, "s", antenna::RunControl::Clock::now());
-  EXPECT_EQ(lines.size(), 2u);
+  // A quarter in 2 s: 6 s left.
+  EXPECT_EQ(lines[0], "design starts: 1 / 4 starts (25 %), about 6 s left");
+  // Without one, the inner step reports, once a second at most.
+  now += std::chrono::milliseconds(999);
+  control.Report("integrating", 1, 2, "s", now);
+  EXPECT_EQ(lines.size(), 1u);
+  now += std::chrono::milliseconds(1);
+  control.Report("integrating", 1, 4, "s", now - std::chrono::seconds(3));
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[1], "integrating: 1 / 4 s (25 %), about 9 s left");
 }
 
 // 23. A flow list nested 10,000 deep: "nested more than 64 levels".

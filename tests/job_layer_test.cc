@@ -320,8 +320,14 @@ TEST_F(JobLayer, TimeLimitEndsTheJobWithItsTermination) {
   const std::string file = Problem(
       "kind: maneuver\nvariant: consistent\nmaneuver:\n  profile: {type: bang_bang}\n  free_time_s: 5000\n"
       "  output_points: 101\n");
-  EXPECT_EQ(Antenna("run " + file + " --time-limit 0.2 --quiet --out " + out.string()), 3) << Err();
+  // The CLI's test clock (src/cli/commands.cc) moves 0.01 s at each reading:
+  // the limit is reached at the 20th, whatever the machine's speed.
+  EXPECT_EQ(Antenna("run " + file + " --time-limit 0.2 --quiet --out " + out.string(),
+                    "env ANTENNA_TEST_CLOCK_STEP_S=0.01"),
+            3)
+      << Err();
   EXPECT_EQ(Summary(out)["termination"], "time_limit");
+  EXPECT_NE(Err().find("time_limit"), std::string::npos) << Err();
 }
 
 }  // namespace

@@ -2,12 +2,16 @@
 
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
+#include <cmath>
 #include <cstdlib>
 
 #include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -90,6 +94,27 @@ std::string Pad(const std::string& s, size_t width) {
 
 }  // namespace
 
+// A test hook (tests/job_layer_reliability_test.cc, tests/job_layer_test.cc):
+// with ANTENNA_TEST_CLOCK_STEP_S=S in the environment, the job's clock (its
+// --time-limit and progress lines, not the wall_time_s it reports) starts at
+// 0 and moves S seconds at each reading, so --time-limit L is reached at the
+// ceil(L / S)-th reading whatever the machine's speed. Not for users.
+static RunControl TestClockFromEnvironment() {
+  const char* step = std::getenv("ANTENNA_TEST_CLOCK_STEP_S");
+  if (!step) return RunControl();
+  char* end = nullptr;
+  const double s = std::strtod(step, &end);
+  if (end == step || *end != '\0' || !(s > 0.0) || !std::isfinite(s)) {
+    throw OutputFolderError(std::string("ANTENNA_TEST_CLOCK_STEP_S: '") + step + "' is not a number of seconds > 0");
+  }
+  auto readings = std::make_shared<std::atomic<long long>>(0);
+  return RunControl([readings, s] {
+    const long long n = readings->fetch_add(1);
+    return RunControl::Clock::time_point(
+        std::chrono::duration_cast<RunControl::Clock::duration>(std::chrono::duration<double>(s * n)));
+  });
+}
+
 int Run(const RunArguments& args, CleanupRegistry* cleanup) {
   return Guarded(Printable(args.file, 200), [&] {
     if (args.out_dir && args.out_dir->empty()) {
@@ -125,7 +150,7 @@ int Run(const RunArguments& args, CleanupRegistry* cleanup) {
     // Claimed before the job runs (a busy folder fails at once), by rank 0 only.
     std::optional<OutputFolder> folder;
     if (root) folder.emplace(dir, cleanup);
-    RunControl control;
+    RunControl control = TestClockFromEnvironment();
     control.set_time_limit_s(time_limit_s);
     control.set_distribution(distribution);
     if (!args.quiet && root) {

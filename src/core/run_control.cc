@@ -9,6 +9,8 @@ namespace antenna {
 
 RunControl::RunControl() : start_(Clock::now()), last_report_(start_) {}
 
+RunControl::RunControl(ClockSource now) : now_(std::move(now)), start_(Now()), last_report_(start_) {}
+
 void RunControl::set_time_limit_s(double seconds) { time_limit_s_ = seconds; }
 
 void RunControl::set_progress(ProgressSink sink, double quiet_s) {
@@ -17,7 +19,7 @@ void RunControl::set_progress(ProgressSink sink, double quiet_s) {
 }
 
 double RunControl::ElapsedS() const {
-  return std::chrono::duration<double>(Clock::now() - start_).count();
+  return std::chrono::duration<double>(Now() - start_).count();
 }
 
 bool RunControl::TimeUp() const { return time_limit_s_ > 0.0 && ElapsedS() >= time_limit_s_; }
@@ -36,7 +38,11 @@ void RunControl::Report(const std::string& what, double done, double total, cons
 }
 
 RunControl::Progress::Progress(const RunControl* control, std::string what, double total, const char* unit)
-    : control_(control), what_(std::move(what)), total_(total), unit_(unit), start_(Clock::now()) {
+    : control_(control),
+      what_(std::move(what)),
+      total_(total),
+      unit_(unit),
+      start_(control ? control->Now() : Clock::now()) {
   if (!control_) return;
   std::lock_guard<std::mutex> lock(control_->report_mutex_);
   outermost_ = control_->progress_depth_ == 0;
@@ -63,7 +69,7 @@ void RunControl::Progress::Advance(double units) {
 
 void RunControl::Line(const std::string& what, double done, double total, const char* unit,
                       Clock::time_point phase_start) const {
-  const Clock::time_point now = Clock::now();
+  const Clock::time_point now = Now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   if (elapsed < quiet_s_ || std::chrono::duration<double>(now - last_report_).count() < 1.0) return;
   last_report_ = now;

@@ -45,8 +45,19 @@ class RunControl {
   /// Receives one progress line (no newline), at most once a second.
   using ProgressSink = std::function<void(const std::string& line)>;
 
+  /// Where the limit and the progress lines read the time (a test's clock;
+  /// the steady clock if null).
+  using ClockSource = std::function<Clock::time_point()>;
+
   /// No limit and no progress reporting.
   RunControl();
+  /// The same, on the clock `now` (for tests: a clock that moves only when
+  /// the test says, tests/job_layer_reliability_test.cc; the CLI's test
+  /// hook ANTENNA_TEST_CLOCK_STEP_S, src/cli/commands.cc).
+  explicit RunControl(ClockSource now);
+
+  /// The time on this control's clock.
+  Clock::time_point Now() const { return now_ ? now_() : Clock::now(); }
 
   /// Jobs stop with termination `time_limit` once `seconds` have passed
   /// since construction (0: no limit).
@@ -94,6 +105,7 @@ class RunControl {
   const JobDistribution& distribution() const { return distribution_; }
 
  private:
+  ClockSource now_;
   Clock::time_point start_;
   double time_limit_s_ = 0.0;
   ProgressSink sink_;
