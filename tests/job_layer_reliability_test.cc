@@ -479,10 +479,15 @@ TEST_F(Reliability, Item20IdentifyIsQuietWithQuiet) {
   const std::string id = Problem(
       "kind: identify\nidentify:\n  starts:\n    length_ratios: [0.001, 0.01, 0.1, 1, 10, 100, 1000]\n"
       "    stiffnesses_Nm_per_rad: [1, 1e3, 1e6, 1e9, 1e12]\n");
-  const int rc = Antenna("run " + id + " --quiet --out " + out.string());
-  EXPECT_TRUE(rc == 0 || rc == 3) << rc;
-  EXPECT_EQ(Err().find("ResidualBlock"), std::string::npos) << Err();
-  EXPECT_LE(Lines(Err()), rc == 3 ? 1 : 0) << Err();
+  // 175 starts, some of which the solver cannot take anywhere (stiffness
+  // 1e12 and 1 N m/rad): the job converges (2 distinct roots) and says
+  // nothing, Ceres's logging (ResidualBlock ...) included.
+  EXPECT_EQ(Antenna("run " + id + " --quiet --out " + out.string()), 0) << Err();
+  EXPECT_EQ(Err(), "");
+  EXPECT_EQ(Out(), "");
+  const nlohmann::json s = Summary(out);
+  EXPECT_EQ(s["termination"], "converged");
+  EXPECT_EQ(s["identification"]["starts"], 175);
 }
 
 // 21. Errors that would blame a default name the key to add.
@@ -541,22 +546,32 @@ std::string CollocatedMonteCarlo(const std::string& montecarlo_extra, int sample
 TEST_F(Reliability, MonteCarloRequirementMissedIsAFailure) {
   const fs::path out = dir_ / "mc";
   const std::string file = Problem(CollocatedMonteCarlo("  require: {stable_fraction: 0.999}\n", 20));
-  const int rc = Antenna("run " + file + " --quiet --out " + out.string());
-  const nlohmann::json s = Summary(out);
-  ASSERT_TRUE(s.contains("require")) << s.dump();
-  if (s["require"]["met"].get<bool>()) {
-    EXPECT_EQ(rc, 0);
-  } else {
-    EXPECT_EQ(rc, 3) << Err();
-    EXPECT_EQ(s["termination"], "requirement_not_met");
-    EXPECT_NE(Err().find("the requirement is not met: stable fraction"), std::string::npos) << Err();
-  }
+  // Every member's slowest decay is in [0.0247, 0.0254] 1/s: all 20 stable
+  // above the default floor (1e-6 1/s), the requirement met.
+  EXPECT_EQ(Antenna("run " + file + " --quiet --out " + out.string()), 0) << Err();
+  EXPECT_EQ(Err(), "");
+  nlohmann::json s = Summary(out);
+  EXPECT_TRUE(s["require"]["met"].get<bool>()) << s.dump();
+  EXPECT_EQ(s["require"]["stable_fraction"]["achieved"].get<double>(), 1.0);
+  EXPECT_EQ(s["termination"], "completed");
+  // A floor of 0.025 1/s: 11 of the 20 members stable, the requirement missed.
+  EXPECT_EQ(Antenna("run " + file + " --quiet --set montecarlo.stability_floor_per_s=0.025 --out " + out.string()), 3);
+  EXPECT_EQ(Lines(Err()), 1) << Err();
+  EXPECT_NE(Err().find("the requirement is not met: stable fraction 0.55 < 0.999 (11 of 20 members stable)"),
+            std::string::npos)
+      << Err();
+  s = Summary(out);
+  EXPECT_EQ(s["termination"], "requirement_not_met");
+  EXPECT_FALSE(s["require"]["met"].get<bool>());
+  EXPECT_EQ(s["stable"], 11);
   // A requirement no member can miss, and one every member misses.
-  EXPECT_EQ(Antenna("run " + file + " --quiet --set montecarlo.require.stable_fraction=1e-9 --out " + out.string()),
-            Summary(out)["stable"].get<int>() > 0 ? 0 : 3);
+  EXPECT_EQ(Antenna("run " + file + " --quiet --set montecarlo.require.stable_fraction=1e-9 --out " + out.string()), 0)
+      << Err();
   EXPECT_EQ(Antenna("run " + file + " --quiet --set 'montecarlo.require={min_decay_rate_per_s: 10}' --out " +
                     out.string()),
             3);
+  EXPECT_NE(Err().find("the requirement is not met: slowest decay 0.0246559 1/s < 10 1/s"), std::string::npos)
+      << Err();
   EXPECT_EQ(Summary(out)["termination"], "requirement_not_met");
   ExpectBadInput("run " + file + " --set montecarlo.require.max_peak_torque_Nm=30",
                  "max_peak_torque_Nm: needs montecarlo.simulation");
