@@ -4,9 +4,13 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -169,9 +173,58 @@ TEST_F(FeCli, GoodInputWritesTheTables) {
                 "units: report, values: [-0.0296, 0.0231, 0.002, -0.0027, 0.0109, -0.0189, 0.0022, 0.0020]}\n"),
             0)
       << Stderr();
-  for (const char* f : {"summary.json", "frequencies.csv", "mode_shapes.csv", "closed_loop.csv",
-                        "cantilever_convergence.csv"})
-    EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
+  const auto lines = [&](const char* file) {
+    std::ifstream in(dir_ / "out" / file);
+    std::vector<std::string> all;
+    for (std::string line; std::getline(in, line);) all.push_back(line);
+    return all;
+  };
+  // One row per mode: the FE frequencies rise from the rigid mode, the
+  // first flexible one within 3 % of the consistent model's (0.8829 rad/s).
+  const std::vector<std::string> frequencies = lines("frequencies.csv");
+  ASSERT_EQ(frequencies.size(), 13u);
+  EXPECT_EQ(frequencies[0], "mode,fe_rad_s,consistent_rad_s,report_1992_rad_s");
+  std::ifstream summary_in(dir_ / "out" / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(summary_in);
+  EXPECT_TRUE(s["success"].get<bool>());
+  const std::vector<double> fe = s["frequencies"]["fe_rad_s"].get<std::vector<double>>();
+  ASSERT_EQ(fe.size(), 12u);
+  EXPECT_LT(std::abs(fe[0]), 1e-6);
+  for (size_t i = 1; i < fe.size(); ++i) EXPECT_GT(fe[i], fe[i - 1]) << i;
+  EXPECT_NEAR(fe[1], s["frequencies"]["consistent_rad_s"][1].get<double>(), 0.03 * fe[1]);
+  EXPECT_EQ(frequencies[2].rfind("2,0.9015", 0), 0u) << frequencies[2];
+  // The bare cantilever's published first two frequencies (1.294, 9.022
+  // rad/s), and the fourth-order convergence of the cubic elements.
+  const nlohmann::json& bare = s["cantilever"]["cases"][0];
+  EXPECT_EQ(bare["tip_mass_kg"].get<double>(), 0.0);
+  EXPECT_NEAR(bare["omega_rad_s"][0].get<double>(), 1.294, 1e-6);
+  EXPECT_NEAR(bare["omega_rad_s"][1].get<double>(), 9.022, 1e-5);
+  const std::vector<std::string> convergence = lines("cantilever_convergence.csv");
+  ASSERT_EQ(convergence.size(), 9u);  // 2 .. 256 elements
+  EXPECT_EQ(convergence[0], "elements,omega1_relative_error,omega2_relative_error");
+  for (const auto& c : s["cantilever"]["convergence"]) {
+    if (!c.contains("omega1_observed_order") || c["elements"].get<int>() > 64) continue;
+    EXPECT_NEAR(c["omega1_observed_order"].get<double>(), 4.0, 0.15) << c.dump();
+    EXPECT_NEAR(c["omega2_observed_order"].get<double>(), 4.0, 0.4) << c.dump();
+  }
+  // The shapes at the 41 nodes, the first 8 modes; the closed loop of
+  // controller a: the 8 design and 16 residual eigenvalues.
+  const std::vector<std::string> shapes = lines("mode_shapes.csv");
+  ASSERT_EQ(shapes.size(), 42u);
+  EXPECT_EQ(shapes[0], "x_over_L,mode1,mode2,mode3,mode4,mode5,mode6,mode7,mode8");
+  EXPECT_EQ(shapes[1], "0,0,0,0,0,0,0,0,0");
+  const std::vector<std::string> loop = lines("closed_loop.csv");
+  ASSERT_EQ(loop.size(), 25u);
+  int design = 0, residual = 0;
+  for (size_t i = 1; i < loop.size(); ++i) {
+    EXPECT_EQ(loop[i].rfind("a," + std::to_string(i - 1) + ",", 0), 0u) << loop[i];
+    design += loop[i].find(",design,") != std::string::npos;
+    residual += loop[i].find(",residual,") != std::string::npos;
+  }
+  EXPECT_EQ(design, 8);
+  EXPECT_EQ(residual, 16);
+  ASSERT_EQ(s["controllers"].size(), 1u);
+  EXPECT_EQ(s["controllers"][0]["name"], "a");
 }
 
 }  // namespace

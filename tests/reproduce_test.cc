@@ -7,11 +7,16 @@
 #include <gtest/gtest.h>
 
 #include "jobs/design_job.h"
+#include "summary_values.h"
 #include "test_folder.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
 
 namespace antenna {
 namespace {
@@ -37,21 +42,47 @@ TEST(Reproduce, EveryPublishedNumberOfTheReportIsInsideItsTolerance) {
   EXPECT_TRUE(report.AllPassed());
 }
 
+// The committed problems of the consistent model (but the robust design:
+// RobustDesign.CommittedProblemsRun) give the values of their committed
+// results (results/consistent/<name>/summary.json); the two without one
+// their published objective, inside their torque limit.
 TEST(Reproduce, ConsistentProblemsRun) {
+  const fs::path results = fs::path(ANTENNA_SOURCE_DIR) / "results" / "consistent";
+  int run = 0, compared = 0;
   for (const auto& entry : fs::directory_iterator(kConsistentProblems)) {
     if (entry.path().extension() != ".yaml") continue;
     const Problem p = LoadProblem(entry.path().string());
-    // A robust design runs for minutes: RobustDesign.CommittedProblemsRun
-    // runs it with a smaller search and check.
     if (std::holds_alternative<DesignJobInput>(p.input) && std::get<DesignJobInput>(p.input).robust) continue;
+    const std::string name = entry.path().stem().string();
     const JobOutput out = RunProblem(p);
-    ASSERT_TRUE(out.summary.contains("kind")) << entry.path();
-    if (out.summary.contains("success")) {
-      EXPECT_TRUE(out.summary["success"].get<bool>()) << entry.path();
-    } else if (out.summary.contains("termination")) {
-      EXPECT_EQ(out.summary["termination"], "completed") << entry.path();
+    ++run;
+    EXPECT_TRUE(out.success) << name << ": " << out.failure;
+    EXPECT_EQ(out.summary["problem"], "consistent/" + name);
+    const fs::path committed = results / name / "summary.json";
+    if (fs::exists(committed)) {
+      // Not the solver's counts nor its per-start results (they change
+      // with the build: the golden tests hold the gains).
+      const int values = antenna::testing::ExpectSameValues(
+          antenna::testing::CommittedSummary(committed), out.summary, name,
+          {"evaluations", "iterations", "steps", "rhs_evaluations", "starts"});
+      EXPECT_GE(values, 60) << name;
+      ++compared;
+    } else {
+      // The objectives design/gain-design.md publishes for them (the same
+      // to the last digit in the Release and the sanitizer build).
+      const std::map<std::string, double> published = {{"max-damping-30Nm", 0.36500388811201856},
+                                                       {"max-decay-collocated-30Nm", 0.031269419946090116}};
+      ASSERT_EQ(published.count(name), 1u) << name << ": no committed result and no published objective";
+      EXPECT_EQ(out.summary["termination"], "converged") << name;
+      EXPECT_NEAR(out.summary["objective"].get<double>(), published.at(name), 1e-6 * published.at(name)) << name;
+      EXPECT_EQ(out.summary["gains"]["report_units"].size(), 8u) << name;
+      EXPECT_TRUE(out.summary["closed_loop"]["stable"].get<bool>()) << name;
+      EXPECT_LE(out.summary["peak_torque_Nm"].get<double>(), 30.0 * (1 + 1e-9)) << name;
+      ++compared;
     }
   }
+  EXPECT_EQ(run, 10);
+  EXPECT_EQ(compared, 10);
 }
 
 TEST(Reproduce, AWrongPublishedValueFails) {

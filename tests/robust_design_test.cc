@@ -26,6 +26,7 @@
 #include "linear/linearization.h"
 #include "formulation_check.h"
 #include "report_values.h"
+#include "summary_values.h"
 
 namespace antenna {
 namespace {
@@ -233,9 +234,12 @@ robust:
   EXPECT_EQ(r1.robust->check->stable, c.stable);
 }
 
-// The committed robust design problems load and run, with a smaller search
-// and check (the committed settings take minutes: design/robust.md); the
-// cross-variant design converges on both models.
+// The committed robust design problems, the stiffness box with a smaller
+// search and check (the committed settings take 49 minutes: design/robust.md):
+// the design set of the nominal and 8 corners and the 4 members of one
+// refinement, a check of 8 samples that finds 1 unstable (so the design
+// ends verification_failed); the cross-variant design with 4 of its 16
+// starts (the best is start 0) gives the values of its committed result.
 TEST(RobustDesign, CommittedProblemsRun) {
   const std::vector<std::string> smaller = {"robust.refinement.iterations=1", "robust.refinement.search_samples=8",
                                             "robust.refinement.local_evaluations=4", "robust.check.samples=8",
@@ -243,9 +247,23 @@ TEST(RobustDesign, CommittedProblemsRun) {
   const Problem a = LoadProblem(std::string(ANTENNA_SOURCE_DIR) + "/problems/consistent/robust-max-decay-stiffness20.yaml",
                                 smaller);
   const JobOutput ra = RunProblem(a);
+  EXPECT_FALSE(ra.success);
+  EXPECT_EQ(ra.summary["termination"], "verification_failed");
+  EXPECT_NE(ra.failure.find("after 1 refinements; the dense check finds 1 of 8 members unstable or not evaluated and 0 "
+                            "above max_torque_Nm"),
+            std::string::npos)
+      << ra.failure;
   ASSERT_TRUE(ra.summary.contains("robust"));
-  EXPECT_GE(ra.summary["robust"]["members"].size(), 9u);  // the nominal and 8 corners
-  EXPECT_EQ(ra.summary["robust"]["check"]["samples"], 8);
+  ASSERT_EQ(ra.summary["robust"]["members"].size(), 13u);
+  for (const auto& m : ra.summary["robust"]["members"]) {
+    EXPECT_TRUE(m["at_design"]["evaluated"].get<bool>());
+    EXPECT_LE(m["at_design"]["peak_torque_Nm"].get<double>(), 30.0 * (1 + 1e-6));
+  }
+  const nlohmann::json& check = ra.summary["robust"]["check"];
+  EXPECT_EQ(check["samples"], 8);
+  EXPECT_EQ(check["evaluated"], 8);
+  EXPECT_EQ(check["stable"], 7);
+  EXPECT_EQ(check["within_torque"], 8);
   const Problem b = LoadProblem(std::string(ANTENNA_SOURCE_DIR) + "/problems/robust/both-variants.yaml", {"design.starts=4"});
   const JobOutput rb = RunProblem(b);
   EXPECT_TRUE(rb.success) << rb.failure;
@@ -254,6 +272,11 @@ TEST(RobustDesign, CommittedProblemsRun) {
     EXPECT_TRUE(m["at_design"]["stable"].get<bool>());
     EXPECT_LE(m["at_design"]["peak_torque_Nm"].get<double>(), 30.0 * (1 + 1e-6));
   }
+  const int values = antenna::testing::ExpectSameValues(
+      antenna::testing::CommittedSummary(std::string(ANTENNA_SOURCE_DIR) + "/results/robust/both-variants/summary.json"),
+      rb.summary, "both-variants",
+      {"evaluations", "iterations", "steps", "rhs_evaluations", "starts", "best_reached_by_starts", "overrides"});
+  EXPECT_GE(values, 150);
 }
 
 // Bad input of a robust design: one line at its key, exit 2.

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <string>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -21,6 +23,7 @@
 #include "linear/eigen_analysis.h"
 #include "linear/linearization.h"
 #include "report_values.h"
+#include "summary_values.h"
 
 namespace antenna {
 namespace {
@@ -377,19 +380,32 @@ TEST(MonteCarlo, BadInputIsOneLineAtItsKey) {
             std::string::npos);
 }
 
-// The committed Monte Carlo problems load, run and complete.
+// The committed Monte Carlo problems give the values of their committed
+// results (results/robust/<name>/summary.json: the stable count, the decay
+// and damping statistics, the worst member, the nominal).
 TEST(MonteCarlo, CommittedProblemsRun) {
+  const std::filesystem::path results = std::filesystem::path(ANTENNA_SOURCE_DIR) / "results" / "robust";
   int n = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(ANTENNA_SOURCE_DIR) + "/problems/robust")) {
     if (entry.path().extension() != ".yaml" || entry.path().filename().string().rfind("mc-", 0) != 0) continue;
-    Problem p = LoadProblem(entry.path().string());
+    const std::string name = entry.path().stem().string();
+    const nlohmann::json committed = antenna::testing::CommittedSummary(results / name / "summary.json");
+    // A result committed before the stability floor (1e-6 1/s) counted
+    // every member with a negative abscissa stable: floor 0 reproduces it
+    // (mc-consistent-robust-max-decay-stiffness20: 9996 stable, 9985 at the
+    // floor).
+    std::vector<std::string> overrides;
+    if (!committed.contains("stability_floor_per_s")) overrides.push_back("montecarlo.stability_floor_per_s=0");
+    Problem p = LoadProblem(entry.path().string(), overrides);
     p.plots = false;
     const JobOutput out = RunProblem(p);
-    EXPECT_TRUE(out.success) << entry.path();
-    EXPECT_EQ(out.summary.value("members", 0), 10000) << entry.path();
+    EXPECT_TRUE(out.success) << name;
+    EXPECT_EQ(out.summary.value("members", 0), 10000) << name;
+    const int values = antenna::testing::ExpectSameValues(committed, out.summary, name, {});
+    EXPECT_GE(values, 40) << name;
     ++n;
   }
-  EXPECT_GE(n, 4);
+  EXPECT_EQ(n, 6);
 }
 
 }  // namespace

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -232,44 +234,64 @@ int RunCli(const fs::path& dir, const std::string& body, const std::string& kind
 }
 
 TEST(SlewJob, BadInputIsOneLineAndExitCode2) {
+  // Each bad input and its one line on stderr (after "<file>:"): the line
+  // of the key, the key, what is wrong.
+  struct Case {
+    const char* body;  // "design_kind" first: a slew_design problem
+    const char* message;
+  };
   const fs::path dir = antenna::testing::FreshTestFolder("slew-cli-");
-  for (const char* body : {"  profile: {type: bang_coast_bang, coast_s: -1}\n",
-                           "  profile: {type: shaped, shaper: zv, modes: [7]}\n",
-                           "  profile: {type: shaped, shaper: zv, modes: [3]}\n  horizon_s: 100\n",
-                           "  profile: {type: bang_bang, shaper: zv}\n",
-                           "  damping: {units: report, values: [1, 2]}\n",
-                           "  band_urad: 0\n",
-                           "  profile: {type: symmetric_switches, fractions: [0.3, 0.2]}\n",
-                           "  profile: {type: symmetric_switches, fractions: [0.02]}\n",
-                           "  profile: {type: symmetric_switches, middle_shift_s: 11}\n",
-                           "  profile: {type: bang_bang, angle_trim_urad: 5}\n",
-                           "  stiffness_scalings: [0.8, 20]\n",
-                           "  profile: {type: shaped, shaper: [zvd, zv], modes: [1]}\n",
-                           "  profile: {type: shaped, shaper: [zvd, zq], modes: [1, 2]}\n",
-                           "  profile: {type: shaped, shaper: [zvd]}\n",
-                           "design_kind  profile: {type: bang_bang}\n",
-                           "design_kind  band_urad: 10\ndesign:\n  switches: 9\n",
-                           "design_kind  band_urad: 10\ndesign:\n  margin: 0\n",
-                           "design_kind  band_urad: 10\ndesign:\n  modes: [1]\n",
-                           "design_kind  band_urad: 10\ndesign:\n  damping_candidates:\n"
-                           "    - {name: a, units: report, values: [0, 0, 0, 0, 0, 0, 0, 0]}\n"
-                           "    - {name: a, units: report, values: [0, 0, 0, 0, 0, 0, 0, 0]}\n",
-                           "design_kind  damping: {units: report, values: [0, 0, 0, 0, 0, 0, 0, 0]}\ndesign:\n"
-                           "  damping_candidates:\n    - {name: a, units: report, values: [0, 0, 0, 0, 0, 0, 0, 0]}\n"}) {
+  for (const Case& c : std::vector<Case>{
+           {"  profile: {type: bang_coast_bang, coast_s: -1}\n",
+            "5: slew.profile.coast_s: must be in [0, 1e4] s (found -1)"},
+           {"  profile: {type: shaped, shaper: zv, modes: [7]}\n",
+            "5: slew.profile.modes: each must be between 1 and 4 (found [7])"},
+           {"  profile: {type: shaped, shaper: zv, modes: [3]}\n  horizon_s: 100\n",
+            "6: slew.horizon_s: the slew itself lasts 146.579171 s, longer than the horizon (found 100)"},
+           {"  profile: {type: bang_bang, shaper: zv}\n",
+            "5: slew.profile.shaper: only a shaped or a symmetric_switches profile with a shaper has it"},
+           {"  damping: {units: report, values: [1, 2]}\n",
+            "5: slew.damping.values: expected 8 numbers (gains on th1..th4, th1'..th4'), got 2"},
+           {"  band_urad: 0\n", "5: slew.band_urad: must be in (0, 1e6] urad"},
+           {"  profile: {type: symmetric_switches, fractions: [0.3, 0.2]}\n",
+            "5: slew.profile.fractions: must be strictly increasing inside (0, 0.5) (found [0.3, 0.2])"},
+           {"  profile: {type: symmetric_switches, fractions: [0.02]}\n",
+            "5: slew.profile.fractions: these switches turn the antenna backwards (found [0.02])"},
+           {"  profile: {type: symmetric_switches, middle_shift_s: 11}\n",
+            "5: slew.profile.middle_shift_s: must be within +-10 s (found 11)"},
+           {"  profile: {type: bang_bang, angle_trim_urad: 5}\n",
+            "5: slew.profile.angle_trim_urad: only a symmetric_switches profile has it"},
+           {"  stiffness_scalings: [0.8, 20]\n", "5: slew.stiffness_scalings: each must be in [0.1, 10] (found [0.8, 20])"},
+           {"  profile: {type: shaped, shaper: [zvd, zv], modes: [1]}\n",
+            "5: slew.profile.shaper: a list of shapers needs one per entry of modes (found [zvd, zv])"},
+           {"  profile: {type: shaped, shaper: [zvd, zq], modes: [1, 2]}\n",
+            "5: slew.profile.shaper: 'zq' is not one of: zv, zvd, ei"},
+           {"  profile: {type: shaped, shaper: [zvd]}\n",
+            "5: slew.profile.shaper: a list of shapers needs the list of modes they act on"},
+           {"design_kind  profile: {type: bang_bang}\n", "5: slew.profile: the design finds the profile"},
+           {"design_kind  band_urad: 10\ndesign:\n  switches: 9\n", "7: design.switches: must be between 0 and 8 (found 9)"},
+           {"design_kind  band_urad: 10\ndesign:\n  margin: 0\n", "7: design.margin: must be in (0, 1]"},
+           {"design_kind  band_urad: 10\ndesign:\n  modes: [1]\n", "7: design.modes: only with a shaper"},
+           {"design_kind  band_urad: 10\ndesign:\n  damping_candidates:\n"
+            "    - {name: a, units: report, values: [0, 0, 0, 0, 0, 0, 0, 0]}\n"
+            "    - {name: a, units: report, values: [0, 0, 0, 0, 0, 0, 0, 0]}\n",
+            "7: design.damping_candidates: the name 'a' twice"},
+           {"design_kind  damping: {units: report, values: [0, 0, 0, 0, 0, 0, 0, 0]}\ndesign:\n"
+            "  damping_candidates:\n    - {name: a, units: report, values: [0, 0, 0, 0, 0, 0, 0, 0]}\n",
+            "7: design.damping_candidates: give either slew.damping or the candidates"}}) {
     fs::remove_all(dir);
     fs::create_directories(dir);
-    std::string text = body;
+    std::string text = c.body;
     std::string kind = "slew";
     if (text.rfind("design_kind", 0) == 0) {
       text = text.substr(11);
       kind = "slew_design";
     }
-    EXPECT_EQ(RunCli(dir, text, kind), 2) << body;
+    EXPECT_EQ(RunCli(dir, text, kind), 2) << c.body;
     std::ifstream in(dir / "stderr");
     const std::string err(std::istreambuf_iterator<char>(in), {});
-    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << body << err;
-    EXPECT_NE(err.find("p.yaml"), std::string::npos) << err;
-    EXPECT_FALSE(fs::exists(dir / "out")) << body;
+    EXPECT_EQ(err, (dir / "p.yaml").string() + ":" + c.message + "\n") << c.body;
+    EXPECT_FALSE(fs::exists(dir / "out")) << c.body;
   }
   fs::remove_all(dir);
 }
