@@ -72,6 +72,16 @@ for i in $(seq 1 "$KILLS"); do
   sleep "$(awk -v ms="$delay_ms" 'BEGIN { printf "%.3f", ms / 1000 }')"
   kill -s "$signal" "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
+  # No gnuplot outlives its antenna, whatever the signal (it dies with it):
+  # once antenna has been reaped, each gnuplot of this folder is gone, a
+  # zombie, exiting, or has SIGKILL pending (PR_SET_PDEATHSIG sent it at
+  # antenna's exit). Its state, not a wait: no sleep to be too short; checked
+  # at once, before a gnuplot whose input closed could finish on its own.
+  for g in $(pgrep -x gnuplot || true); do
+    if readlink "/proc/$g/cwd" 2>/dev/null | grep -q "$WORK" && ! gnuplot_dying "$g"; then
+      echo "kill-test: FAILED: gnuplot $g still running after SIG$signal"; exit 1
+    fi
+  done
   if ! check_folder; then echo "kill-test: FAILED after kill $i (SIG$signal at ${delay_ms} ms)"; exit 1; fi
   now=$(python3 -c "import json;print(json.load(open('$OUT/summary.json'))['overrides'][0])")
   if [[ "$now" == "maneuver.output_points=$points" ]]; then replaced=$((replaced + 1)); else kept=$((kept + 1)); fi
@@ -85,15 +95,6 @@ for i in $(seq 1 "$KILLS"); do
       exit 1
     fi
   fi
-  # No gnuplot outlives its antenna, whatever the signal (it dies with it):
-  # once antenna has been reaped, each gnuplot of this folder is gone, a
-  # zombie, exiting, or has SIGKILL pending (PR_SET_PDEATHSIG sent it at
-  # antenna's exit). Its state, not a wait: no sleep to be too short.
-  for g in $(pgrep -x gnuplot || true); do
-    if readlink "/proc/$g/cwd" 2>/dev/null | grep -q "$WORK" && ! gnuplot_dying "$g"; then
-      echo "kill-test: FAILED: gnuplot $g still running after SIG$signal"; exit 1
-    fi
-  done
 done
 "$ANTENNA" run "$PROBLEM" --plots --quiet --out "$OUT" --set maneuver.output_points=301
 check_folder
