@@ -4,8 +4,8 @@
 # translation unit at -O1 -g under the sanitizers, its variable tracking;
 # torque_peaks.cc took 418 s with g++ and 45 s with clang++ here). Two modes:
 #   scripts/test-sanitizers.sh          the full suite, Debug (-O0): tens of minutes
-#   scripts/test-sanitizers.sh --fast   the fast tests at -O1 (what .ci/run runs):
-#                                       all but the long design/simulation tests
+#   scripts/test-sanitizers.sh --fast   the tests at -O1 (what .ci/run runs):
+#                                       all but the kill test
 set -euo pipefail
 cd "$(dirname "$0")/.."
 MODE="${1:-full}"
@@ -14,11 +14,13 @@ FLAGS=()
 FILTER=()
 if [[ "$MODE" == "--fast" ]]; then
   FLAGS=(-DCMAKE_CXX_FLAGS_DEBUG="-O1 -g")
-  # The long runs (the kill test, the benchmark harness, the consistent
-  # problems): covered by the Release run; here the loader, the jobs, the
-  # designs and their golden files (which must hold in this build too), the
-  # CLI and the kernels.
-  FILTER=(-E "KillTest\\.|Benchmark|Reproduce\\.ConsistentProblemsRun|RobustDesign\\.CommittedProblemsRun|FeModesJob\\.SlewResponsesRun|Mpi\\.")
+  # All but the kill test (covered by the Release run). The committed
+  # problems' runs are in, their values against the committed results
+  # holding in this build too (measured at -O1: Reproduce.ConsistentProblemsRun
+  # 79 s, RobustDesign.CommittedProblemsRun 77 s, FeModesJob.SlewResponsesRun
+  # 86 s; 156 s for the three with -j2). The MPI test is not built with the
+  # sanitizers (tests/CMakeLists.txt).
+  FILTER=(-E "KillTest\\.")
 fi
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ -DANTENNA_SANITIZE=ON "${FLAGS[@]}" \
   > build-asan.log 2>&1 \
