@@ -240,10 +240,12 @@ robust:
 // refinement, a check of 8 samples that finds 1 unstable (so the design
 // ends verification_failed); the cross-variant design with 4 of its 16
 // starts (the best is start 0) gives the values of its committed result.
+// No start is cut by the solver's time cap (design.max_time_s, 60 s by
+// default: a loaded sanitizer build reached it and chose another design).
 TEST(RobustDesign, CommittedProblemsRun) {
   const std::vector<std::string> smaller = {"robust.refinement.iterations=1", "robust.refinement.search_samples=8",
                                             "robust.refinement.local_evaluations=4", "robust.check.samples=8",
-                                            "design.starts=2"};
+                                            "design.starts=2", "design.max_time_s=1e5"};
   const Problem a = LoadProblem(std::string(ANTENNA_SOURCE_DIR) + "/problems/consistent/robust-max-decay-stiffness20.yaml",
                                 smaller);
   const JobOutput ra = RunProblem(a);
@@ -264,7 +266,7 @@ TEST(RobustDesign, CommittedProblemsRun) {
   EXPECT_EQ(check["evaluated"], 8);
   EXPECT_EQ(check["stable"], 7);
   EXPECT_EQ(check["within_torque"], 8);
-  const Problem b = LoadProblem(std::string(ANTENNA_SOURCE_DIR) + "/problems/robust/both-variants.yaml", {"design.starts=4"});
+  const Problem b = LoadProblem(std::string(ANTENNA_SOURCE_DIR) + "/problems/robust/both-variants.yaml", {"design.starts=4", "design.max_time_s=1e5"});
   const JobOutput rb = RunProblem(b);
   EXPECT_TRUE(rb.success) << rb.failure;
   ASSERT_EQ(rb.summary["robust"]["members"].size(), 2u);
