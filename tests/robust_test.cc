@@ -9,6 +9,8 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <string>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -21,6 +23,7 @@
 #include "linear/eigen_analysis.h"
 #include "linear/linearization.h"
 #include "report_values.h"
+#include "summary_values.h"
 
 namespace antenna {
 namespace {
@@ -377,19 +380,30 @@ TEST(MonteCarlo, BadInputIsOneLineAtItsKey) {
             std::string::npos);
 }
 
-// The committed Monte Carlo problems load, run and complete.
+// The committed Monte Carlo problems give the values of their committed
+// results (results/robust/<name>/summary.json: the stable count, the decay
+// and damping statistics, the worst member, the nominal).
 TEST(MonteCarlo, CommittedProblemsRun) {
+  const std::filesystem::path results = std::filesystem::path(ANTENNA_SOURCE_DIR) / "results" / "robust";
   int n = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(ANTENNA_SOURCE_DIR) + "/problems/robust")) {
     if (entry.path().extension() != ".yaml" || entry.path().filename().string().rfind("mc-", 0) != 0) continue;
-    Problem p = LoadProblem(entry.path().string());
+    const std::string name = entry.path().stem().string();
+    const nlohmann::json committed = antenna::testing::CommittedSummary(results / name / "summary.json");
+    // The committed results carry the stability floor they were run with
+    // (1e-6 1/s, the default: mc-consistent-robust-max-decay-stiffness20 has
+    // 9985 stable members at it, 9996 at a floor of 0).
+    ASSERT_TRUE(committed.contains("stability_floor_per_s")) << name;
+    Problem p = LoadProblem(entry.path().string(), {});
     p.plots = false;
     const JobOutput out = RunProblem(p);
-    EXPECT_TRUE(out.success) << entry.path();
-    EXPECT_EQ(out.summary.value("members", 0), 10000) << entry.path();
+    EXPECT_TRUE(out.success) << name;
+    EXPECT_EQ(out.summary.value("members", 0), 10000) << name;
+    const int values = antenna::testing::ExpectSameValues(committed, out.summary, name, {});
+    EXPECT_GE(values, 40) << name;
     ++n;
   }
-  EXPECT_GE(n, 4);
+  EXPECT_EQ(n, 6);
 }
 
 }  // namespace
