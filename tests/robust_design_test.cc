@@ -304,7 +304,8 @@ TEST(RobustDesign, CommittedProblemsRun) {
   const int values = antenna::testing::ExpectSameValues(
       antenna::testing::CommittedSummary(std::string(ANTENNA_SOURCE_DIR) + "/results/robust/both-variants/summary.json"),
       rb.summary, "both-variants",
-      {"evaluations", "iterations", "steps", "rhs_evaluations", "starts", "best_reached_by_starts", "overrides"});
+      {"evaluations", "iterations", "steps", "rhs_evaluations", "starts", "best_reached_by_starts", "overrides",
+       "max_time_s"});  // the run's own settings: its starts and its time cap
   EXPECT_GE(values, 150);
 }
 

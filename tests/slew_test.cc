@@ -252,7 +252,7 @@ TEST(SlewJob, BadInputIsOneLineAndExitCode2) {
             "5: slew.profile.shaper: only a shaped or a symmetric_switches profile with a shaper has it"},
            {"  damping: {units: report, values: [1, 2]}\n",
             "5: slew.damping.values: expected 8 numbers (gains on th1..th4, th1'..th4'), got 2"},
-           {"  band_urad: 0\n", "5: slew.band_urad: must be in (0, 1e6] urad"},
+           {"  band_urad: 0\n", "5: slew.band_urad: must be in (0, 1e6] urad (found 0)"},
            {"  profile: {type: symmetric_switches, fractions: [0.3, 0.2]}\n",
             "5: slew.profile.fractions: must be strictly increasing inside (0, 0.5) (found [0.3, 0.2])"},
            {"  profile: {type: symmetric_switches, fractions: [0.02]}\n",
@@ -270,7 +270,7 @@ TEST(SlewJob, BadInputIsOneLineAndExitCode2) {
             "5: slew.profile.shaper: a list of shapers needs the list of modes they act on"},
            {"design_kind  profile: {type: bang_bang}\n", "5: slew.profile: the design finds the profile"},
            {"design_kind  band_urad: 10\ndesign:\n  switches: 9\n", "7: design.switches: must be between 0 and 8 (found 9)"},
-           {"design_kind  band_urad: 10\ndesign:\n  margin: 0\n", "7: design.margin: must be in (0, 1]"},
+           {"design_kind  band_urad: 10\ndesign:\n  margin: 0\n", "7: design.margin: must be in (0, 1] (found 0)"},
            {"design_kind  band_urad: 10\ndesign:\n  modes: [1]\n", "7: design.modes: only with a shaper"},
            {"design_kind  band_urad: 10\ndesign:\n  damping_candidates:\n"
             "    - {name: a, units: report, values: [0, 0, 0, 0, 0, 0, 0, 0]}\n"
