@@ -213,19 +213,24 @@ TEST(FeSystem, FullModalBasisClosedLoopEqualsTheFullOrderClosedLoop) {
 namespace antenna {
 namespace {
 
-TEST(FeManeuver, MotorWorkEqualsTheEnergyAndTheSlewEndsNearThePitch) {
-  // Energy balance T + V = W_motor at every switch: the velocity terms from
-  // the Jets of AntennaMassMatrix are right only if this holds (a wrong
-  // Coriolis term pumps energy). The bang-bang ends the rigid antenna at
-  // 90 deg; the flexible mast leaves the gimbal within 1e-4 rad of it.
+// The bang-bang 0 -> 90 deg slew of the consistent model's rigid inertia at
+// 30 Nm on a 20-element mast with 4 beam modes (the maneuver tests' slew).
+FeManeuverResult FeBangBangSlew(FeManeuverOptions options) {
   const SystemParameters p;
   BeamMesh mesh;
   mesh.elements = 20;
   const AntennaModel model(p, ModelVariant::kConsistent);
   const TorqueProfile profile = BangBangProfile(30.0, model.RigidAntennaInertia(), std::numbers::pi / 2);
-  FeManeuverOptions options;
   options.beam_modes = 4;
-  const FeManeuverResult r = SimulateFeManeuver(p, mesh, profile, std::numbers::pi / 2, options);
+  return SimulateFeManeuver(p, mesh, profile, std::numbers::pi / 2, options);
+}
+
+TEST(FeManeuver, MotorWorkEqualsTheEnergyAndTheSlewEndsNearThePitch) {
+  // Energy balance T + V = W_motor at every switch: the velocity terms from
+  // the Jets of AntennaMassMatrix are right only if this holds (a wrong
+  // Coriolis term pumps energy). The bang-bang ends the rigid antenna at
+  // 90 deg; the flexible mast leaves the gimbal within 1e-4 rad of it.
+  const FeManeuverResult r = FeBangBangSlew({});
   ASSERT_TRUE(r.completed()) << r.message;
   EXPECT_LT(r.energy_balance_error, 1e-9);
   EXPECT_NEAR(r.gimbal_angle_rad, std::numbers::pi / 2, 1e-4);
@@ -241,16 +246,10 @@ TEST(FeManeuver, MotorWorkEqualsTheEnergyAndTheSlewEndsNearThePitch) {
 // 13 %, makes it 1.64 times); a damping on the wrong sign or variable gives
 // a negative or no deficit.
 TEST(FeManeuver, StructuralDampingTakesEnergyInProportionToZeta) {
-  const SystemParameters p;
-  BeamMesh mesh;
-  mesh.elements = 20;
-  const AntennaModel model(p, ModelVariant::kConsistent);
-  const TorqueProfile profile = BangBangProfile(30.0, model.RigidAntennaInertia(), std::numbers::pi / 2);
   FeManeuverOptions options;
-  options.beam_modes = 4;
   const auto deficit = [&](double zeta) {
     options.structural_damping_ratio = zeta;
-    const FeManeuverResult r = SimulateFeManeuver(p, mesh, profile, std::numbers::pi / 2, options);
+    const FeManeuverResult r = FeBangBangSlew(options);
     EXPECT_TRUE(r.completed()) << r.message;
     return (r.motor_work_J - r.final_energy_J) / r.motor_work_J;
   };
@@ -267,23 +266,16 @@ TEST(FeManeuver, StructuralDampingTakesEnergyInProportionToZeta) {
 // The FE slew runs on the 4-DOF maneuver's integrator: its time limit is a
 // typed ending (the state where it stopped), not an exception.
 TEST(FeManeuver, TheTimeLimitIsATypedEnding) {
-  const SystemParameters p;
-  BeamMesh mesh;
-  mesh.elements = 20;
-  const AntennaModel model(p, ModelVariant::kConsistent);
-  const TorqueProfile profile = BangBangProfile(30.0, model.RigidAntennaInertia(), std::numbers::pi / 2);
   RunControl control;
   control.set_time_limit_s(1e-9);
   FeManeuverOptions options;
-  options.beam_modes = 4;
   options.integrator.control = &control;
-  const FeManeuverResult r = SimulateFeManeuver(p, mesh, profile, std::numbers::pi / 2, options);
+  const FeManeuverResult r = FeBangBangSlew(options);
   EXPECT_EQ(r.termination, IntegrationTermination::kTimeLimit);
   EXPECT_FALSE(r.completed());
   options.integrator.control = nullptr;
   options.integrator.max_steps = 5;  // steps between two switches
-  EXPECT_EQ(SimulateFeManeuver(p, mesh, profile, std::numbers::pi / 2, options).termination,
-            IntegrationTermination::kMaxSteps);
+  EXPECT_EQ(FeBangBangSlew(options).termination, IntegrationTermination::kMaxSteps);
 }
 
 TEST(FeManeuver, UnclippedResponseEqualsTheMatrixExponential) {

@@ -6,6 +6,7 @@
 
 #include "io/json_format.h"
 #include "io/yaml_reader.h"
+#include "kinds/kind_support.h"
 
 namespace antenna {
 
@@ -25,12 +26,7 @@ JobOutput RunProblem(const Problem& problem, const RunControl& control) {
     // A long step of the kind stopped at the limit (FE solve, FE slew):
     // its partial results are not a result.
     outcome = JobOutcome{};
-    outcome.success = false;
-    outcome.termination = "time_limit";
-    char limit[32];
-    std::snprintf(limit, sizeof limit, "%g", control.time_limit_s());
-    outcome.failure = std::string("the time limit was reached (--time-limit ") + limit + " s) before the " +
-                      problem.kind() + " job finished";
+    SetTimeLimitEnding(problem, control, &outcome);
   }
   return FinishJobOutput(problem, std::move(outcome),
                          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

@@ -369,7 +369,7 @@ void OutputFolder::Claim(const std::vector<fs::path>& missing) {
   lock_path_ = (fs::path(parent_) / ("." + base_ + ".lock")).string();
   for (int attempt = 0;; ++attempt) {
     std::string refusal, busy;
-    bool held = false, changed = false;
+    bool held = false, changed = false, live_holder = false;
     cleanup_->Atomically([&] {
       const int fd = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
       if (fd < 0) {
@@ -385,7 +385,7 @@ void OutputFolder::Claim(const std::vector<fs::path>& missing) {
       if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
         const std::string pid = WrittenPid(fd);
         busy = pid.empty() ? "unknown" : pid;
-        if (!pid.empty() && IsAlive(pid)) attempt = std::max(attempt, kLockAttempts);  // a live writer: no retry
+        live_holder = !pid.empty() && IsAlive(pid);  // a writer: refused at once
         ::close(fd);
         return;
       }
@@ -407,7 +407,7 @@ void OutputFolder::Claim(const std::vector<fs::path>& missing) {
     });
     if (!refusal.empty()) throw OutputFolderError(refusal);
     if (held) break;
-    if (!busy.empty() && attempt >= kLockAttempts) {
+    if (!busy.empty() && (live_holder || attempt >= kLockAttempts)) {
       throw OutputFolderError(dir_ + ": another antenna process (pid " + busy + ") is writing this folder; nothing written");
     }
     if (changed && attempt >= kLockAttempts) {

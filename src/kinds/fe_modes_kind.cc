@@ -377,12 +377,7 @@ JobOutcome FeModesKind::Run(const Problem& problem, const Input& input, const Ru
     // A Lanczos step or the FE slew stopped at the limit: no result, but
     // the summary says what the job was run with.
     out.summary["resolved_options"] = resolved;
-    out.success = false;
-    out.termination = "time_limit";
-    char limit[32];
-    std::snprintf(limit, sizeof limit, "%g", control.time_limit_s());
-    out.failure = std::string("the time limit was reached (--time-limit ") + limit + " s) before the " +
-                  problem.kind() + " job finished";
+    SetTimeLimitEnding(problem, control, &out);
     return out;
   }
   if (!r.modes.success()) {

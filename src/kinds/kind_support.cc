@@ -33,6 +33,15 @@ AntennaModel MakeModel(const Problem& problem, double pitch_angle_rad) {
   }
 }
 
+void SetTimeLimitEnding(const Problem& problem, const RunControl& control, JobOutcome* out) {
+  out->success = false;
+  out->termination = "time_limit";
+  char limit[32];
+  std::snprintf(limit, sizeof limit, "%g", control.time_limit_s());
+  out->failure = std::string("the time limit was reached (--time-limit ") + limit + " s) before the " +
+                 problem.kind() + " job finished";
+}
+
 void SetIntegrationEnding(const IntegrationResult& integration, const std::string& what, JobOutcome* out) {
   out->termination = ToString(integration.termination);
   if (!integration.completed()) {

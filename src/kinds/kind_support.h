@@ -24,6 +24,11 @@ AntennaModel MakeModel(const Problem& problem, double pitch_angle_rad);
 /// and a failure unless it completed ("WHAT ended with max_steps: ...").
 void SetIntegrationEnding(const IntegrationResult& integration, const std::string& what, JobOutcome* out);
 
+/// The outcome of a job a long step of which stopped at the time limit
+/// (TimeLimitReached): no result, termination time_limit, the failure
+/// naming the limit. `out` keeps its summary (what the job ran with).
+void SetTimeLimitEnding(const Problem& problem, const RunControl& control, JobOutcome* out);
+
 /// The loop margins as JSON: a margin without its crossover is absent
 /// (python-control reports inf there; JSON has no infinity).
 nlohmann::json LoopMarginsJson(const LoopMargins& m);
